@@ -1,0 +1,48 @@
+# visemelab: animated visible-speech synthesis and its perceptual evaluation.
+# One library per pipeline stage (see ../shared/DESIGN.md); the `visemelab` CLI in app/ is thin glue.
+cmake_minimum_required(VERSION 3.25)
+project(visemelab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(VISEMELAB_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
+option(VISEMELAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(VISEMELAB_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+add_compile_options(-Wall -Wextra)
+if(VISEMELAB_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VisemelabDependencies)
+include(VisemelabTesting)
+
+# Where bundled data lives; compiled in so the CLI finds its defaults from any working directory.
+set(VISEMELAB_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE VISEMELAB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+if(NOT git_rc EQUAL 0 OR NOT VISEMELAB_GIT_COMMIT)
+  set(VISEMELAB_GIT_COMMIT unknown)
+endif()
+
+add_subdirectory(common)
+add_subdirectory(wordlists)
+add_subdirectory(synthesis)
+add_subdirectory(render)
+add_subdirectory(stimuli)
+add_subdirectory(experiment)
+add_subdirectory(analysis)
+add_subdirectory(training)
+add_subdirectory(app)
+add_subdirectory(tests)
+if(VISEMELAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

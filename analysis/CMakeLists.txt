@@ -1,0 +1,1 @@
+# analysis: see README in this folder.

@@ -1,0 +1,48 @@
+#include "visemelab/common/csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "visemelab/common/error.hpp"
+
+namespace vl {
+
+TEST(Csv, ParsesQuotedFieldsAndKeepsLines) {
+  CsvTable t = parse_csv("a,b\n1,\"x,y\"\n\"multi\nline\",3\n4,5\n", "t.csv");
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0].fields[1], "x,y");
+  EXPECT_EQ(t.rows[1].fields[0], "multi\nline");
+  EXPECT_EQ(t.rows[2].line, 5);
+  EXPECT_EQ(t.number(t.rows[2], "b"), 5.0);
+}
+
+TEST(Csv, NamesFileAndLineOnBadNumber) {
+  CsvTable t = parse_csv("a,b\n1,2\n1,zz\n", "t.csv");
+  try {
+    t.number(t.rows[1], "b");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv:3: column 'b': 'zz' is not a finite number");
+  }
+  EXPECT_THROW(parse_csv("a,b\n1\n", "t.csv"), InputError);
+  EXPECT_THROW(t.require_columns({"c"}), InputError);
+}
+
+TEST(Csv, WriterQuotesAndRoundTrips) {
+  std::ostringstream out;
+  CsvWriter w(out);
+  w.row({"h1", "h2"});
+  w.row({"a\"b", "c,d"});
+  EXPECT_EQ(out.str(), "h1,h2\n\"a\"\"b\",\"c,d\"\n");
+  CsvTable t = parse_csv(out.str(), "x");
+  EXPECT_EQ(t.rows[0].fields[0], "a\"b");
+}
+
+TEST(Csv, FormatNumberRoundTrips) {
+  EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(std::stod(format_number(1.0 / 3.0)), 1.0 / 3.0);
+  EXPECT_GE(format_number(1.0 / 3.0).size(), 11u);
+}
+
+}  // namespace vl

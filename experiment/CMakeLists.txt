@@ -1,0 +1,1 @@
+# experiment: see README in this folder.

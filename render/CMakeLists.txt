@@ -1,0 +1,1 @@
+# render: see README in this folder.

@@ -1,0 +1,1 @@
+# stimuli: see README in this folder.

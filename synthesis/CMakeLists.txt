@@ -1,0 +1,1 @@
+# synthesis: see README in this folder.

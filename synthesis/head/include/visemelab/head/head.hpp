@@ -1,0 +1,67 @@
+// The canonical talking head: a procedurally modelled mesh (skin, lips, teeth, tongue, eyes,
+// mouth cavity) in millimetres, moved by the control parameters of a parameter set.
+//
+// Coordinates: millimetres; +x to the viewer's right when facing the head, +y up, +z out of the
+// face towards the viewer; origin at the midline point where the lips meet at rest.
+//
+// Each parameter acts by one of the seed's mechanisms (seed sections 1-2): rotation about the
+// jaw pivot axis with smooth weights (jaw_rotation; lower teeth and tongue follow), translation
+// with smooth falloff (lip raising, jaw thrust, mouth width), or per-vertex coefficient vectors
+// scaled by the value (patch morph: rounding, retraction, protrusion, tuck, roll, cheek hollow,
+// philtrum indent). Weights and vectors are computed once in the constructor; deform() is one
+// linear pass over the vertices.
+//
+//   vl::ParameterSet set = vl::ParameterSet::load(...);
+//   vl::head::Head head(set);
+//   vl::head::HeadMesh mesh = head.neutral();
+//   std::vector<double> values = ...;              // one per set parameter, set order, set units
+//   head.deform(values, mesh);                     // positions and normals updated
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "visemelab/synthesis/parameter_set.hpp"
+
+namespace vl::head {
+
+enum class Material : std::uint8_t { Skin, Lips, Teeth, Tongue, Cavity, EyeWhite, Iris, Pupil, Gums, Count };
+
+/// Indexed triangle mesh ready to draw: per-vertex position, normal and material.
+struct HeadMesh {
+  std::vector<glm::vec3> positions_mm;
+  std::vector<glm::vec3> normals;
+  std::vector<Material> materials;          ///< per vertex
+  std::vector<std::uint32_t> indices;       ///< 3 per triangle, counter-clockwise seen from outside
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+class Head {
+ public:
+  /// Builds the neutral mesh and the per-parameter weights for `set`'s parameters. A parameter
+  /// the head does not know is an InputError naming it.
+  explicit Head(const ParameterSet& set);
+  ~Head();
+  Head(Head&&) noexcept;
+  Head& operator=(Head&&) noexcept;
+
+  /// Mesh at every parameter's neutral value.
+  const HeadMesh& neutral() const;
+  /// Sets out's positions and normals for `values` (one per set parameter, in set order).
+  void deform(std::span<const double> values, HeadMesh& out) const;
+
+  /// Landmarks for framing and for tests (neutral positions).
+  glm::vec3 mouth_centre_mm() const;
+  glm::vec3 eye_centre_mm(bool right) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }   ///< for geometric tests inside the library
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vl::head

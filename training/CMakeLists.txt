@@ -1,0 +1,1 @@
+# training: see README in this folder.

@@ -1,0 +1,1 @@
+# wordlists: see README in this folder.
