@@ -16,7 +16,7 @@ function(vl_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     VISEMELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VISEMELAB_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    VISEMELAB_CLI="$<TARGET_FILE:visemelab>")
+    VISEMELAB_CLI="${PROJECT_BINARY_DIR}/app/visemelab")
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()

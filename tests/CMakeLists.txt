@@ -1,1 +1,1 @@
-# tests: see README in this folder.
+# Integration tests that span stages live here (see tests/README.md).

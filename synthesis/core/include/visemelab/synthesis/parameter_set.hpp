@@ -57,12 +57,12 @@ class ParameterSet {
   /// Reads and validates a file. Throws InputError("<file>", "<json.path>: <problem>").
   static ParameterSet load(const std::filesystem::path& path);
   /// Validates a JSON document; `source` names it in messages.
-  static ParameterSet from_json(const nlohmann::json& doc, const std::string& source);
+  static ParameterSet from_json(const nlohmann::ordered_json& doc, const std::string& source);
   /// The bundled sets: data/parameter_sets/<name>.json under data_root().
   static std::filesystem::path bundled_path(const std::string& name);
 
   /// Canonical JSON (listed pairs only, every field written). save() writes dump(2) + "\n".
-  nlohmann::json to_json() const;
+  nlohmann::ordered_json to_json() const;
   void save(const std::filesystem::path& path) const;
 
   const std::string& name() const { return name_; }

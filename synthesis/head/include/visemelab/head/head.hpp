@@ -18,6 +18,7 @@
 //   head.deform(values, mesh);                     // positions and normals updated
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>

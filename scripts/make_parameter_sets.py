@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""Writes the two bundled parameter sets, data/parameter_sets/{baseline,revised}.json.
+
+The numbers are hand-set phonetic targets, not measurements. Where they come from:
+- Ranges follow typical adult dimensions (../shared/DESIGN.md, "Typical adult dimensions"):
+  jaw opening up to ~25 deg (40-50 mm between incisors), lip protrusion 5-10 mm and mouth width
+  -10..-20 mm for /uw w/, +5 mm spreading for /iy/.
+- Targets encode the textbook articulations the foundation issue lists: bilabials close the
+  lips (lower lip raised against the upper, jaw nearly closed), /f v/ tuck the lower lip under
+  the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~12 deg,
+  about 18 mm between the incisors), /th dh/ put the tongue tip between the teeth, /l/ raises
+  the tip, /k g ng/ raise the tongue body.
+- Dominance: alpha 1, theta 12 /s, c 1 by default (Cohen & Massaro 1993 use exponential
+  dominance of this order); /s t d n/ etc. are weak for lip shape (alpha 0.3) so that a strong
+  rounded vowel spreads over them (seed Figure 1, "stew"); lip closure of /p b m/, the tuck of
+  /f v/ and the tongue tip of /th dh/ are dominant (alpha 4-6) because they are visible goals.
+Rerun: python3 scripts/make_parameter_sets.py  (deterministic; the JSON files are committed).
+"""
+import copy
+import json
+import os
+
+PARAMETERS = [  # name, min, max, neutral, unit
+    ("jaw_rotation", 0.0, 25.0, 1.0, "deg"),
+    ("jaw_thrust", -3.0, 6.0, 0.0, "mm"),
+    ("mouth_width", -20.0, 10.0, 0.0, "mm"),
+    ("lip_protrusion", 0.0, 12.0, 0.0, "mm"),
+    ("lip_rounding", 0.0, 1.0, 0.0, "fraction"),
+    ("lip_retraction", 0.0, 1.0, 0.0, "fraction"),
+    ("upper_lip_raise", -3.0, 6.0, 0.0, "mm"),
+    ("lower_lip_raise", -4.0, 10.0, 0.0, "mm"),
+    ("lower_lip_tuck", 0.0, 1.0, 0.0, "fraction"),
+    ("lower_lip_roll", 0.0, 1.0, 0.0, "fraction"),
+    ("cheek_hollow", 0.0, 1.0, 0.0, "fraction"),
+    ("philtrum_indent", 0.0, 1.0, 0.0, "fraction"),
+    ("tongue_tip_height", -4.0, 14.0, 0.0, "mm"),
+    ("tongue_tip_advance", -6.0, 14.0, 0.0, "mm"),
+    ("tongue_body_height", -4.0, 12.0, 0.0, "mm"),
+    ("tongue_body_advance", -8.0, 8.0, 0.0, "mm"),
+]
+
+JAW = {  # degrees of jaw rotation per phoneme
+    "sil": 1.0, "p": 1.0, "b": 1.0, "m": 1.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
+    "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
+    "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
+    "aa": 12.0, "ae": 11.0, "ah": 8.0, "ao": 10.0, "aw": 10.0, "ay": 10.0, "eh": 8.0,
+    "er": 5.0, "ey": 6.0, "ih": 4.5, "iy": 3.0, "ow": 6.5, "oy": 7.0, "uh": 5.0, "uw": 3.0,
+}
+
+# (parameter, {phoneme: target}) rows; a phoneme absent from a row keeps the neutral value.
+TARGETS = {
+    "jaw_thrust": {"s": 1.0, "z": 1.0, "sh": 1.0, "zh": 1.0, "ch": 1.0, "jh": 1.0, "th": 1.5,
+                   "dh": 1.5, "iy": 0.5, "f": -1.0, "v": -1.0},
+    "mouth_width": {"uw": -15.0, "w": -16.0, "ow": -10.0, "oy": -8.0, "uh": -6.0, "ao": -5.0,
+                    "aw": -4.0, "r": -6.0, "er": -4.0, "sh": -6.0, "zh": -6.0, "ch": -6.0,
+                    "jh": -6.0, "iy": 5.0, "ih": 3.0, "ey": 3.0, "eh": 2.0, "ae": 3.0,
+                    "s": 2.0, "z": 2.0, "y": 4.0},
+    "lip_protrusion": {"uw": 8.0, "w": 7.0, "ow": 6.0, "oy": 5.0, "uh": 4.0, "ao": 3.0,
+                       "aw": 2.5, "sh": 5.0, "zh": 5.0, "ch": 5.0, "jh": 5.0, "r": 3.0, "er": 2.0},
+    "lip_rounding": {"uw": 0.9, "w": 0.9, "ow": 0.7, "oy": 0.6, "uh": 0.5, "ao": 0.4,
+                     "aw": 0.3, "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
+    "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
+                       "z": 0.4, "y": 0.6},
+    "upper_lip_raise": {"f": 1.5, "v": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
+                        "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
+    "lower_lip_raise": {"p": 3.0, "b": 3.0, "m": 3.0, "f": 1.5, "v": 1.5},
+    "lower_lip_tuck": {"f": 0.9, "v": 0.9},
+    "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
+    "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
+    "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
+    "tongue_tip_height": {"t": 10.0, "d": 10.0, "n": 10.0, "l": 12.0, "s": 9.0, "z": 9.0,
+                          "sh": 8.0, "zh": 8.0, "ch": 9.0, "jh": 9.0, "th": 4.0, "dh": 4.0,
+                          "r": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
+    "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 3.0, "d": 3.0, "n": 3.0, "l": 3.0,
+                           "s": 3.0, "z": 3.0, "iy": 2.0, "aa": -2.0, "ao": -2.0, "k": -3.0,
+                           "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0},
+    "tongue_body_height": {"k": 10.0, "g": 10.0, "ng": 10.0, "iy": 8.0, "ih": 6.0, "ey": 6.0,
+                           "y": 9.0, "uw": 7.0, "uh": 5.0, "ow": 4.0, "sh": 6.0, "zh": 6.0,
+                           "ch": 6.0, "jh": 6.0, "aa": -2.0, "ae": 1.0, "ao": -1.0},
+    "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 4.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
+                            "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
+                            "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0},
+}
+TARGETS["jaw_rotation"] = JAW
+
+LIP_SHAPE = ["lip_protrusion", "lip_rounding", "mouth_width", "lip_retraction", "cheek_hollow"]
+WEAK_FOR_LIPS = ["s", "z", "t", "d", "n", "l", "k", "g", "ng", "hh", "th", "dh", "y"]
+# (phonemes, parameters, alpha): dominant or weak definitions, applied in order.
+DOMINANCE = [
+    (WEAK_FOR_LIPS, LIP_SHAPE, 0.3),
+    (["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 4.0),
+    (["iy", "ih", "ey"], ["lip_retraction", "mouth_width"], 2.0),
+    (["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise", "lower_lip_roll", "jaw_rotation"], 6.0),
+    (["f", "v"], ["lower_lip_tuck", "lower_lip_raise", "lower_lip_roll", "upper_lip_raise", "jaw_rotation"], 5.0),
+    (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
+    (["t", "d", "n", "l", "s", "z"], ["tongue_tip_height"], 3.0),
+    (["k", "g", "ng"], ["tongue_body_height"], 3.0),
+    (["sil"], [p[0] for p in PARAMETERS], 0.5),
+]
+# Rounded vowels anticipate over weak consonants (seed Figure 1): a slower anticipatory rate.
+ANTICIPATORY = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 8.0)]
+
+PHONEMES = ["aa", "ae", "ah", "ao", "aw", "ay", "b", "ch", "d", "dh", "eh", "er", "ey", "f", "g",
+            "hh", "ih", "iy", "jh", "k", "l", "m", "n", "ng", "ow", "oy", "p", "r", "s", "sh", "t",
+            "th", "uh", "uw", "v", "w", "y", "z", "zh", "sil"]
+
+DEFAULTS = {"alpha": 1.0, "theta_anticipatory": 12.0, "theta_carryover": 12.0, "c": 1.0,
+            "peak_offset_s": 0.0}
+
+
+def build(name, description, targets, dominance, anticipatory):
+    segments = {}
+    for ph in PHONEMES:
+        entry = {}
+        for pname, lo, hi, neutral, _ in PARAMETERS:
+            d = dict(DEFAULTS)
+            d["target"] = targets.get(pname, {}).get(ph, neutral)
+            assert lo <= d["target"] <= hi, (name, ph, pname)
+            for phs, params, alpha in dominance:
+                if ph in phs and pname in params:
+                    d["alpha"] = alpha
+            for phs, params, theta in anticipatory:
+                if ph in phs and pname in params:
+                    d["theta_anticipatory"] = theta
+            entry[pname] = {"target": d["target"], "alpha": d["alpha"],
+                            "theta_anticipatory": d["theta_anticipatory"],
+                            "theta_carryover": d["theta_carryover"], "c": d["c"],
+                            "peak_offset_s": d["peak_offset_s"]}
+        segments[ph] = entry
+    return {
+        "format": "visemelab.parameter-set.v1",
+        "name": name,
+        "description": description,
+        "parameters": {p[0]: {"min": p[1], "max": p[2], "neutral": p[3], "unit": p[4]} for p in PARAMETERS},
+        "defaults": DEFAULTS,
+        "segments": segments,
+    }
+
+
+def revised_tables():
+    """The second set: what a lab would change after a first experiment showed lip shapes and
+    the /th/ tongue too weak. Documented in data/parameter_sets/README.md."""
+    t = copy.deepcopy(TARGETS)
+    for ph in ["uw", "w", "ow"]:
+        t["lip_protrusion"][ph] = min(12.0, t["lip_protrusion"][ph] * 1.25)
+        t["mouth_width"][ph] = max(-20.0, t["mouth_width"][ph] * 1.2)
+    t["tongue_tip_advance"]["th"] = t["tongue_tip_advance"]["dh"] = 14.0
+    t["lower_lip_tuck"]["f"] = t["lower_lip_tuck"]["v"] = 1.0
+    t["jaw_rotation"]["aa"] = 14.0
+    t["jaw_rotation"]["ae"] = 12.5
+    dom = list(DOMINANCE) + [(["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise"], 8.0)]
+    ant = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 6.0)]
+    return t, dom, ant
+
+
+def main():
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "parameter_sets")
+    os.makedirs(root, exist_ok=True)
+    sets = {
+        "baseline": build("baseline", "Hand-set phonetic targets (scripts/make_parameter_sets.py); "
+                          "see data/parameter_sets/README.md.", TARGETS, DOMINANCE, ANTICIPATORY),
+        "revised": build("revised", "baseline with stronger /uw w ow/ protrusion and narrowing (x1.25, x1.2), "
+                         "earlier rounding anticipation (theta 6), /th dh/ tip fully between the teeth, "
+                         "full /f v/ tuck, wider /aa ae/ jaw, more dominant /p b m/ closure (alpha 8).",
+                         *revised_tables()),
+    }
+    for name, doc in sets.items():
+        with open(os.path.join(root, name + ".json"), "w") as f:
+            f.write(json.dumps(doc, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

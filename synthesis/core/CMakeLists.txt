@@ -1,0 +1,12 @@
+# vl_synthesis: parameter sets, segments, coarticulation models and tracks (issue: foundation).
+add_library(vl_synthesis
+  src/parameter_set.cpp
+  src/segments.cpp
+  src/tracks.cpp
+  src/coarticulation.cpp)
+target_include_directories(vl_synthesis PUBLIC include)
+target_link_libraries(vl_synthesis PUBLIC vl_common nlohmann_json::nlohmann_json)
+
+vl_add_test(NAME synthesis_test
+  SOURCES src/parameter_set_test.cpp src/segments_test.cpp src/tracks_test.cpp src/coarticulation_test.cpp
+  LIBS vl_synthesis)

@@ -1,0 +1,120 @@
+// The two coarticulation models behind one interface (see coarticulation.hpp for the formulas).
+#include "visemelab/synthesis/coarticulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/dominance.hpp"
+
+namespace vl {
+
+std::vector<std::vector<Definition>> resolve_definitions(const ParameterSet& set, const Segments& segments) {
+  const std::size_t n = set.parameter_count();
+  std::vector<std::vector<Definition>> defs(segments.size(), std::vector<Definition>(n));
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Phoneme p = segments[i].phoneme;
+    const bool has_next = i + 1 < segments.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Definition* ctx = has_next ? set.context_definition(p, segments[i + 1].phoneme, k) : nullptr;
+      defs[i][k] = ctx ? *ctx : set.definition(p, k);
+    }
+  }
+  return defs;
+}
+
+double cohen_massaro_value(const std::vector<std::vector<Definition>>& defs, const Segments& segments,
+                           std::size_t parameter, double t_s) {
+  // F(t) = sum D_s T_s / sum D_s. All D_s share the factor exp(-max log D), which cancels; taking
+  // it out keeps the largest term at 1, so the sum can neither underflow to 0/0 nor overflow.
+  double max_log = -INFINITY;
+  thread_local std::vector<double> log_d;
+  log_d.resize(segments.size());
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Definition& d = defs[s][parameter];
+    const double peak = segments[s].centre_s() + d.peak_offset_s;
+    log_d[s] = log_dominance(d.alpha, d.theta_anticipatory, d.theta_carryover, d.c, peak, t_s);
+    max_log = std::max(max_log, log_d[s]);
+  }
+  double num = 0, den = 0;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const double w = std::exp(log_d[s] - max_log);
+    num += w * defs[s][parameter].target;
+    den += w;
+  }
+  return num / den;  // den >= 1: the maximal term contributes exactly 1
+}
+
+namespace {
+
+Tracks empty_tracks(const ParameterSet& set, std::span<const double> times_s) {
+  Tracks out;
+  for (const auto& p : set.parameters()) out.names.push_back(p.name);
+  out.time_s.assign(times_s.begin(), times_s.end());
+  out.values.assign(out.time_s.size() * out.names.size(), 0.0);
+  return out;
+}
+
+// Rounding can put a weighted mean a hair outside [min, max]; the contract is "within range".
+void clamp_to_ranges(const ParameterSet& set, Tracks& tracks) {
+  for (std::size_t f = 0; f < tracks.frames(); ++f)
+    for (std::size_t k = 0; k < tracks.columns(); ++k)
+      tracks.value(f, k) = std::clamp(tracks.value(f, k), set.parameters()[k].min, set.parameters()[k].max);
+}
+
+class CohenMassaro final : public CoarticulationModel {
+ public:
+  std::string name() const override { return "cohen-massaro"; }
+  Tracks evaluate(const ParameterSet& set, const Segments& segments, std::span<const double> times_s) const override {
+    Tracks out = empty_tracks(set, times_s);
+    const auto defs = resolve_definitions(set, segments);
+    for (std::size_t f = 0; f < out.frames(); ++f)
+      for (std::size_t k = 0; k < out.columns(); ++k) out.value(f, k) = cohen_massaro_value(defs, segments, k, out.time_s[f]);
+    clamp_to_ranges(set, out);
+    return out;
+  }
+};
+
+// The seed's Figure 1 dashed line: each segment's target sits at its centre; between two
+// centres the value follows half a cosine period (an ogive); flat outside the first and last.
+class Ogival final : public CoarticulationModel {
+ public:
+  std::string name() const override { return "ogival"; }
+  Tracks evaluate(const ParameterSet& set, const Segments& segments, std::span<const double> times_s) const override {
+    Tracks out = empty_tracks(set, times_s);
+    const auto defs = resolve_definitions(set, segments);
+    std::size_t seg = 0;  // times are increasing: walk the segments once
+    for (std::size_t f = 0; f < out.frames(); ++f) {
+      const double t = out.time_s[f];
+      while (seg + 1 < segments.size() && segments[seg + 1].centre_s() <= t) ++seg;
+      for (std::size_t k = 0; k < out.columns(); ++k) {
+        double v;
+        if (t <= segments.front().centre_s()) {
+          v = defs.front()[k].target;
+        } else if (seg + 1 >= segments.size()) {
+          v = defs.back()[k].target;
+        } else {
+          const double c0 = segments[seg].centre_s(), c1 = segments[seg + 1].centre_s();
+          const double u = (t - c0) / (c1 - c0);
+          const double w = 0.5 * (1.0 - std::cos(M_PI * u));
+          v = defs[seg][k].target + (defs[seg + 1][k].target - defs[seg][k].target) * w;
+        }
+        out.value(f, k) = v;
+      }
+    }
+    clamp_to_ranges(set, out);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> coarticulation_model_names() { return {"cohen-massaro", "ogival"}; }
+
+std::unique_ptr<CoarticulationModel> make_coarticulation_model(const std::string& name) {
+  if (name == "cohen-massaro") return std::make_unique<CohenMassaro>();
+  if (name == "ogival") return std::make_unique<Ogival>();
+  throw InputError("--model", "unknown coarticulation model '" + name + "' (choose cohen-massaro or ogival)");
+}
+
+}  // namespace vl

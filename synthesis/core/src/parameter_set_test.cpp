@@ -1,0 +1,141 @@
+#include "visemelab/synthesis/parameter_set.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+
+namespace vl {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json minimal() {
+  return json::parse(R"({
+    "format": "visemelab.parameter-set.v1", "name": "t", "description": "",
+    "parameters": {"jaw_rotation": {"min": 0, "max": 25, "neutral": 2, "unit": "deg"},
+                   "lip_protrusion": {"min": 0, "max": 10, "neutral": 0, "unit": "mm"}},
+    "defaults": {"alpha": 1.0, "theta_anticipatory": 12.0, "theta_carryover": 12.0, "c": 1.0, "peak_offset_s": 0.0},
+    "segments": {"uw": {"lip_protrusion": {"target": 0.9, "alpha": 4.0, "theta_anticipatory": 8.0}}}
+  })");
+}
+
+std::string error_of(const json& doc) {
+  try {
+    ParameterSet::from_json(doc, "p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParameterSet, ResolvesListedAndDefaultedPairs) {
+  ParameterSet set = ParameterSet::from_json(minimal(), "p.json");
+  ASSERT_EQ(set.parameter_count(), 2u);
+  EXPECT_EQ(set.parameters()[0].name, "jaw_rotation");  // file order kept
+  const auto k = *set.index_of("lip_protrusion");
+  const Definition& uw = set.definition(Phoneme::UW, k);
+  EXPECT_DOUBLE_EQ(uw.target, 0.9);
+  EXPECT_DOUBLE_EQ(uw.alpha, 4.0);
+  EXPECT_DOUBLE_EQ(uw.theta_anticipatory, 8.0);
+  EXPECT_DOUBLE_EQ(uw.theta_carryover, 12.0);  // missing field from defaults
+  const Definition& s_jaw = set.definition(Phoneme::S, 0);
+  EXPECT_DOUBLE_EQ(s_jaw.target, 2.0);  // unlisted pair: neutral
+  EXPECT_TRUE(set.is_listed(Phoneme::UW, k));
+  EXPECT_FALSE(set.is_listed(Phoneme::S, k));
+}
+
+TEST(ParameterSet, MessagesNameTheJsonPath) {
+  json d = minimal();
+  d["segments"]["uw"]["lip_protrusion"]["alpha"] = 0;
+  EXPECT_EQ(error_of(d), "p.json: segments.uw.lip_protrusion.alpha: must be > 0");
+  d = minimal();
+  d["segments"]["xx"] = json::object();
+  EXPECT_NE(error_of(d).find("segments.xx: unknown phoneme 'xx'"), std::string::npos);
+  d = minimal();
+  d["segments"]["uw"]["nose_wiggle"] = json::object();
+  EXPECT_NE(error_of(d).find("segments.uw.nose_wiggle: unknown parameter"), std::string::npos);
+  d = minimal();
+  d["segments"]["uw"]["lip_protrusion"]["target"] = 11;
+  EXPECT_NE(error_of(d).find("segments.uw.lip_protrusion.target: target 11"), std::string::npos);
+  d = minimal();
+  d["parameters"]["jaw_rotation"]["min"] = 30;
+  EXPECT_NE(error_of(d).find("parameters.jaw_rotation: min must be < max"), std::string::npos);
+  d = minimal();
+  d["segments"]["uw"]["lip_protrusion"]["c"] = "x";
+  EXPECT_NE(error_of(d).find("segments.uw.lip_protrusion.c: must be a number"), std::string::npos);
+  d = minimal();
+  d["format"] = "other";
+  EXPECT_NE(error_of(d).find("format: must be"), std::string::npos);
+}
+
+TEST(ParameterSet, NonFiniteAndMalformedFilesAreRefused) {
+  auto p = std::filesystem::temp_directory_path() / "vl_bad_set.json";
+  { std::ofstream(p) << "{ \"format\": "; }
+  EXPECT_THROW(ParameterSet::load(p), InputError);
+  { std::ofstream(p) << minimal().dump().replace(minimal().dump().find("0.9"), 3, "1e999"); }
+  EXPECT_THROW(ParameterSet::load(p), InputError);
+  std::filesystem::remove(p);
+}
+
+TEST(ParameterSet, SaveRoundTripsAndHashIsOfTheFile) {
+  ParameterSet set = ParameterSet::from_json(minimal(), "p.json");
+  auto p = std::filesystem::temp_directory_path() / "vl_set_roundtrip.json";
+  set.save(p);
+  ParameterSet back = ParameterSet::load(p);
+  EXPECT_EQ(back.sha256(), sha256_file(p));
+  EXPECT_EQ(back.sha256(), set.sha256());
+  EXPECT_EQ(back.to_json(), set.to_json());
+  std::filesystem::remove(p);
+}
+
+TEST(ParameterSet, ContextSectionRoundTrips) {
+  json d = minimal();
+  d["context"]["s+uw"]["lip_protrusion"] = json{{"target", 0.5}};
+  ParameterSet set = ParameterSet::from_json(d, "p.json");
+  const Definition* ctx = set.context_definition(Phoneme::S, Phoneme::UW, 1);
+  ASSERT_NE(ctx, nullptr);
+  EXPECT_DOUBLE_EQ(ctx->target, 0.5);
+  EXPECT_EQ(set.context_definition(Phoneme::S, Phoneme::IY, 1), nullptr);
+  ParameterSet back = ParameterSet::from_json(set.to_json(), "x");
+  EXPECT_DOUBLE_EQ(back.context_definition(Phoneme::S, Phoneme::UW, 1)->target, 0.5);
+  d["context"]["s-uw"] = json::object();
+  EXPECT_NE(error_of(d).find("context.s-uw"), std::string::npos);
+}
+
+TEST(ParameterSet, BundledSetsDefineEveryPhonemeForTheRequiredParameters) {
+  const std::vector<std::string> required = {
+      "jaw_rotation", "jaw_thrust", "mouth_width", "lip_protrusion", "lip_rounding", "lip_retraction",
+      "upper_lip_raise", "lower_lip_raise", "lower_lip_tuck", "lower_lip_roll", "cheek_hollow",
+      "philtrum_indent", "tongue_tip_height", "tongue_tip_advance", "tongue_body_height", "tongue_body_advance"};
+  for (const char* name : {"baseline", "revised"}) {
+    ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
+    for (const auto& r : required) {
+      auto k = set.index_of(r);
+      ASSERT_TRUE(k) << name << " lacks " << r;
+      for (Phoneme p : all_phonemes()) EXPECT_TRUE(set.is_listed(p, *k)) << name << " " << arpabet(p) << " " << r;
+    }
+  }
+}
+
+TEST(ParameterSet, BaselineIsPhoneticallySensible) {
+  ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/baseline.json");
+  auto target = [&](Phoneme p, const char* param) { return set.definition(p, *set.index_of(param)).target; };
+  auto neutral = [&](const char* param) { return set.parameters()[*set.index_of(param)].neutral; };
+  for (Phoneme p : {Phoneme::P, Phoneme::B, Phoneme::M}) EXPECT_GT(target(p, "lower_lip_raise"), 2.0);
+  for (Phoneme p : {Phoneme::F, Phoneme::V}) EXPECT_GT(target(p, "lower_lip_tuck"), 0.5);
+  for (Phoneme p : {Phoneme::UW, Phoneme::OW, Phoneme::W}) {
+    EXPECT_GT(target(p, "lip_rounding"), 0.5);
+    EXPECT_GT(target(p, "lip_protrusion"), 5.0);
+  }
+  EXPECT_GT(target(Phoneme::IY, "mouth_width"), neutral("mouth_width") + 3);
+  EXPECT_GT(target(Phoneme::AA, "jaw_rotation"), 3 * target(Phoneme::IY, "jaw_rotation"));
+  EXPECT_GT(target(Phoneme::TH, "tongue_tip_advance"), 10);
+  EXPECT_GT(target(Phoneme::L, "tongue_tip_height"), 10);
+  EXPECT_GT(target(Phoneme::K, "tongue_body_height"), 8);
+}
+
+}  // namespace
+}  // namespace vl

@@ -1,0 +1,114 @@
+#include "visemelab/synthesis/segments.hpp"
+
+#include <gtest/gtest.h>
+
+#include "visemelab/common/error.hpp"
+
+namespace vl {
+namespace {
+
+std::string error_of(const std::string& csv) {
+  try {
+    parse_segments_csv(csv, "s.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Segments, ReadsCsv) {
+  Segments s = parse_segments_csv("phoneme,start_s,end_s\nsil,0,0.1\nS,0.1,0.2\nuw1,0.2,0.4\n", "s.csv");
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[1].phoneme, Phoneme::S);
+  EXPECT_EQ(s[2].phoneme, Phoneme::UW);
+  EXPECT_DOUBLE_EQ(s[2].centre_s(), 0.3);
+}
+
+TEST(Segments, BadInputNamesTheLine) {
+  EXPECT_EQ(error_of("phoneme,start_s,end_s\nsil,0,0.1\nxx,0.1,0.2\n"), "s.csv:3: unknown phoneme 'xx'");
+  EXPECT_EQ(error_of("phoneme,start_s,end_s\nsil,0,0.1\ns,0.1,0.1\n"),
+            "s.csv:3: segment 's' has zero or negative length (0.1 to 0.1)");
+  EXPECT_NE(error_of("phoneme,start_s,end_s\nsil,0,0.2\ns,0.1,0.3\n").find("s.csv:3: segment overlaps"), std::string::npos);
+  EXPECT_NE(error_of("phoneme,start_s,end_s\nsil,0,0.1\ns,0.15,0.3\n").find("s.csv:3: gap before segment"), std::string::npos);
+  EXPECT_NE(error_of("phoneme,start,end\n").find("s.csv:1: header must be"), std::string::npos);
+  EXPECT_EQ(error_of("phoneme,start_s,end_s\nsil,0,abc\n"), "s.csv:2: column 'end_s': 'abc' is not a finite number");
+}
+
+TEST(Segments, ReadsTextGridPhonesTier) {
+  const std::string tg = R"(File type = "ooTextFile"
+Object class = "TextGrid"
+
+xmin = 0
+xmax = 0.5
+tiers? <exists>
+size = 2
+item []:
+    item [1]:
+        class = "IntervalTier"
+        name = "words"
+        xmin = 0
+        xmax = 0.5
+        intervals: size = 1
+        intervals [1]:
+            xmin = 0
+            xmax = 0.5
+            text = "stew"
+    item [2]:
+        class = "IntervalTier"
+        name = "phones"
+        xmin = 0
+        xmax = 0.5
+        intervals: size = 4
+        intervals [1]:
+            xmin = 0
+            xmax = 0.1
+            text = ""
+        intervals [2]:
+            xmin = 0.1
+            xmax = 0.2
+            text = "S"
+        intervals [3]:
+            xmin = 0.2
+            xmax = 0.3
+            text = "T"
+        intervals [4]:
+            xmin = 0.3
+            xmax = 0.5
+            text = "UW1"
+)";
+  Segments s = parse_textgrid(tg, "x.TextGrid");
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_EQ(s[0].phoneme, Phoneme::SIL);
+  EXPECT_EQ(s[3].phoneme, Phoneme::UW);
+  EXPECT_DOUBLE_EQ(s[3].end_s, 0.5);
+  std::string bad = tg;
+  bad.replace(bad.find("\"T\""), 3, "\"Q\"");
+  try {
+    parse_textgrid(bad, "x.TextGrid");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.TextGrid:"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("unknown phoneme label 'Q'"), std::string::npos);
+  }
+}
+
+TEST(Segments, RateScalesDurationsOnly) {
+  Segments s = parse_segments_csv("phoneme,start_s,end_s\nsil,0,0.1\ns,0.1,0.3\n", "s.csv");
+  Segments f = scale_rate(s, 2.0);
+  EXPECT_DOUBLE_EQ(f[0].end_s, 0.05);
+  EXPECT_DOUBLE_EQ(f[1].end_s, 0.15);
+  EXPECT_EQ(f[1].phoneme, Phoneme::S);
+  EXPECT_THROW(scale_rate(s, 0.0), InputError);
+}
+
+TEST(Segments, PadsWithSilence) {
+  Segments s = pad_with_silence({{Phoneme::S, 0.0, 0.1}}, 0.15);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].phoneme, Phoneme::SIL);
+  EXPECT_DOUBLE_EQ(s[1].start_s, 0.15);
+  EXPECT_DOUBLE_EQ(s[2].end_s, 0.4);
+  EXPECT_NO_THROW(validate_segments(s, "x"));
+}
+
+}  // namespace
+}  // namespace vl
