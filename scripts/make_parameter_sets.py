@@ -13,7 +13,7 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
 - Dominance: alpha 1, theta 12 /s, c 1 by default (Cohen & Massaro 1993 use exponential
   dominance of this order); /s t d n/ etc. are weak for lip shape (alpha 0.3) so that a strong
   rounded vowel spreads over them (seed Figure 1, "stew"); lip closure of /p b m/, the tuck of
-  /f v/ and the tongue tip of /th dh/ are dominant (alpha 4-6) because they are visible goals.
+  /f v/ and the tongue tip of /th dh/ are dominant (alpha 2-6) because they are visible goals.
 Rerun: python3 scripts/make_parameter_sets.py  (deterministic; the JSON files are committed).
 """
 import copy
@@ -88,17 +88,16 @@ WEAK_FOR_LIPS = ["s", "z", "t", "d", "n", "l", "k", "g", "ng", "hh", "th", "dh",
 # (phonemes, parameters, alpha): dominant or weak definitions, applied in order.
 DOMINANCE = [
     (WEAK_FOR_LIPS, LIP_SHAPE, 0.3),
-    (["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 4.0),
+    (["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 2.0),
     (["iy", "ih", "ey"], ["lip_retraction", "mouth_width"], 2.0),
     (["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise", "lower_lip_roll", "jaw_rotation"], 6.0),
     (["f", "v"], ["lower_lip_tuck", "lower_lip_raise", "lower_lip_roll", "upper_lip_raise", "jaw_rotation"], 5.0),
     (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
     (["t", "d", "n", "l", "s", "z"], ["tongue_tip_height"], 3.0),
     (["k", "g", "ng"], ["tongue_body_height"], 3.0),
-    (["sil"], [p[0] for p in PARAMETERS], 0.5),
 ]
 # Rounded vowels anticipate over weak consonants (seed Figure 1): a slower anticipatory rate.
-ANTICIPATORY = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 8.0)]
+ANTICIPATORY = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 10.0)]
 
 PHONEMES = ["aa", "ae", "ah", "ao", "aw", "ay", "b", "ch", "d", "dh", "eh", "er", "ey", "f", "g",
             "hh", "ih", "iy", "jh", "k", "l", "m", "n", "ng", "ow", "oy", "p", "r", "s", "sh", "t",
@@ -149,7 +148,7 @@ def revised_tables():
     t["jaw_rotation"]["aa"] = 14.0
     t["jaw_rotation"]["ae"] = 12.5
     dom = list(DOMINANCE) + [(["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise"], 8.0)]
-    ant = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 6.0)]
+    ant = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 8.0)]
     return t, dom, ant
 
 
@@ -160,7 +159,7 @@ def main():
         "baseline": build("baseline", "Hand-set phonetic targets (scripts/make_parameter_sets.py); "
                           "see data/parameter_sets/README.md.", TARGETS, DOMINANCE, ANTICIPATORY),
         "revised": build("revised", "baseline with stronger /uw w ow/ protrusion and narrowing (x1.25, x1.2), "
-                         "earlier rounding anticipation (theta 6), /th dh/ tip fully between the teeth, "
+                         "earlier rounding anticipation (theta 8), /th dh/ tip fully between the teeth, "
                          "full /f v/ tuck, wider /aa ae/ jaw, more dominant /p b m/ closure (alpha 8).",
                          *revised_tables()),
     }

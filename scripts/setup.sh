@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian package visemelab needs (idempotent, quiet) and builds it into build/.
+#   bash scripts/setup.sh            # install + configure + build
+#   VISEMELAB_WERROR=ON bash scripts/setup.sh   # warnings as errors (CI)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+packages=$(grep -v '^\s*#' "$here/scripts/debian-packages.txt" | tr '\n' ' ')
+
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "${missing// /}" ]; then
+  echo "setup: installing Debian packages:$missing" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends $missing >/dev/null
+fi
+
+jobs=$(nproc)
+cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVISEMELAB_WERROR="${VISEMELAB_WERROR:-OFF}" >/dev/null
+cmake --build "$here/build" -j"$jobs"
+echo "setup: built $here/build/app/visemelab" >&2
