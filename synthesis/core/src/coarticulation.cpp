@@ -62,14 +62,61 @@ void clamp_to_ranges(const ParameterSet& set, Tracks& tracks) {
       tracks.value(f, k) = std::clamp(tracks.value(f, k), set.parameters()[k].min, set.parameters()[k].max);
 }
 
+// Per-parameter columns of the resolved definitions, laid out for the inner loop: the log of
+// alpha and each peak time are computed once per utterance instead of once per frame.
+struct DominanceColumns {
+  std::vector<double> log_alpha, theta_a, theta_c, c, peak_s, target;
+  bool all_linear = true;  // every c == 1: |tau|^c is |tau|, no pow() needed
+};
+
+DominanceColumns columns_for(const std::vector<std::vector<Definition>>& defs, const Segments& segments, std::size_t k) {
+  DominanceColumns col;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Definition& d = defs[s][k];
+    col.log_alpha.push_back(std::log(d.alpha));
+    col.theta_a.push_back(d.theta_anticipatory);
+    col.theta_c.push_back(d.theta_carryover);
+    col.c.push_back(d.c);
+    col.peak_s.push_back(segments[s].centre_s() + d.peak_offset_s);
+    col.target.push_back(d.target);
+    col.all_linear = col.all_linear && d.c == 1.0;
+  }
+  return col;
+}
+
+// The pinned formula (dominance.hpp) for one time, with the same max-scaling as
+// cohen_massaro_value(); `log_d` is scratch space of the segments' size.
+double evaluate_columns(const DominanceColumns& col, double t_s, std::vector<double>& log_d) {
+  const std::size_t n = col.peak_s.size();
+  double max_log = -INFINITY;
+  for (std::size_t s = 0; s < n; ++s) {
+    const double tau = col.peak_s[s] - t_s;
+    const bool before = tau > 0;
+    const double distance = before ? tau : -tau;
+    const double powered = col.all_linear ? distance : (distance > 0 ? std::pow(distance, col.c[s]) : 0.0);
+    log_d[s] = col.log_alpha[s] - (before ? col.theta_a[s] : col.theta_c[s]) * powered;
+    max_log = std::max(max_log, log_d[s]);
+  }
+  double num = 0, den = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    const double w = std::exp(log_d[s] - max_log);
+    num += w * col.target[s];
+    den += w;
+  }
+  return num / den;
+}
+
 class CohenMassaro final : public CoarticulationModel {
  public:
   std::string name() const override { return "cohen-massaro"; }
   Tracks evaluate(const ParameterSet& set, const Segments& segments, std::span<const double> times_s) const override {
     Tracks out = empty_tracks(set, times_s);
     const auto defs = resolve_definitions(set, segments);
-    for (std::size_t f = 0; f < out.frames(); ++f)
-      for (std::size_t k = 0; k < out.columns(); ++k) out.value(f, k) = cohen_massaro_value(defs, segments, k, out.time_s[f]);
+    std::vector<double> scratch(segments.size());
+    for (std::size_t k = 0; k < out.columns(); ++k) {
+      const DominanceColumns col = columns_for(defs, segments, k);
+      for (std::size_t f = 0; f < out.frames(); ++f) out.value(f, k) = evaluate_columns(col, out.time_s[f], scratch);
+    }
     clamp_to_ranges(set, out);
     return out;
   }

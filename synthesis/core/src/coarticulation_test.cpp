@@ -51,7 +51,10 @@ TEST(CohenMassaro, ThreeSegmentsWithExponentAndPeakOffset) {
     const double d1 = dom(0.5, 40, 30, 2.0, 0.05);
     const double d2 = dom(1.0, 10, 10, 1.0, 0.13 + 0.02);
     const double d3 = dom(4.0, 8, 20, 0.7, 0.28);
-    EXPECT_NEAR(value_at(set, segs, t), (d1 * 1 + d2 * 3 + d3 * 9) / (d1 + d2 + d3), 1e-12) << "t=" << t;
+    const double expected = (d1 * 1 + d2 * 3 + d3 * 9) / (d1 + d2 + d3);
+    EXPECT_NEAR(value_at(set, segs, t), expected, 1e-12) << "t=" << t;
+    // The single-value path (what training's residuals share) gives the same number.
+    EXPECT_NEAR(cohen_massaro_value(resolve_definitions(set, segs), segs, 0, t), expected, 1e-12) << "t=" << t;
   }
 }
 
