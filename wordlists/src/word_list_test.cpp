@@ -1,0 +1,39 @@
+#include "visemelab/wordlists/word_list.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_files.hpp"
+#include "visemelab/common/error.hpp"
+
+namespace vl {
+namespace {
+
+using ::testing::HasSubstr;
+using wordlists_test::input_error_of;
+using wordlists_test::write_temp;
+
+TEST(WordList, ReadsWordsSkippingCommentsAndBlankLines) {
+  const auto path = write_temp("wl_ok.txt", "# header\n\nbat\n  stew  # trailing comment\r\ndon't\n");
+  EXPECT_EQ(load_word_list(path), (std::vector<std::string>{"bat", "stew", "don't"}));
+}
+
+TEST(WordList, DuplicateNamesFileLineAndFirstLine) {
+  const auto path = write_temp("wl_dup.txt", "# header\nbat\nstew\nbat\n");
+  const std::string msg = input_error_of([&] { load_word_list(path); });
+  EXPECT_THAT(msg, HasSubstr(path.string() + ":4: duplicate word 'bat' (first on line 2)")) << msg;
+}
+
+TEST(WordList, RejectsBadCharactersAndSeveralWordsPerLine) {
+  const auto upper = write_temp("wl_upper.txt", "bat\nStew\n");
+  EXPECT_THAT(input_error_of([&] { load_word_list(upper); }), HasSubstr(upper.string() + ":2: word 'Stew'"));
+  const auto two = write_temp("wl_two.txt", "bat stew\n");
+  EXPECT_THAT(input_error_of([&] { load_word_list(two); }), HasSubstr(two.string() + ":1: one word per line"));
+  const auto digit = write_temp("wl_digit.txt", "\n\nb4\n");
+  EXPECT_THAT(input_error_of([&] { load_word_list(digit); }), HasSubstr(digit.string() + ":3:"));
+  EXPECT_THAT(input_error_of([] { load_word_list(write_temp("wl_empty.txt", "# nothing\n")); }),
+              HasSubstr("no words"));
+}
+
+}  // namespace
+}  // namespace vl
