@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The main job on the bundled defaults: two synthetic talkers (the bundled baseline and revised
+# parameter sets; no natural recordings ship), stimulus sets for the test and practice lists,
+# a 12-participant plan, simulated participants, and the analysis report.
+#   bash scripts/demo.sh [OUT_DIR]      (default: demo/)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="$(realpath -m "${1:-$here/demo}")"
+bash "$here/scripts/setup.sh"
+vl="$here/build/app/visemelab"
+cd "$here"
+mkdir -p "$out"
+
+step() { echo; echo "== $*" >&2; }
+
+step "tracks for the test list (Cohen-Massaro, baseline set)"
+mkdir -p "$out/tracks"
+while read -r w; do
+  case "$w" in ''|'#'*) continue ;; esac
+  "$vl" tracks --text "$w" -o "$out/tracks/$w.csv" 2>/dev/null
+done < wordlists/test_words.txt
+echo "$(ls "$out/tracks" | wc -l) track files in $out/tracks" >&2
+
+for set in baseline revised; do
+  step "stimulus set: $set"
+  "$vl" stimuli --words wordlists/test_words.txt --words wordlists/practice_words.txt \
+    --talker "$set=synthetic:data/parameter_sets/$set.json" -o "$out/stimuli/$set"
+done
+
+step "plan: 12 participants"
+"$vl" plan --words wordlists/test_words.txt --practice wordlists/practice_words.txt \
+  --talkers baseline,revised --participants 12 --seed 7 -o "$out/plan"
+
+step "simulated participants"
+"$vl" simulate --plan "$out/plan" --all --observer data/observers/demo_synthetic.json \
+  --stimuli "$out/stimuli/baseline,$out/stimuli/revised" -o "$out/trials.csv"
+
+step "analysis"
+"$vl" analyze "$out/trials.csv" --reference baseline -o "$out/report"
+echo
+echo "report: $out/report/report.html"
