@@ -4,7 +4,7 @@
 # A command file names the stage libraries it needs in a line
 #   // visemelab-requires: vl_synthesis vl_speech
 # and is left out of a partial build (VISEMELAB_PARTS) that lacks one of them.
-set(VL_STAGE_LIBS vl_wordlists vl_synthesis vl_speech vl_head vl_render vl_stimuli vl_experiment
+set(VL_STAGE_LIBS vl_wordlists vl_synthesis vl_speech vl_head vl_render vl_stimuli vl_stimuli_generator vl_experiment
     vl_runner vl_analysis vl_training)
 file(GLOB VL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 set(VL_ENABLED_COMMANDS "")

@@ -39,8 +39,10 @@ PARAMETERS = [  # name, min, max, neutral, unit
     ("tongue_body_advance", -8.0, 8.0, 0.0, "mm"),
 ]
 
+# /p b m/ take 2 deg (teeth just apart): with the head's lower_lip_raise of 3 mm the lips then
+# meet within 0.5 mm without passing through each other (synthesis/head head_lips tests).
 JAW = {  # degrees of jaw rotation per phoneme
-    "sil": 1.0, "p": 1.0, "b": 1.0, "m": 1.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
+    "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
     "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
     "aa": 12.0, "ae": 11.0, "ah": 8.0, "ao": 10.0, "aw": 10.0, "ay": 10.0, "eh": 8.0,

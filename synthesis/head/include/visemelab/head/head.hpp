@@ -54,9 +54,17 @@ class Head {
   /// Sets out's positions and normals for `values` (one per set parameter, in set order).
   void deform(std::span<const double> values, HeadMesh& out) const;
 
-  /// Landmarks for framing and for tests (neutral positions).
+  /// Landmarks for framing and for tests (neutral positions, measured on the built mesh).
+  /// mouth_centre: midway between the upper and lower lip edges at the midline.
   glm::vec3 mouth_centre_mm() const;
+  /// Eyeball centre; `right` is the head's own right eye, on the viewer's left (x < 0).
   glm::vec3 eye_centre_mm(bool right) const;
+  glm::vec3 chin_mm() const;       ///< menton: lowest midline point of the chin's front (z > -20 mm)
+  glm::vec3 nose_tip_mm() const;   ///< most forward skin point
+  glm::vec3 brow_mm() const;       ///< most forward midline skin point between the eyebrows
+  /// Axis-aligned bounds of the neutral mesh (all parts).
+  glm::vec3 bounds_min_mm() const;
+  glm::vec3 bounds_max_mm() const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }   ///< for geometric tests inside the library

@@ -1,0 +1,485 @@
+#include "visemelab/analysis/analysis_report.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "plot_canvas.hpp"
+#include "visemelab/analysis/clustering.hpp"
+#include "visemelab/analysis/information_transfer.hpp"
+#include "visemelab/analysis/plots.hpp"
+#include "visemelab/analysis/report_html.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/wordlists/lexicon.hpp"
+#include "visemelab/wordlists/viseme_map.hpp"
+
+namespace vl {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+std::string file_safe(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
+  return out;
+}
+
+namespace {
+
+std::string num(double v) { return std::isnan(v) ? std::string{} : format_number(v); }
+Json json_num(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
+
+void write_csv(const fs::path& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows) {
+  AtomicFile out(path);
+  CsvWriter w(out.stream());
+  w.row(header);
+  for (const auto& r : rows) w.row(r);
+  out.commit();
+}
+
+std::string upper(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::vector<std::string> class_labels(const VisemeMap& map) {
+  std::vector<std::string> labels;
+  for (const auto& c : map.classes()) labels.push_back(to_string(c.phonemes));
+  return labels;
+}
+
+/// Everything computed before any file is written.
+struct Analysis {
+  TrialLog log;
+  VisemeMap map;
+  std::string lexicon_path, lexicon_sha256;
+  ScoredSet set;
+  std::size_t reference = 0;
+  std::optional<std::size_t> candidate;
+  std::vector<std::size_t> display_order;  ///< reference first, then the others alphabetically
+  std::vector<TalkerTables> tables;
+  Estimates point;
+  BootstrapResult boot;
+  BootstrapOptions boot_options;
+};
+
+Interval ci(const Analysis& a, const std::function<double(const Estimates&)>& f) {
+  if (a.boot.replicates.empty()) return {std::nan(""), std::nan(""), 0};
+  return percentile_interval(a.boot, f);
+}
+
+Json ci_json(const Interval& i) {
+  if (std::isnan(i.low) || std::isnan(i.high)) return nullptr;
+  return Json::array({i.low, i.high});
+}
+
+std::string ci_text(const Interval& i) {
+  if (std::isnan(i.low)) return "";
+  return "[" + plot::fixed(i.low) + ", " + plot::fixed(i.high) + "]";
+}
+
+struct PairIntervals {
+  Interval r, ratio, difference;
+};
+
+PairIntervals pair_intervals(const Analysis& a, std::size_t t) {
+  return {ci(a, [t](const Estimates& e) { return e.versus_reference[t].r; }),
+          ci(a, [t](const Estimates& e) { return e.versus_reference[t].ratio; }),
+          ci(a, [t](const Estimates& e) { return e.versus_reference[t].difference; })};
+}
+
+struct TalkerIntervals {
+  Interval viseme, phoneme, word;
+  std::vector<Interval> per_class;
+};
+
+TalkerIntervals talker_intervals(const Analysis& a, std::size_t t) {
+  TalkerIntervals out{ci(a, [t](const Estimates& e) { return e.talkers[t].p_viseme_correct; }),
+                      ci(a, [t](const Estimates& e) { return e.talkers[t].p_phoneme_correct; }),
+                      ci(a, [t](const Estimates& e) { return e.talkers[t].p_word_correct; }),
+                      {}};
+  for (std::size_t c = 0; c < a.map.classes().size(); ++c)
+    out.per_class.push_back(ci(a, [t, c](const Estimates& e) { return e.talkers[t].p_class_correct[c]; }));
+  return out;
+}
+
+struct TalkerInformation {
+  std::vector<std::pair<std::string, InformationTransfer>> measures;  ///< "visemes", then features
+};
+
+TalkerInformation information(const Analysis& a, std::size_t t) {
+  TalkerInformation out;
+  out.measures.emplace_back("visemes", information_transfer(a.tables[t].visemes));
+  const ConfusionMatrix phonemes = phoneme_confusion(a.set, t);
+  out.measures.emplace_back("phonemes", information_transfer(phonemes));
+  for (Feature f : all_features())
+    out.measures.emplace_back(std::string(feature_name(f)), information_transfer(feature_confusion(phonemes, f)));
+  return out;
+}
+
+std::set<std::string> parameter_sets(const Analysis& a, const std::string& talker) {
+  std::set<std::string> out;
+  for (const Trial& t : a.log.trials)
+    if (!t.practice && t.talker == talker) out.insert(t.parameter_set_sha256);
+  return out;
+}
+
+std::vector<std::vector<std::string>> confusion_rows(const std::string& talker, const ConfusionMatrix& m,
+                                                     const std::vector<std::string>& row_labels,
+                                                     const std::vector<std::string>& column_labels) {
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t i = 0; i < m.rows(); ++i)
+    for (std::size_t j = 0; j < m.columns(); ++j)
+      rows.push_back({talker, row_labels[i], j == m.none_column() ? "none" : column_labels[j], num(m.count(i, j)),
+                      num(m.row_total(i)), m.row_total(i) > 0 ? num(m.proportion(i, j)) : ""});
+  return rows;
+}
+
+Analysis analyse(const AnalysisOptions& o) {
+  if (o.trials.empty()) throw InputError("analyze", "no trials CSV given");
+  Analysis a{load_trials(o.trials), VisemeMap::load(o.visemes.value_or(VisemeMap::default_path())), {}, {}, {}, 0, {},
+             {}, {}, {}, {}, o.bootstrap};
+  check_poolable(a.log, o.allow_mixed);
+  std::optional<Lexicon> own;
+  if (o.lexicon) own = Lexicon::load(*o.lexicon);
+  const Lexicon& lexicon = own ? *own : Lexicon::bundled();
+  a.lexicon_path = lexicon.path().string();
+  a.lexicon_sha256 = lexicon.sha256();
+  a.set = score_trials(a.log, lexicon, a.map);
+  const std::string first = o.trials.front().string();
+  if (a.set.talkers.empty()) throw InputError(first, "no test trials (every row is a practice trial)");
+  if (a.set.scored.empty())
+    throw InputError(first, "none of the " + std::to_string(a.set.unscorable.size()) +
+                                " test trials can be scored (first: " + a.set.unscorable.front().reason + ")");
+  a.reference = choose_reference(a.set.talkers, o.reference);
+  a.candidate = choose_candidate(a.set.talkers, a.reference);
+  a.display_order.push_back(a.reference);
+  for (std::size_t i = 0; i < a.set.talkers.size(); ++i)
+    if (i != a.reference) a.display_order.push_back(i);
+  a.tables = tabulate(a.set, a.map);
+  a.point = estimate(a.tables, a.reference);
+  a.boot = bootstrap(a.set, a.map, a.reference, o.bootstrap);
+  return a;
+}
+
+std::string resample_description(const BootstrapOptions& b) {
+  return b.resample_items ? "participants+words" : "participants";
+}
+
+}  // namespace
+
+AnalysisResult run_analysis(const AnalysisOptions& o) {
+  const Analysis a = analyse(o);
+  const auto& talkers = a.set.talkers;
+  const auto labels = class_labels(a.map);
+  const std::size_t k = a.map.classes().size();
+  fs::create_directories(o.output);
+
+  std::vector<TalkerIntervals> talker_ci;
+  std::vector<PairIntervals> pair_ci;
+  std::vector<TalkerInformation> info;
+  std::vector<std::size_t> unscorable_per_talker(talkers.size(), 0);
+  for (std::size_t t = 0; t < talkers.size(); ++t) {
+    talker_ci.push_back(talker_intervals(a, t));
+    pair_ci.push_back(pair_intervals(a, t));
+    info.push_back(information(a, t));
+  }
+  for (const auto& u : a.set.unscorable)
+    if (auto t = a.set.talker_index(a.log.trials[u.trial].talker)) ++unscorable_per_talker[*t];
+
+  // Confusion matrices, viseme-level and phoneme-level.
+  std::vector<std::string> consonant_labels;
+  for (Phoneme p : consonants()) consonant_labels.emplace_back(arpabet(p));
+  const std::vector<std::string> header{"talker", "stimulus", "response", "count", "row_total", "proportion"};
+  for (std::size_t t = 0; t < talkers.size(); ++t) {
+    write_csv(o.output / ("confusion_" + file_safe(talkers[t]) + ".csv"), header,
+              confusion_rows(talkers[t], a.tables[t].visemes, labels, labels));
+    write_csv(o.output / ("confusion_phonemes_" + file_safe(talkers[t]) + ".csv"), header,
+              confusion_rows(talkers[t], phoneme_confusion(a.set, t), consonant_labels, consonant_labels));
+  }
+
+  // Per viseme class.
+  std::vector<std::vector<std::string>> per_viseme;
+  for (std::size_t t : a.display_order)
+    for (std::size_t c = 0; c < k; ++c) {
+      const ConfusionMatrix& m = a.tables[t].visemes;
+      per_viseme.push_back({talkers[t], a.map.classes()[c].name, labels[c], num(m.row_total(c)), num(m.count(c, c)),
+                            num(a.point.talkers[t].p_class_correct[c]), num(talker_ci[t].per_class[c].low),
+                            num(talker_ci[t].per_class[c].high)});
+    }
+  write_csv(o.output / "per_viseme.csv",
+            {"talker", "viseme_class", "phonemes", "n_trials", "n_correct", "p_correct", "ci95_low", "ci95_high"},
+            per_viseme);
+
+  // Per participant and per word: the same tabulation with a one-hot weight.
+  auto rates_row = [](const TalkerTables& tt) {
+    return std::vector<std::string>{num(tt.n_trials), num(tt.viseme_correct), num(tt.viseme_correct / tt.n_trials),
+                                    num(tt.phoneme_correct / tt.n_trials), num(tt.word_correct / tt.n_trials)};
+  };
+  std::map<std::size_t, std::string> group_of;
+  for (const auto& s : a.set.scored) group_of.emplace(s.participant, a.log.trials[s.trial].group);
+  std::vector<std::vector<std::string>> per_participant, per_word;
+  for (std::size_t p = 0; p < a.set.participants.size(); ++p) {
+    std::vector<double> w(a.set.participants.size(), 0.0);
+    w[p] = 1;
+    const auto tables = tabulate(a.set, a.map, w);
+    for (std::size_t t : a.display_order) {
+      if (tables[t].n_trials == 0) continue;
+      std::vector<std::string> row{a.set.participants[p], group_of[p], talkers[t]};
+      for (auto& v : rates_row(tables[t])) row.push_back(v);
+      per_participant.push_back(row);
+    }
+  }
+  std::map<std::size_t, const ScoredTrial*> first_of_word;
+  for (const auto& s : a.set.scored) first_of_word.emplace(s.word, &s);
+  for (const auto& [word, s] : first_of_word) {
+    std::vector<double> w(a.set.words.size(), 0.0);
+    w[word] = 1;
+    const auto tables = tabulate(a.set, a.map, {}, w);
+    for (std::size_t t : a.display_order) {
+      if (tables[t].n_trials == 0) continue;
+      std::vector<std::string> row{a.set.words[word], talkers[t], std::string(arpabet(s->stimulus_phoneme)),
+                                   a.map.classes()[s->stimulus_class].name};
+      for (auto& v : rates_row(tables[t])) row.push_back(v);
+      per_word.push_back(row);
+    }
+  }
+  const std::vector<std::string> rate_header{"n_trials", "n_viseme_correct", "p_viseme_correct", "p_phoneme_correct",
+                                             "p_word_correct"};
+  auto with = [&](std::vector<std::string> head) {
+    head.insert(head.end(), rate_header.begin(), rate_header.end());
+    return head;
+  };
+  write_csv(o.output / "per_participant.csv", with({"participant", "group", "talker"}), per_participant);
+  write_csv(o.output / "per_word.csv", with({"word", "talker", "initial_phoneme", "viseme_class"}), per_word);
+
+  // Unscorable rows.
+  std::vector<std::vector<std::string>> unscorable;
+  Json unscorable_json = Json::array();
+  for (const auto& u : a.set.unscorable) {
+    const Trial& t = a.log.trials[u.trial];
+    unscorable.push_back({t.source, std::to_string(t.line), t.participant, t.session, t.talker, t.word, t.response, u.reason});
+    unscorable_json.push_back({{"source", t.source}, {"line", t.line}, {"participant", t.participant},
+                               {"talker", t.talker}, {"word", t.word}, {"response", t.response}, {"reason", u.reason}});
+  }
+  write_csv(o.output / "unscorable.csv",
+            {"source", "line", "participant", "session", "talker", "word", "response", "reason"}, unscorable);
+
+  // Information transfer.
+  std::vector<std::vector<std::string>> info_rows;
+  for (std::size_t t : a.display_order)
+    for (const auto& [measure, it] : info[t].measures)
+      info_rows.push_back({talkers[t], measure, num(it.transmitted_bits), num(it.stimulus_entropy_bits), num(it.relative)});
+  write_csv(o.output / "information_transfer.csv",
+            {"talker", "measure", "transmitted_bits", "stimulus_entropy_bits", "relative"}, info_rows);
+
+  // Viseme classes from each talker's confusions.
+  Json derived = Json::object();
+  std::vector<std::pair<std::string, Clustering>> clusterings;
+  for (std::size_t t : a.display_order) {
+    Clustering c = cluster_visemes(phoneme_confusion(a.set, t), o.cluster_criterion);
+    const std::string file = "visemes_from_" + file_safe(talkers[t]) + ".json";
+    VisemeMap::from_classes(talkers[t] + "-data",
+                            "visemelab analyze: hierarchical clustering of talker '" + talkers[t] +
+                                "' consonant confusions, criterion " + format_number(o.cluster_criterion) +
+                                " within-class responses (" + software_version() + ")",
+                            c.classes)
+        .save(o.output / file);
+    Json classes = Json::array();
+    for (std::size_t i = 0; i < c.classes.size(); ++i)
+      classes.push_back({{"phonemes", c.classes[i].name}, {"within", json_num(c.within[i])}});
+    derived[talkers[t]] = {{"path", file}, {"criterion", o.cluster_criterion}, {"classes", classes}};
+    clusterings.emplace_back(talkers[t], std::move(c));
+  }
+
+  // Figures.
+  std::vector<BubblePanel> panels;
+  for (std::size_t t : a.display_order)
+    panels.push_back({talkers[t] + (t == a.reference ? " (reference)" : "") + ": " +
+                          plot::fixed(a.point.talkers[t].p_viseme_correct) + " correct, n = " +
+                          num(a.tables[t].n_trials),
+                      a.tables[t].visemes});
+  write_bubble_plot(o.output / "bubbles", panels, labels);
+  BarChart bars{"Viseme accuracy by stimulus class (95% bootstrap intervals)", "proportion viseme-correct", labels, {}, 0, 1};
+  for (std::size_t t : a.display_order)
+    bars.series.push_back({talkers[t], a.point.talkers[t].p_class_correct, {}, {}});
+  for (std::size_t s = 0; s < a.display_order.size(); ++s)
+    for (const Interval& i : talker_ci[a.display_order[s]].per_class) {
+      bars.series[s].low.push_back(i.low);
+      bars.series[s].high.push_back(i.high);
+    }
+  write_bar_chart(o.output / "per_viseme_accuracy", bars);
+
+  // summary.json.
+  std::size_t n_simulated = 0, n_test = 0;
+  for (const Trial& t : a.log.trials)
+    if (!t.practice) ++n_test, n_simulated += t.simulated ? 1 : 0;
+  Json summary;
+  summary["format"] = "visemelab.analysis-summary.v1";
+  summary["reference"] = talkers[a.reference];
+  summary["candidate"] = a.candidate ? Json(talkers[*a.candidate]) : Json(nullptr);
+  const PairEstimate none_pair{std::nan(""), std::nan(""), std::nan("")};
+  const PairEstimate& main_pair = a.candidate ? a.point.versus_reference[*a.candidate] : none_pair;
+  summary["r"] = json_num(main_pair.r);
+  summary["ratio"] = json_num(main_pair.ratio);
+  summary["difference"] = json_num(main_pair.difference);
+  if (a.candidate) {
+    const PairIntervals& pc = pair_ci[*a.candidate];
+    summary["ci95"] = {{"r", ci_json(pc.r)}, {"ratio", ci_json(pc.ratio)}, {"difference", ci_json(pc.difference)}};
+  } else {
+    summary["ci95"] = {{"r", nullptr}, {"ratio", nullptr}, {"difference", nullptr}};
+  }
+  Json talkers_json = Json::object();
+  for (std::size_t t : a.display_order) {
+    const TalkerEstimate& e = a.point.talkers[t];
+    Json it = Json::object();
+    for (const auto& [measure, v] : info[t].measures)
+      it[measure] = {{"transmitted_bits", json_num(v.transmitted_bits)},
+                     {"stimulus_entropy_bits", json_num(v.stimulus_entropy_bits)},
+                     {"relative", json_num(v.relative)}};
+    Json per_class = Json::object();
+    for (std::size_t c = 0; c < k; ++c)
+      per_class[a.map.classes()[c].name] = {{"n_trials", a.tables[t].visemes.row_total(c)},
+                                            {"p_correct", json_num(e.p_class_correct[c])},
+                                            {"ci95", ci_json(talker_ci[t].per_class[c])}};
+    talkers_json[talkers[t]] = {
+        {"n_trials", e.n_trials},
+        {"n_unscorable", unscorable_per_talker[t]},
+        {"p_viseme_correct", json_num(e.p_viseme_correct)},
+        {"p_phoneme_correct", json_num(e.p_phoneme_correct)},
+        {"p_word_correct", json_num(e.p_word_correct)},
+        {"ci95",
+         {{"p_viseme_correct", ci_json(talker_ci[t].viseme)},
+          {"p_phoneme_correct", ci_json(talker_ci[t].phoneme)},
+          {"p_word_correct", ci_json(talker_ci[t].word)}}},
+        {"parameter_set_sha256", parameter_sets(a, talkers[t])},
+        {"per_viseme", per_class},
+        {"information_transfer", it}};
+  }
+  summary["talkers"] = talkers_json;
+  Json comparisons = Json::object();
+  for (std::size_t t : a.display_order) {
+    if (t == a.reference) continue;
+    const PairEstimate& p = a.point.versus_reference[t];
+    comparisons[talkers[t]] = {{"r", json_num(p.r)}, {"ratio", json_num(p.ratio)}, {"difference", json_num(p.difference)},
+                               {"ci95", {{"r", ci_json(pair_ci[t].r)}, {"ratio", ci_json(pair_ci[t].ratio)},
+                                         {"difference", ci_json(pair_ci[t].difference)}}}};
+  }
+  summary["comparisons"] = comparisons;
+  Json visemes = Json::object();
+  for (const auto& c : a.map.classes()) {
+    Json members = Json::array();
+    for (Phoneme p : c.phonemes) members.push_back(upper(arpabet(p)));
+    visemes[c.name] = members;
+  }
+  summary["visemes"] = visemes;
+  summary["viseme_map"] = {{"name", a.map.name()}, {"path", o.visemes.value_or(VisemeMap::default_path()).string()},
+                           {"sha256", a.map.sha256()}};
+  summary["lexicon"] = {{"path", a.lexicon_path}, {"sha256", a.lexicon_sha256}};
+  summary["simulated"] = n_simulated > 0;
+  summary["n_simulated_trials"] = n_simulated;
+  summary["n_test_trials"] = n_test;
+  summary["n_scored"] = a.set.scored.size();
+  summary["n_practice_left_out"] = a.set.practice_trials;
+  summary["n_unscorable"] = a.set.unscorable.size();
+  summary["unscorable"] = unscorable_json;
+  summary["bootstrap"] = {{"replicates", a.boot_options.replicates},
+                          {"seed", a.boot_options.seed},
+                          {"resample", resample_description(a.boot_options)},
+                          {"interval", "percentile 2.5%-97.5%"},
+                          {"rng", "std::mt19937_64, rejection-sampled indices"}};
+  summary["derived_visemes"] = derived;
+  Json inputs = Json::array();
+  for (const auto& in : a.log.inputs) inputs.push_back({{"path", in.path.string()}, {"sha256", in.sha256}});
+  summary["inputs"] = inputs;
+  summary["software_version"] = software_version();
+  write_file_atomically(o.output / "summary.json", summary.dump(2) + "\n");
+
+  // report.html.
+  std::string body = "<h1>Viseme confusion report</h1>\n";
+  if (n_simulated > 0)
+    body += "<p class=\"warn\">SIMULATED DATA: " + std::to_string(n_simulated) + " of " + std::to_string(n_test) +
+            " test trials come from simulated observers, not people.</p>\n";
+  body += "<p>Word-initial consonants scored through the lexicon and grouped into the viseme classes of <b>" +
+          html::escape(a.map.name()) + "</b>; pooled across sessions and participants. 95% intervals: bootstrap, " +
+          std::to_string(a.boot_options.replicates) + " replicates resampling " + resample_description(a.boot_options) +
+          ", seed " + std::to_string(a.boot_options.seed) + ".</p>\n<h2>Key numbers</h2>\n";
+  html::Table key({"statistic", "value", "95% interval"});
+  for (std::size_t t : a.display_order) {
+    key.row({"p_viseme_correct, " + talkers[t], plot::fixed(a.point.talkers[t].p_viseme_correct), ci_text(talker_ci[t].viseme)});
+  }
+  if (a.candidate) {
+    const std::string vs = " (" + talkers[*a.candidate] + " vs " + talkers[a.reference] + ")";
+    key.row({"difference = reference - candidate" + vs, plot::fixed(main_pair.difference), ci_text(pair_ci[*a.candidate].difference)});
+    key.row({"ratio = candidate / reference" + vs, plot::fixed(main_pair.ratio), ci_text(pair_ci[*a.candidate].ratio)});
+    key.row({"r between row-proportion matrices" + vs, plot::fixed(main_pair.r), ci_text(pair_ci[*a.candidate].r)});
+  }
+  body += key.str();
+  html::Table rates({"talker", "scored trials", "unscorable", "viseme", "95% CI", "initial phoneme", "95% CI", "word", "95% CI", "parameter set"});
+  for (std::size_t t : a.display_order) {
+    std::string sets;
+    for (const auto& s : parameter_sets(a, talkers[t])) sets += (sets.empty() ? "" : " ") + (s.empty() ? "(video)" : s.substr(0, 12));
+    rates.row({talkers[t], num(a.tables[t].n_trials), std::to_string(unscorable_per_talker[t]),
+               plot::fixed(a.point.talkers[t].p_viseme_correct), ci_text(talker_ci[t].viseme),
+               plot::fixed(a.point.talkers[t].p_phoneme_correct), ci_text(talker_ci[t].phoneme),
+               plot::fixed(a.point.talkers[t].p_word_correct), ci_text(talker_ci[t].word), sets});
+  }
+  body += "<h2>Proportion correct per talker</h2>\n" + rates.str();
+  body += "<h2>Confusions (seed Figure 2)</h2>\n<p>Rows: stimulus class; columns: response class. Circle area is "
+          "proportional to the proportion of responses; the shaded diagonal holds the correct responses.</p>\n" +
+          html::image(o.output / "bubbles.png", "bubble plot of viseme confusions") + "\n";
+  body += "<h2>Accuracy per viseme class</h2>\n" + html::image(o.output / "per_viseme_accuracy.png", "per-viseme accuracy") + "\n";
+  html::Table pv({"talker", "class", "n", "correct", "p", "95% CI"});
+  for (const auto& r : per_viseme) pv.row({r[0], r[2], r[3], r[4], plot::fixed(r[5].empty() ? std::nan("") : std::stod(r[5])),
+                                           r[6].empty() ? "" : "[" + plot::fixed(std::stod(r[6])) + ", " + plot::fixed(std::stod(r[7])) + "]"});
+  body += pv.str();
+  html::Table itab({"talker", "measure", "transmitted (bits)", "stimulus entropy (bits)", "relative"});
+  for (const auto& r : info_rows)
+    itab.row({r[0], r[1], plot::fixed(r[2].empty() ? std::nan("") : std::stod(r[2])),
+              plot::fixed(r[3].empty() ? std::nan("") : std::stod(r[3])), plot::fixed(r[4].empty() ? std::nan("") : std::stod(r[4]))});
+  body += "<h2>Information transfer (Miller &amp; Nicely 1955)</h2>\n" + itab.str();
+  body += "<h2>Viseme classes from the data (criterion " + plot::fixed(o.cluster_criterion, 2) + ")</h2>\n";
+  for (const auto& [talker, c] : clusterings) {
+    std::string classes;
+    for (std::size_t i = 0; i < c.classes.size(); ++i)
+      if (c.classes[i].phonemes.size() > 1 || !std::isnan(c.within[i]))
+        classes += (classes.empty() ? "" : " | ") + c.classes[i].name;
+    body += "<p><b>" + html::escape(talker) + "</b> (visemes_from_" + html::escape(file_safe(talker)) + ".json): " +
+            html::escape(classes) + "</p>\n";
+  }
+  body += "<h2>Unscorable test trials (" + std::to_string(unscorable.size()) + ")</h2>\n";
+  if (unscorable.empty()) {
+    body += "<p>None.</p>\n";
+  } else {
+    html::Table ut({"file", "line", "participant", "session", "talker", "word", "response", "reason"});
+    for (const auto& r : unscorable) ut.row(r);
+    body += ut.str();
+  }
+  body += "<p>Practice trials left out: " + std::to_string(a.set.practice_trials) + ".</p>\n<h2>Inputs and versions</h2>\n";
+  html::Table in({"input", "sha256"});
+  for (const auto& i : a.log.inputs) in.row({i.path.string(), i.sha256});
+  in.row({"lexicon " + a.lexicon_path, a.lexicon_sha256});
+  in.row({"viseme map " + a.map.name(), a.map.sha256()});
+  body += in.str() + "<p>visemelab " + html::escape(software_version()) + "</p>\n";
+  write_file_atomically(o.output / "report.html", html::page("Viseme report", body));
+
+  AnalysisResult result;
+  result.report_html = o.output / "report.html";
+  result.summary_json = o.output / "summary.json";
+  result.reference = talkers[a.reference];
+  if (a.candidate) result.candidate = talkers[*a.candidate];
+  result.n_scored = a.set.scored.size();
+  result.n_unscorable = a.set.unscorable.size();
+  return result;
+}
+
+}  // namespace vl

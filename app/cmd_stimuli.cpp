@@ -1,0 +1,87 @@
+// visemelab-requires: vl_stimuli_generator vl_wordlists
+// `visemelab stimuli`: word list x talker -> a verified stimulus set (clips + manifest.csv).
+// Glue over vl_stimuli_generator (synthetic_set.hpp, video_set.hpp).
+#include <iostream>
+#include <memory>
+
+#include "command_registry.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/stimuli/progress.hpp"
+#include "visemelab/stimuli/synthetic_set.hpp"
+#include "visemelab/stimuli/video_set.hpp"
+#include "visemelab/wordlists/word_list.hpp"
+
+namespace {
+
+struct Options {
+  std::vector<std::string> word_files;
+  std::string talker;
+  double fps = 30.0;
+  std::string size = "640x480";
+  std::string view = "front";
+  int workers = 2;
+  bool frames = false;
+  bool allow_missing = false;
+  bool copy = false;
+  std::string output;
+};
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
+    throw vl::InputError("--size", "'" + text + "' is not WIDTHxHEIGHT (e.g. 640x480)");
+  return {w, h};
+}
+
+vl::cli::Action setup(CLI::App& cmd) {
+  auto o = std::make_shared<Options>();
+  cmd.add_option("--words", o->word_files, "Word list file(s), one word per line (repeat to combine lists)")->required();
+  cmd.add_option("--talker", o->talker, "NAME=synthetic:PARAMS.json or NAME=video:FOLDER")->required();
+  cmd.add_option("--fps", o->fps, "Synthetic: frames per second")->capture_default_str();
+  cmd.add_option("--size", o->size, "Synthetic: frame size WxH")->capture_default_str();
+  cmd.add_option("--view", o->view, "Synthetic: camera view (front, three-quarter, side)")->capture_default_str();
+  cmd.add_option("--workers", o->workers, "Synthetic: render threads, one GL context each")->capture_default_str();
+  cmd.add_flag("--frames", o->frames, "Synthetic: keep every frame as PNG too");
+  cmd.add_flag("--allow-missing", o->allow_missing, "Video: build the set without words that have no recording");
+  cmd.add_flag("--copy", o->copy, "Video: copy the recordings into the set instead of referencing them");
+  cmd.add_option("-o,--output", o->output, "Stimulus-set folder (manifest.csv and one subfolder per word)")->required();
+  cmd.footer(
+      "Examples:\n"
+      "  visemelab stimuli --words wordlists/test_words.txt --talker baseline=synthetic:data/parameter_sets/baseline.json -o stim/baseline\n"
+      "  visemelab stimuli --words wordlists/test_words.txt --talker natural=video:/lab/recordings -o stim/natural\n"
+      "Running the same command again renders only clips whose inputs changed; an interrupted run resumes.");
+  return [o] {
+    std::vector<std::string> words;
+    for (const auto& f : o->word_files)
+      for (auto& w : vl::load_word_list(f))
+        if (std::find(words.begin(), words.end(), w) == words.end()) words.push_back(w);
+    const vl::TalkerSpec talker = vl::parse_talker(o->talker);
+    if (talker.kind == vl::TalkerKind::Video) {
+      vl::VideoSetOptions vo;
+      vo.allow_missing = o->allow_missing;
+      vo.copy = o->copy;
+      auto r = vl::build_video_set(words, talker, vo, o->output);
+      std::cerr << "stimuli: " << r.clips << " recordings of " << talker.name << " indexed in " << o->output
+                << "/manifest.csv";
+      if (!r.missing_words.empty()) std::cerr << "; " << r.missing_words.size() << " word(s) without a recording";
+      std::cerr << "\n";
+      return 0;
+    }
+    vl::SyntheticSetOptions so;
+    std::tie(so.width_px, so.height_px) = parse_size(o->size);
+    so.fps = o->fps;
+    so.view = o->view;
+    so.workers = o->workers;
+    so.write_frames = o->frames;
+    auto r = vl::build_synthetic_set(words, talker, so, o->output);
+    std::cerr << "stimuli: " << talker.name << ": " << r.rendered << " rendered (" << r.frames << " frames), "
+              << r.reused << " unchanged; wall " << vl::format_duration(r.wall_s) << " for "
+              << vl::format_duration(r.clips_duration_s) << " of clips -> " << o->output << "/manifest.csv\n";
+    return 0;
+  };
+}
+
+const vl::cli::Registration reg{"stimuli", "Build a verified stimulus set: every word of a list for one talker", setup};
+
+}  // namespace

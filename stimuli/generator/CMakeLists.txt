@@ -1,0 +1,13 @@
+# vl_stimuli_generator: builds stimulus sets (synthetic: render every word; video: index and
+# verify the lab's recordings) into a folder with manifest.csv.
+add_library(vl_stimuli_generator
+  src/talker.cpp
+  src/progress.cpp
+  src/video_set.cpp
+  src/synthetic_set.cpp)
+target_include_directories(vl_stimuli_generator PUBLIC include)
+target_link_libraries(vl_stimuli_generator PUBLIC vl_stimuli vl_common
+  PRIVATE vl_render vl_speech vl_synthesis vl_wordlists vl_runner Threads::Threads)
+
+vl_add_test(NAME stimuli_generator_test SOURCES src/video_set_test.cpp src/synthetic_set_test.cpp
+  LIBS vl_stimuli_generator vl_synthesis)

@@ -1,0 +1,50 @@
+// The synthetic talker's stimulus set: every word rendered by the head with one parameter set
+// (issue 3 §3), one subfolder per word (render/clip_renderer.hpp's clip folder), indexed in
+// DIR/manifest.csv.
+//
+// Incremental and resumable: a word whose DIR/<word>/clip.json records the same inputs (word,
+// parameter-set SHA-256, size, fps, view, model, software version) and whose clip.mp4 still has
+// the recorded hash is kept; every other word is rendered. The manifest is rewritten after every
+// clip, so an interrupted run loses at most the clips in flight and the next run resumes.
+// Rows of other talkers in an existing manifest are kept; rows of this talker for words no
+// longer in the list are dropped (their folders stay on disk).
+//
+// Both cores: `workers` threads, each with its own offscreen GL context and ClipRenderer, take
+// words from a shared counter (espeak-ng calls are serialised inside vl_speech).
+//
+//   vl::SyntheticSetOptions o;               // 640x480, 30 fps, front, 2 workers
+//   auto r = vl::build_synthetic_set(words, vl::parse_talker("baseline=synthetic:baseline.json"), o, "stim/baseline");
+//   r.rendered; r.reused;
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "visemelab/stimuli/talker.hpp"
+
+namespace vl {
+
+struct SyntheticSetOptions {
+  int width_px = 640;
+  int height_px = 480;
+  double fps = 30.0;
+  std::string view = "front";
+  int workers = 2;             ///< render threads (one GL context each)
+  bool write_frames = false;   ///< also keep DIR/<word>/frames/*.png (slow: PNG encoding)
+  bool quiet = false;          ///< no progress on stderr
+};
+
+struct SyntheticSetReport {
+  std::size_t rendered = 0;
+  std::size_t reused = 0;
+  std::size_t frames = 0;          ///< frames of the clips rendered in this run
+  double clips_duration_s = 0.0;   ///< total duration of all clips of the set
+  double wall_s = 0.0;             ///< wall time of this run
+};
+
+/// Throws InputError naming the parameter-set file, a bad option, or a word that cannot be
+/// synthesised; clips finished before the error stay in the manifest.
+SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
+                                       const SyntheticSetOptions& options, const std::filesystem::path& out_dir);
+
+}  // namespace vl

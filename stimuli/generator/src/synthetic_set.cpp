@@ -1,0 +1,153 @@
+#include "visemelab/stimuli/synthetic_set.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/render/clip_metadata.hpp"
+#include "visemelab/render/clip_renderer.hpp"
+#include "visemelab/speech/speech.hpp"
+#include "visemelab/stimuli/manifest.hpp"
+#include "visemelab/stimuli/progress.hpp"
+#include "visemelab/wordlists/lexicon.hpp"
+
+namespace vl {
+namespace {
+
+namespace fs = std::filesystem;
+
+render::ClipSettings clip_settings(const SyntheticSetOptions& o) {
+  render::ClipSettings s;
+  s.width_px = o.width_px;
+  s.height_px = o.height_px;
+  s.fps = o.fps;
+  s.view = render::view_from_name(o.view);
+  s.write_frames = o.write_frames;
+  return s;
+}
+
+void validate(const SyntheticSetOptions& o) {
+  if (o.width_px < 16 || o.height_px < 16 || o.width_px > 4096 || o.height_px > 4096 || o.width_px % 2 || o.height_px % 2)
+    throw InputError("--size", "must be WxH with even sides between 16 and 4096 (H.264 with yuv420p), got " +
+                                   std::to_string(o.width_px) + "x" + std::to_string(o.height_px));
+  if (!(o.fps > 0 && o.fps <= 240)) throw InputError("--fps", "must be in (0, 240]");
+  if (o.workers < 1 || o.workers > 16) throw InputError("--workers", "must be 1 to 16");
+}
+
+ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker, const std::string& word) {
+  ManifestEntry e;
+  e.word = word;
+  e.talker = talker;
+  e.clip = fs::path(word) / "clip.mp4";
+  e.audio = fs::path(word) / "speech.wav";
+  e.sha256 = m.clip_sha256;
+  e.duration_s = m.duration_s;
+  e.frames = static_cast<int>(m.frames);
+  e.fps = m.fps;
+  e.parameter_set = m.parameter_set;
+  e.parameter_set_sha256 = m.parameter_set_sha256;
+  e.software_version = m.software_version;
+  return e;
+}
+
+// An existing clip can be kept when everything that went into it is unchanged and the video
+// on disk is still the one it describes.
+bool reusable(const fs::path& folder, const std::string& word, const ParameterSet& set, const render::ClipSettings& s,
+              render::ClipMetadata& out) {
+  const fs::path json = folder / "clip.json";
+  if (!fs::exists(json) || !fs::exists(folder / "clip.mp4") || !fs::exists(folder / "speech.wav")) return false;
+  try {
+    out = render::read_clip_metadata(json);
+  } catch (const InputError&) {
+    return false;  // unreadable metadata: render again
+  }
+  return out.word == word && out.parameter_set_sha256 == set.sha256() && out.fps == s.fps &&
+         out.width_px == s.width_px && out.height_px == s.height_px && out.view == render::view_name(s.view) &&
+         out.coarticulation_model == s.model && out.software_version == software_version() &&
+         (out.frames_written || !s.write_frames) && sha256_file(folder / "clip.mp4") == out.clip_sha256;
+}
+
+}  // namespace
+
+SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
+                                       const SyntheticSetOptions& options, const fs::path& out_dir) {
+  validate(options);
+  if (talker.kind != TalkerKind::Synthetic) throw InputError("--talker", "'" + talker.name + "' is not synthetic");
+  const auto start = std::chrono::steady_clock::now();
+  const ParameterSet set = ParameterSet::load(talker.source);
+  const render::ClipSettings settings = clip_settings(options);
+  const Lexicon& lexicon = Lexicon::bundled();
+
+  StimulusManifest manifest = fs::exists(out_dir / StimulusManifest::kFileName) ? StimulusManifest::load(out_dir)
+                                                                               : StimulusManifest(out_dir);
+  // Start this talker's rows afresh: rows of words that left the list must not survive.
+  StimulusManifest current(out_dir);
+  for (const auto& e : manifest.entries())
+    if (e.talker != talker.name) current.add(e);
+
+  SyntheticSetReport report;
+  std::mutex mutex;  // guards current, report
+  std::vector<std::string> todo;
+  for (const auto& w : words) {
+    render::ClipMetadata m;
+    if (reusable(out_dir / w, w, set, settings, m)) {
+      current.add(entry_for(m, talker.name, w));
+      ++report.reused;
+      report.clips_duration_s += m.duration_s;
+    } else {
+      todo.push_back(w);
+    }
+  }
+  fs::create_directories(out_dir);
+  current.save();
+
+  Progress progress("stimuli " + talker.name, todo.size(), options.quiet);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  // llvmpipe starts one rasteriser thread per core for every context; with one context per
+  // core that oversubscribes the machine. One rasteriser thread per worker, unless the user
+  // chose otherwise.
+  if (options.workers > 1) ::setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  auto worker = [&] {
+    try {
+      render::ClipRenderer renderer(set, settings);
+      for (std::size_t i = next++; i < todo.size() && !failed; i = next++) {
+        const std::string& word = todo[i];
+        Speech speech = synthesize_word(word, &lexicon);
+        render::ClipRequest req{word, to_segments(speech), speech, "espeak-ng"};
+        render::ClipResult r = renderer.render(req, out_dir / word);
+        render::ClipMetadata m = render::read_clip_metadata(out_dir / word / "clip.json");
+        {
+          std::lock_guard lock(mutex);
+          current.add(entry_for(m, talker.name, word));
+          current.save();
+          ++report.rendered;
+          report.frames += r.frames;
+          report.clips_duration_s += m.duration_s;
+        }
+        progress.step(word);
+      }
+    } catch (...) {
+      std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = std::min<int>(options.workers, static_cast<int>(std::max<std::size_t>(todo.size(), 1)));
+  for (int t = 0; t < n; ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  progress.finish();
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace vl

@@ -1,0 +1,112 @@
+#include "visemelab/stimuli/video_set.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/stimuli/progress.hpp"
+
+namespace vl {
+namespace {
+
+const std::vector<std::string>& video_extensions() {
+  static const std::vector<std::string> ext = {".mp4", ".mov", ".m4v", ".mkv", ".avi", ".webm", ".mpg", ".mpeg"};
+  return ext;
+}
+
+}  // namespace
+
+std::filesystem::path find_recording(const std::filesystem::path& folder, const std::string& word) {
+  std::vector<std::filesystem::path> found;
+  for (const auto& ext : video_extensions())
+    for (const auto& variant : {ext, [&] {
+           std::string up = ext;
+           for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+           return up;
+         }()}) {
+      auto p = folder / (word + variant);
+      if (std::filesystem::is_regular_file(p) &&
+          std::find(found.begin(), found.end(), p) == found.end())
+        found.push_back(p);
+    }
+  if (found.size() > 1)
+    throw InputError(folder.string(), "word '" + word + "' has several recordings (" + found[0].filename().string() +
+                                          ", " + found[1].filename().string() + "); keep one");
+  return found.empty() ? std::filesystem::path() : found.front();
+}
+
+VideoSetReport build_video_set(const std::vector<std::string>& words, const TalkerSpec& talker,
+                               const VideoSetOptions& options, const std::filesystem::path& out_dir) {
+  if (!std::filesystem::is_directory(talker.source))
+    throw InputError(talker.source.string(), "recordings folder of talker '" + talker.name + "' does not exist");
+  VideoSetReport report;
+  std::vector<std::string> problems;
+  std::vector<ManifestEntry> entries;
+  std::map<std::string, std::filesystem::path> sources;
+  Progress progress("stimuli " + talker.name, words.size(), options.quiet);
+  for (const auto& word : words) {
+    const auto file = find_recording(talker.source, word);
+    if (file.empty()) {
+      report.missing_words.push_back(word);
+      progress.step(word + " (missing)");
+      continue;
+    }
+    try {
+      // Decoding every frame and the audio is the only sound check of a recording: a container
+      // can open and still be truncated mid-stream.
+      runner::AudioFormat mono{22050, 1};
+      runner::DecodedClip clip = runner::decode_clip(file, &mono);
+      if (clip.frames.empty()) throw InputError(file.string(), "no video frames decoded");
+      if (clip.audio.empty()) throw InputError(file.string(), "no audio samples decoded");
+      ManifestEntry e;
+      e.word = word;
+      e.talker = talker.name;
+      e.sha256 = sha256_file(file);
+      e.duration_s = clip.video_duration_s();
+      e.frames = static_cast<int>(clip.frames.size());
+      e.fps = clip.fps;
+      e.software_version = software_version();
+      entries.push_back(e);
+      sources[word] = file;
+    } catch (const InputError& err) {
+      problems.push_back(err.what());
+    }
+    progress.step(word);
+  }
+  progress.finish();
+  std::string message;
+  for (const auto& p : problems) message += "\n  " + p;
+  if (!report.missing_words.empty() && !options.allow_missing) {
+    message += "\n  no recording in " + talker.source.string() + " for " + std::to_string(report.missing_words.size()) +
+               " word(s):";
+    for (const auto& w : report.missing_words) message += " " + w;
+    message += "\n  (give --allow-missing to build the set without them)";
+  }
+  if (!message.empty()) throw InputError(talker.source.string(), "stimulus set refused, nothing written:" + message);
+
+  StimulusManifest manifest = std::filesystem::exists(out_dir / StimulusManifest::kFileName)
+                                  ? StimulusManifest::load(out_dir)
+                                  : StimulusManifest(out_dir);
+  std::filesystem::create_directories(out_dir);
+  const auto out_abs = std::filesystem::absolute(out_dir);
+  for (auto& e : entries) {
+    const auto& src = sources[e.word];
+    if (options.copy) {
+      const auto rel = std::filesystem::path(e.word) / src.filename();
+      std::filesystem::create_directories(out_dir / e.word);
+      std::filesystem::copy_file(src, out_dir / rel, std::filesystem::copy_options::overwrite_existing);
+      e.clip = rel;
+    } else {
+      e.clip = std::filesystem::relative(std::filesystem::absolute(src), out_abs);
+    }
+    manifest.add(e);
+  }
+  manifest.save();
+  report.clips = entries.size();
+  return report;
+}
+
+}  // namespace vl

@@ -1,0 +1,103 @@
+// The natural-talker set: clips the test encodes itself (testsrc video + sine audio, H.264 +
+// AAC), one deliberately truncated, one missing.
+#include "visemelab/stimuli/video_set.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+
+namespace vl {
+namespace {
+
+namespace fs = std::filesystem;
+
+void encode_clip(const fs::path& out, double seconds, bool audio = true) {
+  std::string cmd = "ffmpeg -loglevel error -y -f lavfi -i testsrc=size=160x120:rate=30 ";
+  if (audio) cmd += "-f lavfi -i sine=frequency=440:sample_rate=22050 ";
+  cmd += "-t " + std::to_string(seconds) + " -c:v libx264 -pix_fmt yuv420p ";
+  cmd += audio ? "-c:a aac " : "-an ";
+  cmd += out.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+class VideoSet : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root = fs::temp_directory_path() / ("vl_video_set_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "rec");
+    encode_clip(root / "rec" / "bin.mp4", 0.5);
+    encode_clip(root / "rec" / "fin.mov", 0.4);
+  }
+  void TearDown() override { fs::remove_all(root); }
+  fs::path root;
+};
+
+TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
+  VideoSetOptions o;
+  o.quiet = true;
+  auto report = build_video_set({"bin", "fin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  EXPECT_EQ(report.clips, 2u);
+  StimulusManifest m = StimulusManifest::load(root / "set");
+  const ManifestEntry* bin = m.find("bin", "natural");
+  ASSERT_NE(bin, nullptr);
+  EXPECT_EQ(bin->sha256, sha256_file(root / "rec" / "bin.mp4"));
+  EXPECT_EQ(bin->frames, 15);
+  EXPECT_NEAR(bin->fps, 30.0, 1e-6);
+  EXPECT_TRUE(bin->parameter_set_sha256.empty());
+  EXPECT_TRUE(m.verify().empty());
+  EXPECT_TRUE(fs::equivalent(m.clip_path(*bin), root / "rec" / "bin.mp4"));  // referenced in place
+}
+
+TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
+  encode_clip(root / "rec" / "pot.mp4", 0.5);
+  fs::resize_file(root / "rec" / "pot.mp4", fs::file_size(root / "rec" / "pot.mp4") / 2);
+  encode_clip(root / "rec" / "stew.mp4", 0.5, /*audio=*/false);
+  VideoSetOptions o;
+  o.quiet = true;
+  try {
+    build_video_set({"bin", "fin", "pot", "stew", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o,
+                    root / "set");
+    FAIL() << "set accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("pot.mp4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("stew.mp4"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("thin"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("bin.mp4"), std::string::npos) << msg;
+  }
+  EXPECT_FALSE(fs::exists(root / "set"));  // nothing written
+  // --allow-missing tolerates the missing word, never the broken files.
+  o.allow_missing = true;
+  EXPECT_THROW(build_video_set({"bin", "pot", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set"),
+               InputError);
+  auto report = build_video_set({"bin", "fin", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  EXPECT_EQ(report.clips, 2u);
+  EXPECT_EQ(report.missing_words, std::vector<std::string>{"thin"});
+}
+
+TEST_F(VideoSet, CopyPutsClipsInsideTheSet) {
+  VideoSetOptions o;
+  o.quiet = true;
+  o.copy = true;
+  build_video_set({"bin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  StimulusManifest m = StimulusManifest::load(root / "set");
+  EXPECT_EQ(m.find("bin", "natural")->clip, fs::path("bin/bin.mp4"));
+  EXPECT_TRUE(m.verify().empty());
+}
+
+TEST(Talker, ParsesAndRefuses) {
+  auto t = parse_talker("baseline=synthetic:data/parameter_sets/baseline.json");
+  EXPECT_EQ(t.name, "baseline");
+  EXPECT_EQ(t.kind, TalkerKind::Synthetic);
+  EXPECT_THROW(parse_talker("baseline"), InputError);
+  EXPECT_THROW(parse_talker("x=audio:foo"), InputError);
+  EXPECT_THROW(parse_talker("=video:foo"), InputError);
+}
+
+}  // namespace
+}  // namespace vl

@@ -1,0 +1,166 @@
+// vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes) with OpenMesh, computes the
+// parameter fields once, and deforms per frame in one linear pass over the vertices.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "builder.hpp"
+#include <glm/common.hpp>
+
+#include "visemelab/common/error.hpp"
+
+namespace vl::head {
+
+const char* param_name(Param p) {
+  static const char* const names[kParamCount] = {
+      "jaw_rotation",   "jaw_thrust",    "mouth_width",       "lip_protrusion",     "lip_rounding",       "lip_retraction",
+      "upper_lip_raise", "lower_lip_raise", "lower_lip_tuck",  "lower_lip_roll",     "cheek_hollow",       "philtrum_indent",
+      "tongue_tip_height", "tongue_tip_advance", "tongue_body_height", "tongue_body_advance"};
+  return names[static_cast<std::size_t>(p)];
+}
+
+void compute_normals(HeadMesh& mesh) {
+  const auto& pos = mesh.positions_mm;
+  mesh.normals.assign(pos.size(), glm::vec3(0.0f));
+  const std::size_t nt = mesh.indices.size();
+  for (std::size_t t = 0; t < nt; t += 3) {
+    const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+    const glm::vec3 n = glm::cross(pos[b] - pos[a], pos[c] - pos[a]);  // |n| = 2 * area: area weighting
+    mesh.normals[a] += n;
+    mesh.normals[b] += n;
+    mesh.normals[c] += n;
+  }
+  for (auto& n : mesh.normals) {
+    const float len2 = glm::dot(n, n);
+    n = len2 > 0.0f ? n / std::sqrt(len2) : glm::vec3(0, 0, 1);
+  }
+}
+
+std::array<double, kParamCount> Head::Impl::to_params(std::span<const double> set_values) const {
+  std::array<double, kParamCount> v{};
+  const std::size_t n = std::min(set_values.size(), set_to_param.size());
+  for (std::size_t k = 0; k < n; ++k) v[static_cast<std::size_t>(set_to_param[k])] = set_values[k];
+  return v;
+}
+
+void Head::Impl::deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const {
+  const std::size_t n = base.positions_mm.size();
+  if (out.positions_mm.size() != n || out.indices.size() != base.indices.size()) out = base;
+  std::array<float, kParamCount> value{};
+  for (std::size_t k = 0; k < kParamCount; ++k) value[k] = static_cast<float>(v[k]);
+  // Jaw opening is a rotation about the x-parallel axis through the pivot; positive angles
+  // move the chin down and back (rotation from +z towards -y).
+  const float angle = static_cast<float>(v[static_cast<std::size_t>(Param::JawRotation)] * std::numbers::pi / 180.0);
+  const float c = std::cos(angle), s = std::sin(angle);
+  const glm::vec3 pivot = anatomy.jaw_pivot_mm;
+  const glm::vec3* rest = base.positions_mm.data();
+  glm::vec3* dst = out.positions_mm.data();
+  const std::uint32_t* rows = row_start.data();
+  const FieldEntry* e = entries.data();
+  const float* jw = jaw_weight.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    glm::vec3 p = rest[i];
+    for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) p += value[e[k].param] * e[k].vector;
+    if (jw[i] > 0.0f) {
+      const float y = p.y - pivot.y, z = p.z - pivot.z;
+      const glm::vec3 q(p.x, pivot.y + y * c - z * s, pivot.z + y * s + z * c);
+      p += jw[i] * (q - p);
+    }
+    dst[i] = p;
+  }
+  compute_normals(out);
+}
+
+namespace {
+
+// Landmarks measured on the neutral mesh (rather than copied from the sculpt's constants).
+void measure_landmarks(Head::Impl& im) {
+  const HeadMesh& m = im.neutral;
+  const SkinLayout& L = im.skin;
+  const glm::vec3 up = m.positions_mm[L.ring_vertex(L.contact_ring, L.columns / 4)];
+  const glm::vec3 lo = m.positions_mm[L.ring_vertex(L.contact_ring, 3 * L.columns / 4)];
+  Anatomy& a = im.anatomy;
+  a.mouth_centre_mm = 0.5f * (up + lo);
+  glm::vec3 chin(0, 0, -1e9f), nose(0, 0, -1e9f), brow(0, 0, -1e9f);
+  const Range skin = im.part_vertices[static_cast<std::size_t>(Part::Skin)];
+  for (std::uint32_t i = skin.begin; i < skin.end; ++i) {
+    if (im.info[i].zone != Zone::Skin) continue;
+    const glm::vec3 p = m.positions_mm[i];
+    if (p.z > nose.z) nose = p;
+    if (std::abs(p.x) > 1.0f) continue;
+    if (p.y < -20.0f && p.y > -70.0f && p.z > -20.0f && (chin.z < -1e8f || p.y < chin.y)) chin = p;
+    if (p.y > 65.0f && p.y < 90.0f && p.z > brow.z) brow = p;
+  }
+  a.chin_mm = chin;
+  a.nose_tip_mm = nose;
+  a.brow_mm = brow;
+  a.bounds_min_mm = glm::vec3(1e9f);
+  a.bounds_max_mm = glm::vec3(-1e9f);
+  for (const glm::vec3& p : m.positions_mm) {
+    a.bounds_min_mm = glm::min(a.bounds_min_mm, p);
+    a.bounds_max_mm = glm::max(a.bounds_max_mm, p);
+  }
+}
+
+}  // namespace
+
+Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
+  Impl& im = *impl_;
+  for (const ParameterSpec& spec : set.parameters()) {
+    int found = -1;
+    for (std::size_t k = 0; k < kParamCount; ++k)
+      if (spec.name == param_name(static_cast<Param>(k))) found = static_cast<int>(k);
+    if (found < 0) {
+      const std::string src = set.source_path().empty() ? set.name() : set.source_path().string();
+      throw InputError(src, "parameters." + spec.name + ": the head has no such parameter (known: jaw_rotation, "
+                            "jaw_thrust, mouth_width, lip_protrusion, lip_rounding, lip_retraction, upper_lip_raise, "
+                            "lower_lip_raise, lower_lip_tuck, lower_lip_roll, cheek_hollow, philtrum_indent, "
+                            "tongue_tip_height, tongue_tip_advance, tongue_body_height, tongue_body_advance)");
+    }
+    im.set_to_param.push_back(found);
+    im.neutral_values.push_back(spec.neutral);
+  }
+  Builder b;
+  build_skin(b, im);
+  build_teeth(b, im);
+  build_gums(b, im);
+  build_tongue(b, im);
+  build_eyes(b, im);
+  im.base = b.flatten();
+  im.info = std::move(b.info);
+  // Triangle ranges per part follow from the vertex ranges (faces were added part by part).
+  std::uint32_t tri = 0;
+  const std::size_t nt = im.base.triangle_count();
+  for (std::size_t part = 0; part < kPartCount; ++part) {
+    const Range vr = im.part_vertices[part];
+    const std::uint32_t first = tri;
+    while (tri < nt && im.base.indices[3 * tri] >= vr.begin && im.base.indices[3 * tri] < vr.end) ++tri;
+    im.part_triangles[part] = Range{first, tri};
+  }
+  build_fields(im);
+  im.deform_params(im.to_params(im.neutral_values), im.neutral);
+  measure_landmarks(im);
+}
+
+Head::~Head() = default;
+Head::Head(Head&&) noexcept = default;
+Head& Head::operator=(Head&&) noexcept = default;
+
+const HeadMesh& Head::neutral() const { return impl_->neutral; }
+
+void Head::deform(std::span<const double> values, HeadMesh& out) const {
+  impl_->deform_params(impl_->to_params(values), out);
+}
+
+glm::vec3 Head::mouth_centre_mm() const { return impl_->anatomy.mouth_centre_mm; }
+glm::vec3 Head::eye_centre_mm(bool right) const { return impl_->anatomy.eye_centre_mm[right ? 0 : 1]; }
+glm::vec3 Head::chin_mm() const { return impl_->anatomy.chin_mm; }
+glm::vec3 Head::nose_tip_mm() const { return impl_->anatomy.nose_tip_mm; }
+glm::vec3 Head::brow_mm() const { return impl_->anatomy.brow_mm; }
+glm::vec3 Head::bounds_min_mm() const { return impl_->anatomy.bounds_min_mm; }
+glm::vec3 Head::bounds_max_mm() const { return impl_->anatomy.bounds_max_mm; }
+
+}  // namespace vl::head

@@ -1,0 +1,105 @@
+// Internals of vl::head::Head shared by the builder, the deformation and the geometric tests.
+//
+// The mesh is assembled in parts (skin first, then teeth, tongue, eyes); each part is a
+// contiguous range of vertices and triangles of the flattened HeadMesh. The skin is one
+// closed genus-0 surface built as rings around the mouth (see skin.cpp); its vertices carry
+// their ring/column so that the parameter fields (fields.cpp) can tell lips from skin.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "visemelab/head/head.hpp"
+
+namespace vl::head {
+
+/// The parameters the head knows, in this order (docs/formats/head.md).
+enum class Param : std::uint8_t {
+  JawRotation, JawThrust, MouthWidth, LipProtrusion, LipRounding, LipRetraction, UpperLipRaise,
+  LowerLipRaise, LowerLipTuck, LowerLipRoll, CheekHollow, PhiltrumIndent, TongueTipHeight,
+  TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, Count
+};
+inline constexpr std::size_t kParamCount = static_cast<std::size_t>(Param::Count);
+const char* param_name(Param p);
+
+/// Parts in build order (the mesh holds them as consecutive vertex and triangle ranges).
+enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Count };
+inline constexpr std::size_t kPartCount = static_cast<std::size_t>(Part::Count);
+
+/// Where a skin vertex lies along its column (from the cavity pole out to the back pole).
+enum class Zone : std::uint8_t { CavityPole, Cavity, InnerLip, Contact, OuterLip, Border, Skin, BackPole, NotSkin };
+
+struct VertexInfo {
+  Part part = Part::Skin;
+  Zone zone = Zone::NotSkin;
+  int ring = -1;       ///< skin ring index (0 = first cavity ring), -1 for poles and other parts
+  int column = -1;     ///< skin column 0..columns-1
+  float phi = 0.0f;    ///< column angle: 0 = right mouth corner (+x), pi/2 = upper lip midline
+};
+
+struct Range { std::uint32_t begin = 0, end = 0; std::uint32_t size() const { return end - begin; } };
+
+/// The skin's ring layout (skin.cpp).
+struct SkinLayout {
+  int columns = 0;
+  int cavity_rings = 0, inner_rings = 0, outer_rings = 0, skin_rings = 0;
+  int contact_ring = 0;  ///< ring index of the lip contact loop
+  int border_ring = 0;   ///< ring index of the vermilion border
+  std::uint32_t ring_vertex(int ring, int column) const {  // vertex index (after the cavity pole)
+    return 1u + static_cast<std::uint32_t>(ring * columns + column);
+  }
+};
+
+/// Fixed geometry the fields and tests need (mm, sculpt base = every parameter 0).
+struct Anatomy {
+  glm::vec3 jaw_pivot_mm{0.0f, 35.0f, -88.0f};   ///< jaw rotation axis is parallel to x through here
+  glm::vec3 mouth_centre_mm{0.0f, 0.0f, 0.0f};  // measured after the build
+  std::array<glm::vec3, 2> eye_centre_mm{glm::vec3{-32.0f, 62.0f, -29.0f}, glm::vec3{32.0f, 62.0f, -29.0f}};
+  float eye_radius_mm = 12.0f;
+  glm::vec3 chin_mm{0.0f}, nose_tip_mm{0.0f}, brow_mm{0.0f};   // measured after the build
+  glm::vec3 bounds_min_mm{0.0f}, bounds_max_mm{0.0f};
+  // Teeth landmarks (midline incisal edges, labial face).
+  glm::vec3 upper_incisal_edge_mm{0.0f, -0.5f, -8.5f};
+  glm::vec3 lower_incisal_edge_mm{0.0f, 2.0f, -10.75f};
+  glm::vec3 tongue_tip_mm{0.0f, -1.0f, -16.5f};
+};
+
+/// A sparse per-vertex term: vertex += value[param] * vector.
+struct FieldEntry {
+  std::uint8_t param;
+  glm::vec3 vector;
+};
+
+struct Head::Impl {
+  HeadMesh base;      ///< every parameter at 0 (the sculpt)
+  HeadMesh neutral;   ///< every parameter at the set's neutral
+  std::vector<VertexInfo> info;
+  std::array<Range, kPartCount> part_vertices{}, part_triangles{};
+  SkinLayout skin;
+  Anatomy anatomy;
+
+  // Deformation, computed once: CSR rows of linear terms, then the jaw rotation blend.
+  std::vector<std::uint32_t> row_start;   ///< size vertices+1
+  std::vector<FieldEntry> entries;
+  std::vector<float> jaw_weight;          ///< 0..1 per vertex
+  std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
+  std::vector<double> neutral_values;     ///< set order
+
+  /// Deforms with values indexed by Param (not set order).
+  void deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const;
+  std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
+};
+
+/// The signed distance of the sculpted head surface (negative inside), sculpt.cpp.
+double head_sdf(const glm::dvec3& p);
+/// Outermost crossing of the head surface along the ray from `origin` in direction `dir`.
+glm::dvec3 project_to_surface(const glm::dvec3& origin, const glm::dvec3& dir);
+
+/// Recomputes area-weighted vertex normals of `mesh` (positions and indices given).
+void compute_normals(HeadMesh& mesh);
+
+}  // namespace vl::head

@@ -1,0 +1,469 @@
+// Geometric tests of the canonical head on the mesh itself (not pictures), with the bundled
+// baseline parameter set. Definitions used here are documented in docs/formats/head.md.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <glm/geometric.hpp>
+
+#include "head_impl.hpp"
+#include "visemelab/common/error.hpp"
+
+namespace vl::head {
+namespace {
+
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+const ParameterSet& baseline() {
+  static const ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/baseline.json");
+  return set;
+}
+const Head& head() {
+  static const Head h(baseline());
+  return h;
+}
+std::vector<double> targets(Phoneme p) {
+  std::vector<double> v;
+  for (std::size_t k = 0; k < baseline().parameter_count(); ++k) v.push_back(baseline().definition(p, k).target);
+  return v;
+}
+std::vector<double> neutral_with(const std::string& name, double value) {
+  std::vector<double> v = head().impl().neutral_values;
+  v[baseline().index_of(name).value()] = value;
+  return v;
+}
+HeadMesh deformed(const std::vector<double>& values) {
+  HeadMesh m = head().neutral();
+  head().deform(values, m);
+  return m;
+}
+const Range& part(Part p) { return head().impl().part_vertices[static_cast<std::size_t>(p)]; }
+const Range& part_tris(Part p) { return head().impl().part_triangles[static_cast<std::size_t>(p)]; }
+
+struct ClosedCheck {
+  bool all_faces_added = true;
+  std::size_t boundary_halfedges = 0, non_manifold_vertices = 0;
+  long euler = 0;
+  double volume = 0.0;
+};
+/// Rebuilds one part in OpenMesh and checks it is a closed, consistently oriented 2-manifold.
+ClosedCheck check_closed(const HeadMesh& m, Part p) {
+  const Range vr = part(p), tr = part_tris(p);
+  OMesh om;
+  std::vector<OMesh::VertexHandle> vh;
+  for (std::uint32_t i = vr.begin; i < vr.end; ++i)
+    vh.push_back(om.add_vertex(OMesh::Point(m.positions_mm[i].x, m.positions_mm[i].y, m.positions_mm[i].z)));
+  ClosedCheck c;
+  for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
+    const std::uint32_t* idx = &m.indices[3 * t];
+    // add_face refuses complex edges and inconsistent orientation.
+    if (!om.add_face(vh[idx[0] - vr.begin], vh[idx[1] - vr.begin], vh[idx[2] - vr.begin]).is_valid()) c.all_faces_added = false;
+    const glm::dvec3 a(m.positions_mm[idx[0]]), b(m.positions_mm[idx[1]]), d(m.positions_mm[idx[2]]);
+    c.volume += glm::dot(a, glm::cross(b, d)) / 6.0;
+  }
+  for (const auto h : om.halfedges()) c.boundary_halfedges += om.is_boundary(h) ? 1 : 0;
+  for (const auto v : om.vertices()) c.non_manifold_vertices += om.is_manifold(v) ? 0 : 1;
+  c.euler = static_cast<long>(om.n_vertices()) - static_cast<long>(om.n_edges()) + static_cast<long>(om.n_faces());
+  return c;
+}
+
+TEST(head_mesh, triangle_count_in_range) {
+  const std::size_t n = head().neutral().triangle_count();
+  EXPECT_GE(n, 10000u);
+  EXPECT_LE(n, 60000u);
+  EXPECT_EQ(head().neutral().positions_mm.size(), head().neutral().normals.size());
+  EXPECT_EQ(head().neutral().positions_mm.size(), head().neutral().materials.size());
+}
+
+TEST(head_mesh, skin_is_closed_genus0_manifold_with_outward_normals) {
+  const HeadMesh& m = head().neutral();
+  const ClosedCheck c = check_closed(m, Part::Skin);
+  EXPECT_TRUE(c.all_faces_added);
+  EXPECT_EQ(c.boundary_halfedges, 0u);
+  EXPECT_EQ(c.non_manifold_vertices, 0u);
+  EXPECT_EQ(c.euler, 2);  // sphere topology: the mouth is a pocket, not a hole
+  // Outward orientation: positive enclosed volume, of the order of a head (litres).
+  EXPECT_GT(c.volume, 2.0e6);
+  EXPECT_LT(c.volume, 8.0e6);
+  // Vertex normals agree with the outward orientation: on the cranium they point away from the
+  // head's centre.
+  const glm::vec3 centre(0, 90, -95);
+  std::size_t checked = 0, outward = 0;
+  for (std::uint32_t i = part(Part::Skin).begin; i < part(Part::Skin).end; ++i) {
+    if (m.positions_mm[i].y < 110.0f) continue;
+    ++checked;
+    outward += glm::dot(m.normals[i], m.positions_mm[i] - centre) > 0.0f ? 1 : 0;
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_EQ(outward, checked);
+}
+
+TEST(head_mesh, other_parts_are_closed_and_outward) {
+  for (Part p : {Part::UpperTeeth, Part::LowerTeeth, Part::UpperGums, Part::LowerGums, Part::Tongue, Part::EyeRight, Part::EyeLeft}) {
+    const ClosedCheck c = check_closed(head().neutral(), p);
+    EXPECT_TRUE(c.all_faces_added) << static_cast<int>(p);
+    EXPECT_EQ(c.boundary_halfedges, 0u) << static_cast<int>(p);
+    EXPECT_GT(c.volume, 0.0) << static_cast<int>(p);
+  }
+}
+
+TEST(head_mesh, materials_distinguish_lips_cavity_and_parts) {
+  const HeadMesh& m = head().neutral();
+  std::map<Material, std::size_t> count;
+  for (Material mat : m.materials) ++count[mat];
+  for (Material mat : {Material::Skin, Material::Lips, Material::Teeth, Material::Tongue, Material::Cavity,
+                       Material::EyeWhite, Material::Iris, Material::Pupil})
+    EXPECT_GT(count[mat], 20u) << static_cast<int>(mat);
+  // The vermilion lies round the mouth, the cavity behind the lips.
+  for (std::uint32_t i = part(Part::Skin).begin; i < part(Part::Skin).end; ++i) {
+    const glm::vec3 p = head().impl().base.positions_mm[i];
+    if (m.materials[i] == Material::Lips) {
+      EXPECT_LT(std::abs(p.x), 29.0f);
+      EXPECT_LT(std::abs(p.y), 16.0f);
+    }
+    if (m.materials[i] == Material::Cavity) {
+      EXPECT_LT(p.z, -5.0f);
+    }
+  }
+}
+
+TEST(head_teeth, incisor_dimensions_and_overbite) {
+  const HeadMesh& m = head().impl().base;  // sculpt: jaw closed
+  auto bbox_mid = [&](Part p, float& ymin, float& ymax, float& xw) {
+    ymin = 1e9f; ymax = -1e9f;
+    float xmin = 1e9f, xmax = -1e9f;
+    for (std::uint32_t i = part(p).begin; i < part(p).end; ++i) {
+      const glm::vec3 q = m.positions_mm[i];
+      if (q.x < 0.0f || q.z < -16.0f) continue;  // the right central incisor
+      if (p == Part::UpperTeeth && q.x > 9.0f) { continue; }
+      if (p == Part::LowerTeeth && q.x > 6.0f) { continue; }
+      ymin = std::min(ymin, q.y); ymax = std::max(ymax, q.y);
+      xmin = std::min(xmin, q.x); xmax = std::max(xmax, q.x);
+    }
+    xw = xmax - xmin;
+  };
+  float uy0, uy1, uw, ly0, ly1, lw;
+  bbox_mid(Part::UpperTeeth, uy0, uy1, uw);
+  bbox_mid(Part::LowerTeeth, ly0, ly1, lw);
+  EXPECT_NEAR(uy1 - uy0, 10.0f, 1.0f);  // upper central incisor about 10 mm tall
+  EXPECT_NEAR(uw, 8.5f, 0.6f);          // and 8-9 mm wide
+  EXPECT_GE(ly1 - uy0, 2.0f);           // upper overlaps lower by 2-3 mm at closure
+  EXPECT_LE(ly1 - uy0, 3.0f);
+  float xmin = 1e9f, xmax = -1e9f;
+  for (std::uint32_t i = part(Part::UpperTeeth).begin; i < part(Part::UpperTeeth).end; ++i) {
+    xmin = std::min(xmin, m.positions_mm[i].x); xmax = std::max(xmax, m.positions_mm[i].x);
+  }
+  EXPECT_NEAR(xmax - xmin, 52.0f, 5.0f);  // arch about 50 mm wide at the molars
+}
+
+/// Is skin vertex i part of one lip (upper or lower side) near the midline? `front_only` keeps
+/// the contact loop and the outer vermilion; otherwise the inner lip and border count too.
+bool is_lip_vertex(const HeadMesh& m, std::uint32_t i, bool upper, float half_width, bool front_only) {
+  const VertexInfo& v = head().impl().info[i];
+  if (v.part != Part::Skin) return false;
+  const bool front = v.zone == Zone::Contact || v.zone == Zone::OuterLip;
+  const bool lip = front || v.zone == Zone::InnerLip || v.zone == Zone::Border;
+  if (!(front_only ? front : lip)) return false;
+  const float s = std::sin(v.phi);
+  if (upper ? s < 0.3f : s > -0.3f) return false;
+  return std::abs(m.positions_mm[i].x) <= half_width;
+}
+std::vector<glm::vec3> lip_points(const HeadMesh& m, bool upper, float half_width, bool front_only) {
+  std::vector<glm::vec3> out;
+  for (std::uint32_t i = part(Part::Skin).begin; i < part(Part::Skin).end; ++i)
+    if (is_lip_vertex(m, i, upper, half_width, front_only)) out.push_back(m.positions_mm[i]);
+  return out;
+}
+/// Triangles with all three corners on one lip.
+std::vector<std::array<glm::vec3, 3>> lip_triangles(const HeadMesh& m, bool upper, float half_width) {
+  std::vector<std::array<glm::vec3, 3>> out;
+  const Range tr = part_tris(Part::Skin);
+  for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
+    const std::uint32_t* idx = &m.indices[3 * t];
+    if (is_lip_vertex(m, idx[0], upper, half_width, false) && is_lip_vertex(m, idx[1], upper, half_width, false) &&
+        is_lip_vertex(m, idx[2], upper, half_width, false))
+      out.push_back({m.positions_mm[idx[0]], m.positions_mm[idx[1]], m.positions_mm[idx[2]]});
+  }
+  return out;
+}
+/// Distance from p to triangle abc (closest point by regions, Ericson 2005, 5.1.5).
+float point_triangle_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return glm::distance(p, a);
+  const glm::vec3 bp = p - b;
+  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return glm::distance(p, b);
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::distance(p, a + ab * (d1 / (d1 - d3)));
+  const glm::vec3 cp = p - c;
+  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return glm::distance(p, c);
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::distance(p, a + ac * (d2 / (d2 - d6)));
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return glm::distance(p, b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  const float denom = 1.0f / (va + vb + vc);
+  return glm::distance(p, a + ab * (vb * denom) + ac * (vc * denom));
+}
+
+TEST(head_lips, bilabials_close_without_passing_through) {
+  for (Phoneme ph : {Phoneme::P, Phoneme::B, Phoneme::M}) {
+    const HeadMesh m = deformed(targets(ph));
+    const auto up = lip_points(m, true, 12.0f, true), lo = lip_points(m, false, 12.0f, true);
+    // Closed: in every 2 mm slice across the midline region (|x| <= 10 mm) some lower-lip
+    // vermilion vertex lies within 0.5 mm of the upper lip's surface.
+    const auto up_tris = lip_triangles(m, true, 13.0f);
+    for (float x0 = -10.0f; x0 < 10.0f; x0 += 2.0f) {
+      float best = 1e9f;
+      for (const auto& b : lo) {
+        if (b.x < x0 || b.x > x0 + 2.0f) continue;
+        for (const auto& t : up_tris) best = std::min(best, point_triangle_distance(b, t[0], t[1], t[2]));
+      }
+      EXPECT_LE(best, 0.5f) << arpabet(ph) << " slice x=" << x0;
+    }
+    // Not passing through: no lower-lip front vertex lies more than 0.5 mm above the upper
+    // lip's underside at the same (x, z) (within 0.75 mm).
+    float worst = -1e9f;
+    glm::vec3 wa(0.0f), wb(0.0f);
+    for (const auto& b : lo)
+      for (const auto& a : up)
+        if (std::abs(a.x - b.x) < 0.75f && std::abs(a.z - b.z) < 0.75f && b.y - a.y > worst) {
+          worst = b.y - a.y;
+          wa = a; wb = b;
+        }
+    EXPECT_LE(worst, 0.5f) << arpabet(ph) << " upper (" << wa.x << ", " << wa.y << ", " << wa.z << ") below lower ("
+                           << wb.x << ", " << wb.y << ", " << wb.z << ")";
+  }
+}
+
+/// Vertical distance between the upper central incisors' lowest point and the lower centrals' highest.
+float incisor_gap(const HeadMesh& m) {
+  float upper_edge = 1e9f, lower_edge = -1e9f;
+  for (std::uint32_t i = part(Part::UpperTeeth).begin; i < part(Part::UpperTeeth).end; ++i)
+    if (std::abs(m.positions_mm[i].x) < 8.0f) upper_edge = std::min(upper_edge, m.positions_mm[i].y);
+  for (std::uint32_t i = part(Part::LowerTeeth).begin; i < part(Part::LowerTeeth).end; ++i)
+    if (std::abs(m.positions_mm[i].x) < 6.0f) lower_edge = std::max(lower_edge, m.positions_mm[i].y);
+  return upper_edge - lower_edge;
+}
+
+TEST(head_jaw, full_rotation_separates_incisors_by_10mm) {
+  const double max = baseline().parameters()[baseline().index_of("jaw_rotation").value()].max;
+  EXPECT_GE(incisor_gap(deformed(neutral_with("jaw_rotation", max))), 10.0f);
+  EXPECT_LT(incisor_gap(head().impl().base), -2.0f);  // closed: the upper overlap the lower
+}
+
+TEST(head_jaw, aa_opens_the_incisors_about_15_to_20mm) {
+  // DESIGN.md, speech extremes: inter-incisor distance about 15-20 mm for /aa/, measured edge
+  // to edge (the lowest point of the upper centrals to the highest of the lower centrals).
+  const HeadMesh m = deformed(targets(Phoneme::AA));
+  glm::vec3 upper(0, 1e9f, 0), lower(0, -1e9f, 0);
+  for (std::uint32_t i = part(Part::UpperTeeth).begin; i < part(Part::UpperTeeth).end; ++i)
+    if (std::abs(m.positions_mm[i].x) < 8.0f && m.positions_mm[i].y < upper.y) upper = m.positions_mm[i];
+  for (std::uint32_t i = part(Part::LowerTeeth).begin; i < part(Part::LowerTeeth).end; ++i)
+    if (std::abs(m.positions_mm[i].x) < 6.0f && m.positions_mm[i].y > lower.y) lower = m.positions_mm[i];
+  const float gap = glm::distance(upper, lower);
+  EXPECT_GT(gap, 13.0f);
+  EXPECT_LT(gap, 22.0f);
+}
+
+TEST(head_params, every_parameter_at_max_moves_a_vertex_1mm) {
+  const HeadMesh& n = head().neutral();
+  for (std::size_t k = 0; k < baseline().parameter_count(); ++k) {
+    const ParameterSpec& spec = baseline().parameters()[k];
+    const HeadMesh m = deformed(neutral_with(spec.name, spec.max));
+    float most = 0.0f;
+    for (std::size_t i = 0; i < m.positions_mm.size(); ++i) most = std::max(most, glm::distance(m.positions_mm[i], n.positions_mm[i]));
+    EXPECT_GE(most, 1.0f) << spec.name;
+  }
+}
+
+TEST(head_params, no_parameter_moves_the_skull) {
+  // Skull: skin with y >= 55 mm (brow and above) or z <= -100 mm (behind the ears), the eyes
+  // and the upper teeth. Exactly zero displacement for every parameter at min and max.
+  const HeadMesh& n = head().neutral();
+  const auto& im = head().impl();
+  std::vector<std::uint32_t> skull;
+  for (std::uint32_t i = 0; i < n.positions_mm.size(); ++i) {
+    const Part p = im.info[i].part;
+    const glm::vec3 q = n.positions_mm[i];
+    if ((p == Part::Skin && (q.y >= 55.0f || q.z <= -100.0f)) || p == Part::EyeLeft || p == Part::EyeRight || p == Part::UpperTeeth || p == Part::UpperGums)
+      skull.push_back(i);
+  }
+  ASSERT_GT(skull.size(), 8000u);
+  for (const ParameterSpec& spec : baseline().parameters())
+    for (double value : {spec.min, spec.max}) {
+      const HeadMesh m = deformed(neutral_with(spec.name, value));
+      std::size_t moved = 0;
+      for (std::uint32_t i : skull) moved += m.positions_mm[i] == n.positions_mm[i] ? 0 : 1;
+      EXPECT_EQ(moved, 0u) << spec.name << "=" << value;
+    }
+}
+
+/// Number of tooth (and gum) vertices inside the closed skin surface (in the lips' or face's flesh),
+/// by ray parity along +z against the skin triangles.
+std::size_t teeth_inside_skin(const HeadMesh& m, std::string* where) {
+  const Range st = part_tris(Part::Skin);
+  constexpr float cell = 2.0f, x0 = -100.0f, y0 = -130.0f;
+  constexpr int nx = 100, ny = 170;
+  std::vector<std::vector<std::uint32_t>> grid(nx * ny);
+  for (std::uint32_t t = st.begin; t < st.end; ++t) {
+    const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
+    if (std::max({a.z, b.z, c.z}) < -80.0f) continue;
+    const int i0 = std::clamp(static_cast<int>((std::min({a.x, b.x, c.x}) - x0) / cell), 0, nx - 1);
+    const int i1 = std::clamp(static_cast<int>((std::max({a.x, b.x, c.x}) - x0) / cell), 0, nx - 1);
+    const int j0 = std::clamp(static_cast<int>((std::min({a.y, b.y, c.y}) - y0) / cell), 0, ny - 1);
+    const int j1 = std::clamp(static_cast<int>((std::max({a.y, b.y, c.y}) - y0) / cell), 0, ny - 1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) grid[static_cast<std::size_t>(j * nx + i)].push_back(t);
+  }
+  std::size_t inside = 0;
+  for (Part p : {Part::UpperTeeth, Part::LowerTeeth, Part::UpperGums, Part::LowerGums})
+    for (std::uint32_t v = part(p).begin; v < part(p).end; ++v) {
+      // Gums count only in front (z > -25 mm: behind the lips); further back their roots may
+      // run into the cavity wall, which no camera sees.
+      const bool gum = p == Part::UpperGums || p == Part::LowerGums;
+      if (gum && head().impl().base.positions_mm[v].z < -25.0f) continue;
+      // A tiny irrational offset keeps the ray off mesh edges and vertices.
+      const glm::vec3 o = m.positions_mm[v] + glm::vec3(1.3e-4f, 1.7e-4f, 0.0f);
+      const int i = static_cast<int>((o.x - x0) / cell), j = static_cast<int>((o.y - y0) / cell);
+      if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
+      int crossings = 0;
+      for (std::uint32_t t : grid[static_cast<std::size_t>(j * nx + i)]) {
+        const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
+        const float d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+        if (d == 0.0f) continue;
+        const float wb = ((o.x - a.x) * (c.y - a.y) - (o.y - a.y) * (c.x - a.x)) / d;
+        const float wc = ((b.x - a.x) * (o.y - a.y) - (b.y - a.y) * (o.x - a.x)) / d;
+        if (wb < 0.0f || wc < 0.0f || wb + wc > 1.0f) continue;
+        if (a.z + wb * (b.z - a.z) + wc * (c.z - a.z) > o.z) ++crossings;
+      }
+      if (crossings % 2 == 1) {
+        if (where && inside == 0) {
+          const glm::vec3 q = m.positions_mm[v];
+          *where = "(" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " + std::to_string(q.z) + ")";
+        }
+        ++inside;
+      }
+    }
+  return inside;
+}
+
+TEST(head_teeth, never_poke_through_the_lips_at_any_target) {
+  std::vector<std::vector<double>> cases{head().impl().neutral_values};
+  std::vector<std::string> names{"neutral"};
+  for (std::size_t k = 0; k < kPhonemeCount; ++k) {
+    cases.push_back(targets(static_cast<Phoneme>(k)));
+    names.push_back(std::string(arpabet(static_cast<Phoneme>(k))));
+  }
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    std::string where;
+    EXPECT_EQ(teeth_inside_skin(deformed(cases[c]), &where), 0u) << names[c] << " first at " << where;
+  }
+}
+
+TEST(head_teeth, never_poke_through_the_lips_with_the_revised_set) {
+  const ParameterSet revised = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/revised.json");
+  const Head h(revised);
+  for (std::size_t k = 0; k < kPhonemeCount; ++k) {
+    std::vector<double> v;
+    for (std::size_t j = 0; j < revised.parameter_count(); ++j) v.push_back(revised.definition(static_cast<Phoneme>(k), j).target);
+    HeadMesh m = h.neutral();
+    h.deform(v, m);
+    std::string where;
+    EXPECT_EQ(teeth_inside_skin(m, &where), 0u) << arpabet(static_cast<Phoneme>(k)) << " first at " << where;
+  }
+}
+
+TEST(head_teeth, inside_skin_check_detects_a_tooth_in_the_lip) {
+  // The check above must be able to fail: push the upper teeth 9 mm forward into the upper lip.
+  HeadMesh m = head().neutral();
+  for (std::uint32_t v = part(Part::UpperTeeth).begin; v < part(Part::UpperTeeth).end; ++v) m.positions_mm[v].z += 9.0f;
+  EXPECT_GT(teeth_inside_skin(m, nullptr), 50u);
+}
+
+TEST(head_lips, f_tucks_lower_lip_under_upper_incisors) {
+  const HeadMesh m = deformed(targets(Phoneme::F));
+  const auto lower = lip_points(m, false, 8.0f, false);
+  float closest = 1e9f, lip_top = -1e9f, edge = 1e9f;
+  for (std::uint32_t v = part(Part::UpperTeeth).begin; v < part(Part::UpperTeeth).end; ++v)
+    if (std::abs(m.positions_mm[v].x) <= 8.0f) edge = std::min(edge, m.positions_mm[v].y);
+  const Range tr = part_tris(Part::UpperTeeth);
+  for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
+    const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
+    if (std::abs(a.x) > 9.0f) continue;  // the central incisors
+    for (const auto& l : lower) closest = std::min(closest, point_triangle_distance(l, a, b, c));
+  }
+  for (const auto& l : lower) lip_top = std::max(lip_top, l.y);
+  EXPECT_LE(closest, 1.0f);         // the lower lip touches the upper incisors
+  EXPECT_GE(lip_top, edge - 1.0f);  // and reaches up to (or above) their incisal edge
+}
+
+TEST(head_tongue, th_puts_tip_between_the_incisors) {
+  const HeadMesh m = deformed(targets(Phoneme::TH));
+  glm::vec3 tip(0, 0, -1e9f);
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v)
+    if (m.positions_mm[v].z > tip.z) tip = m.positions_mm[v];
+  float upper_edge = 1e9f, upper_front = -1e9f, lower_edge = -1e9f, lower_front = -1e9f;
+  for (std::uint32_t v = part(Part::UpperTeeth).begin; v < part(Part::UpperTeeth).end; ++v)
+    if (std::abs(m.positions_mm[v].x) < 8.0f) {
+      upper_edge = std::min(upper_edge, m.positions_mm[v].y);
+      upper_front = std::max(upper_front, m.positions_mm[v].z);
+    }
+  for (std::uint32_t v = part(Part::LowerTeeth).begin; v < part(Part::LowerTeeth).end; ++v)
+    if (std::abs(m.positions_mm[v].x) < 6.0f) {
+      lower_edge = std::max(lower_edge, m.positions_mm[v].y);
+      lower_front = std::max(lower_front, m.positions_mm[v].z);
+    }
+  EXPECT_GT(tip.z, lower_front);        // past the lower incisors
+  EXPECT_GT(tip.z, upper_front - 2.0f); // out to the upper incisors' front face
+  EXPECT_LT(tip.y, upper_edge + 1.0f);  // at the height of the gap between the edges
+  EXPECT_GT(tip.y, lower_edge - 1.0f);
+  EXPECT_LT(std::abs(tip.x), 1.0f);
+}
+
+TEST(head_api, unknown_parameter_is_input_error) {
+  nlohmann::ordered_json doc = baseline().to_json();
+  doc["parameters"]["ear_wiggle"] = {{"min", 0.0}, {"max", 1.0}, {"neutral", 0.0}, {"unit", "fraction"}};
+  const ParameterSet odd = ParameterSet::from_json(doc, "odd.json");
+  try {
+    Head h(odd);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ear_wiggle"), std::string::npos) << e.what();
+  }
+}
+
+TEST(head_api, landmarks_frame_the_face) {
+  const glm::vec3 mouth = head().mouth_centre_mm();
+  const glm::vec3 r = head().eye_centre_mm(true), l = head().eye_centre_mm(false);
+  EXPECT_LT(r.x, 0.0f);  // the head's own right eye is on the viewer's left
+  EXPECT_GT(l.x, 0.0f);
+  EXPECT_NEAR(l.x - r.x, 64.0f, 6.0f);
+  EXPECT_GT(r.y - mouth.y, 50.0f);
+  EXPECT_LT(std::abs(mouth.y), 3.0f);
+  // Typical adult proportions (DESIGN.md): chin to brow ~120 mm, chin to top ~230 mm.
+  const glm::vec3 chin = head().chin_mm(), brow = head().brow_mm(), nose = head().nose_tip_mm();
+  EXPECT_NEAR(brow.y - chin.y, 120.0f, 15.0f);
+  EXPECT_NEAR(head().bounds_max_mm().y - chin.y, 230.0f, 20.0f);
+  EXPECT_NEAR(head().bounds_max_mm().x - head().bounds_min_mm().x, 150.0f, 15.0f);
+  EXPECT_GT(nose.z, mouth.z + 10.0f);
+  EXPECT_GT(nose.y, mouth.y + 15.0f);
+  EXPECT_LT(nose.y, r.y);
+}
+
+TEST(head_deform, neutral_equals_deform_of_neutral_values_and_is_repeatable) {
+  const HeadMesh a = deformed(head().impl().neutral_values);
+  EXPECT_EQ(a.positions_mm, head().neutral().positions_mm);
+  HeadMesh b = head().neutral();
+  head().deform(targets(Phoneme::AA), b);
+  head().deform(head().impl().neutral_values, b);
+  EXPECT_EQ(b.positions_mm, head().neutral().positions_mm);
+}
+
+}  // namespace
+}  // namespace vl::head

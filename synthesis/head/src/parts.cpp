@@ -1,0 +1,290 @@
+// Teeth, tongue and eyes: separate closed meshes inside the mouth pocket and the eye openings,
+// plus the Builder's OpenMesh plumbing.
+//
+// Teeth (typical adult dimensions, ../shared/DESIGN.md): 7 per quadrant placed by arc length
+// along parabolic arches; upper central incisors 10 mm tall and 8.5 mm wide, the upper incisal
+// edge 2.5 mm below the lower (overbite) and in front of it (overjet), arch about 54 mm wide
+// across the molars. Each tooth is a rounded box (superellipsoid) tapered to a thin incisal
+// edge for incisors. Tongue: an elongated rounded body with its tip resting behind the lower
+// incisors. Eyes: spheres of radius 12 mm with iris and pupil rings around the gaze axis (+z).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+
+#include "builder.hpp"
+
+namespace vl::head {
+namespace {
+
+using glm::dvec3;
+constexpr double kPi = std::numbers::pi;
+
+double smoothstep(double e0, double e1, double x) {
+  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+double signed_pow(double v, double e) { return std::copysign(std::pow(std::abs(v), e), v); }
+
+struct ToothSpec {
+  double width, height, thickness;  // mesio-distal, crown height, labio-lingual at the cervix (mm)
+  double edge_fraction;             // thickness at the edge / cervix (incisors are thin at the edge)
+  double tilt;                      // crown leans back by tilt * height (proclined incisors)
+  double edge_y;                    // y of the incisal / occlusal end (sculpt frame)
+};
+
+// Arch: tooth centres on z = z0 - k x^2 at the incisal level; returns the point at arc length s.
+struct Arch {
+  double z0, k;
+  void at(double s, double& x, double& z, dvec3& tangent, dvec3& outward) const {
+    // Integrate arc length numerically (fine steps; called a few dozen times).
+    double len = 0.0, xx = 0.0;
+    const double dx = 0.01;
+    while (len < s) {
+      const double slope = 2.0 * k * (xx + 0.5 * dx);
+      len += dx * std::sqrt(1.0 + slope * slope);
+      xx += dx;
+    }
+    x = xx;
+    z = z0 - k * xx * xx;
+    tangent = glm::normalize(dvec3(1.0, 0.0, -2.0 * k * xx));
+    outward = glm::normalize(dvec3(2.0 * k * xx, 0.0, 1.0));
+  }
+};
+
+// Upper: central, lateral, canine, 2 premolars, 2 molars. Edge heights rise towards the back.
+const ToothSpec kUpper[] = {{8.5, 10.0, 7.0, 0.22, 0.25, -0.5}, {6.5, 9.0, 6.0, 0.25, 0.22, 0.1},
+                           {7.5, 10.0, 8.0, 0.45, 0.12, -0.3}, {7.0, 8.0, 9.0, 0.8, 0.05, 1.0},
+                           {6.5, 7.5, 9.0, 0.8, 0.05, 1.5},    {10.0, 7.0, 10.0, 0.85, 0.0, 2.0},
+                           {9.5, 6.5, 10.0, 0.85, 0.0, 2.6}};
+const ToothSpec kLower[] = {{5.5, 9.0, 6.0, 0.25, 0.2, 2.0},   {6.0, 9.5, 6.0, 0.25, 0.18, 2.2},
+                           {7.0, 11.0, 7.5, 0.45, 0.1, 2.0},  {7.0, 8.0, 8.0, 0.8, 0.05, 0.8},
+                           {7.0, 8.0, 8.5, 0.8, 0.05, 1.2},   {11.0, 7.5, 10.0, 0.85, 0.0, 1.7},
+                           {10.5, 7.0, 10.0, 0.85, 0.0, 2.3}};
+const Arch kUpperArch{-9.35, 0.08};
+const Arch kLowerArch{-11.5, 0.09};
+
+void add_tooth(Builder& b, const Arch& arch, double s_centre, const ToothSpec& t, bool upper, bool mirror, Part part) {
+  double x, z;
+  dvec3 tan, out;
+  arch.at(s_centre, x, z, tan, out);
+  if (mirror) { x = -x; tan.z = -tan.z; out.x = -out.x; tan = -tan; }
+  const dvec3 edge_centre(x, t.edge_y, z);
+  const dvec3 up(0, upper ? 1 : -1, 0);
+  const int rings = 9, cols = 12;
+  Builder::Grid g;
+  auto point = [&](double a, double bb) {  // a: 0 at the edge pole .. pi at the cervical pole
+    const double sx = signed_pow(std::sin(a) * std::cos(bb), 0.55);
+    const double sz = signed_pow(std::sin(a) * std::sin(bb), 0.55);
+    const double sy = signed_pow(-std::cos(a), 0.7);
+    const double h = 0.5 * (sy + 1.0) * t.height;
+    const double thick = t.thickness * (t.edge_fraction + (1.0 - t.edge_fraction) * smoothstep(0.0, 0.75, h / t.height));
+    return edge_centre + up * h + tan * (0.5 * t.width * sx) + out * (0.5 * thick * sz - t.tilt * h);
+  };
+  g.pole0 = point(0.0, 0.0);
+  g.pole1 = point(kPi, 0.0);
+  for (int r = 0; r < rings; ++r) {
+    std::vector<dvec3> ring;
+    const double a = kPi * (r + 1.0) / (rings + 1.0);
+    for (int c = 0; c < cols; ++c) ring.push_back(point(a, 2.0 * kPi * c / cols));
+    g.rings.push_back(std::move(ring));
+  }
+  VertexInfo vi;
+  vi.part = part;
+  b.add_closed_grid(g, [](int, int) { return Material::Teeth; }, [vi](int, int) { return vi; });
+}
+
+}  // namespace
+
+std::uint32_t Builder::add_vertex(const glm::dvec3& p, Material m, const VertexInfo& vi) {
+  mesh.add_vertex(OMesh::Point(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)));
+  info.push_back(vi);
+  material.push_back(m);
+  return static_cast<std::uint32_t>(info.size() - 1);
+}
+
+void Builder::add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  const auto fh = mesh.add_face(OMesh::VertexHandle(static_cast<int>(a)), OMesh::VertexHandle(static_cast<int>(b)),
+                                OMesh::VertexHandle(static_cast<int>(c)));
+  if (!fh.is_valid()) throw std::logic_error("head mesh: OpenMesh refused a non-manifold triangle");
+}
+
+HeadMesh Builder::flatten() const {
+  HeadMesh out;
+  out.positions_mm.reserve(mesh.n_vertices());
+  for (const auto vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    out.positions_mm.emplace_back(p[0], p[1], p[2]);
+  }
+  out.materials = material;
+  out.indices.reserve(mesh.n_faces() * 3);
+  for (const auto fh : mesh.faces()) {
+    auto h = mesh.halfedge_handle(fh);
+    for (int k = 0; k < 3; ++k) {  // the face's own loop: the order it was added in
+      out.indices.push_back(static_cast<std::uint32_t>(mesh.to_vertex_handle(h).idx()));
+      h = mesh.next_halfedge_handle(h);
+    }
+  }
+  compute_normals(out);
+  return out;
+}
+
+double signed_volume(const Builder::Grid& g) {
+  const int n = static_cast<int>(g.rings.size()), m = static_cast<int>(g.rings.front().size());
+  auto at = [&](int r, int c) { return g.rings[static_cast<std::size_t>(r)][static_cast<std::size_t>(c % m)]; };
+  auto vol = [](const dvec3& a, const dvec3& b, const dvec3& c) { return glm::dot(a, glm::cross(b, c)) / 6.0; };
+  double v = 0.0;
+  for (int c = 0; c < m; ++c) v += vol(g.pole0, at(0, c), at(0, c + 1));
+  for (int r = 0; r + 1 < n; ++r)
+    for (int c = 0; c < m; ++c) v += vol(at(r, c), at(r + 1, c), at(r + 1, c + 1)) + vol(at(r, c), at(r + 1, c + 1), at(r, c + 1));
+  for (int c = 0; c < m; ++c) v += vol(at(n - 1, c), g.pole1, at(n - 1, c + 1));
+  return v;
+}
+
+void build_teeth(Builder& b, Head::Impl& impl) {
+  for (int jaw = 0; jaw < 2; ++jaw) {
+    const bool is_upper = jaw == 0;
+    const Part part = is_upper ? Part::UpperTeeth : Part::LowerTeeth;
+    const std::uint32_t first = static_cast<std::uint32_t>(b.info.size());
+    const ToothSpec* specs = is_upper ? kUpper : kLower;
+    const Arch& arch = is_upper ? kUpperArch : kLowerArch;
+    for (int side = 0; side < 2; ++side) {
+      double s = 0.0;
+      for (int k = 0; k < 7; ++k) {
+        add_tooth(b, arch, s + 0.5 * specs[k].width, specs[k], is_upper, side == 1, part);
+        s += specs[k].width;
+      }
+    }
+    impl.part_vertices[static_cast<std::size_t>(part)] = Range{first, static_cast<std::uint32_t>(b.info.size())};
+  }
+}
+
+void build_gums(Builder& b, Head::Impl& impl) {
+  // A closed band along each arch over the necks of the teeth: elliptical cross-sections
+  // (0.6 mm proud of the crown's labial face, 6 mm high) from the last molar on one side to the
+  // last molar on the other, capped at both ends.
+  for (int jaw = 0; jaw < 2; ++jaw) {
+    const bool is_upper = jaw == 0;
+    const ToothSpec* specs = is_upper ? kUpper : kLower;
+    const Arch& arch = is_upper ? kUpperArch : kLowerArch;
+    double total = 0.0;
+    for (int k = 0; k < 7; ++k) total += specs[k].width;
+    auto spec_at = [&](double s) {  // linear between tooth centres
+      double start = 0.0;
+      for (int k = 0; k < 7; ++k) {
+        const double centre = start + 0.5 * specs[k].width;
+        if (s <= centre || k == 6) {
+          if (k == 0 || s >= centre) return specs[k];
+          const ToothSpec& a = specs[k - 1];
+          const double ca = start - 0.5 * a.width, t = (s - ca) / (centre - ca);
+          ToothSpec m = a;
+          m.height = a.height + t * (specs[k].height - a.height);
+          m.thickness = a.thickness + t * (specs[k].thickness - a.thickness);
+          m.tilt = a.tilt + t * (specs[k].tilt - a.tilt);
+          m.edge_y = a.edge_y + t * (specs[k].edge_y - a.edge_y);
+          return m;
+        }
+        start += specs[k].width;
+      }
+      return specs[6];
+    };
+    const int stations = 70, cols = 14;
+    const dvec3 up(0, is_upper ? 1 : -1, 0);
+    Builder::Grid g;
+    auto station = [&](double s, dvec3& centre, dvec3& tangent, dvec3& out, ToothSpec& t) {
+      double x, z;
+      arch.at(std::abs(s), x, z, tangent, out);
+      if (s < 0) { x = -x; tangent.z = -tangent.z; out.x = -out.x; tangent = -tangent; }
+      t = spec_at(std::abs(s));
+      const double h = t.height + 1.0;  // band centre 1 mm beyond the crown's neck
+      centre = dvec3(x, t.edge_y, z) + up * h - out * (t.tilt * h);
+    };
+    const double end = total - 1.0;
+    for (int r = 0; r < stations; ++r) {
+      const double s = -end + 2.0 * end * r / (stations - 1);
+      dvec3 c, tan, out;
+      ToothSpec t;
+      station(s, c, tan, out, t);
+      std::vector<dvec3> ring;
+      for (int k = 0; k < cols; ++k) {
+        const double a = 2.0 * kPi * k / cols;
+        ring.push_back(c + out * ((0.5 * t.thickness * 0.9 + 0.6) * std::cos(a)) + up * (3.0 * std::sin(a)));
+      }
+      g.rings.push_back(std::move(ring));
+    }
+    dvec3 c, tan, out;
+    ToothSpec t;
+    station(-end, c, tan, out, t);
+    g.pole0 = c + tan * 1.5;  // tangent points away from the midline on both sides
+    station(end, c, tan, out, t);
+    g.pole1 = c + tan * 1.5;
+    VertexInfo vi;
+    vi.part = is_upper ? Part::UpperGums : Part::LowerGums;
+    impl.part_vertices[static_cast<std::size_t>(vi.part)] =
+        b.add_closed_grid(g, [](int, int) { return Material::Gums; }, [vi](int, int) { return vi; });
+  }
+}
+
+void build_tongue(Builder& b, Head::Impl& impl) {
+  const dvec3 tip = dvec3(impl.anatomy.tongue_tip_mm);
+  const double length = 55.0;
+  const int rings = 26, cols = 28;
+  Builder::Grid g;
+  g.pole0 = tip;
+  for (int r = 0; r < rings; ++r) {
+    const double s = (r + 1.0) / (rings + 1.0);
+    const double front = std::sqrt(1.0 - std::pow(1.0 - std::min(s / 0.3, 1.0), 2));
+    const double back = std::sqrt(std::max(0.0, 1.0 - std::pow(std::max(0.0, (s - 0.8) / 0.2), 2)));
+    const double w = (12.0 + 5.0 * s) * front * back;
+    const double h = (4.0 + 4.5 * s) * front * back;
+    const double yc = tip.y - 5.0 * s - 1.5 * (1.0 - front);
+    const double z = tip.z - length * s;
+    std::vector<dvec3> ring;
+    for (int c = 0; c < cols; ++c) {
+      const double a = 2.0 * kPi * c / cols;
+      const double sy = std::sin(a);
+      ring.emplace_back(w * signed_pow(std::cos(a), 0.8), yc + h * (sy > 0 ? signed_pow(sy, 0.7) : 1.3 * sy), z);
+    }
+    g.rings.push_back(std::move(ring));
+  }
+  g.pole1 = dvec3(0.0, tip.y - 6.0, tip.z - length);
+  VertexInfo vi;
+  vi.part = Part::Tongue;
+  impl.part_vertices[static_cast<std::size_t>(Part::Tongue)] =
+      b.add_closed_grid(g, [](int, int) { return Material::Tongue; }, [vi](int, int) { return vi; });
+}
+
+void build_eyes(Builder& b, Head::Impl& impl) {
+  // Ring polar angles from the gaze axis (deg); pupil to 11.5, iris to 29.5.
+  const double alpha_deg[] = {3, 6, 9, 11.5, 14, 18, 22, 26, 29.5, 33, 40, 50, 62, 75, 90, 110, 130, 150, 168};
+  const int cols = 32;
+  for (int e = 0; e < 2; ++e) {
+    const Part part = e == 0 ? Part::EyeRight : Part::EyeLeft;
+    const dvec3 c = dvec3(impl.anatomy.eye_centre_mm[static_cast<std::size_t>(e)]);
+    const double r = impl.anatomy.eye_radius_mm;
+    Builder::Grid g;
+    g.pole0 = c + dvec3(0, 0, r);
+    g.pole1 = c - dvec3(0, 0, r);
+    for (double ad : alpha_deg) {
+      const double a = ad * kPi / 180.0;
+      std::vector<dvec3> ring;
+      for (int k = 0; k < cols; ++k) {
+        const double t = 2.0 * kPi * k / cols;
+        ring.push_back(c + r * dvec3(std::sin(a) * std::cos(t), std::sin(a) * std::sin(t), std::cos(a)));
+      }
+      g.rings.push_back(std::move(ring));
+    }
+    auto material_of = [&](int ring, int) {
+      if (ring < 0) return Material::Pupil;
+      const double ad = ring < static_cast<int>(std::size(alpha_deg)) ? alpha_deg[ring] : 180.0;
+      return ad <= 11.5 ? Material::Pupil : ad <= 29.5 ? Material::Iris : Material::EyeWhite;
+    };
+    VertexInfo vi;
+    vi.part = part;
+    impl.part_vertices[static_cast<std::size_t>(part)] = b.add_closed_grid(g, material_of, [vi](int, int) { return vi; });
+  }
+}
+
+}  // namespace vl::head
