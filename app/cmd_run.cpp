@@ -1,3 +1,4 @@
+// visemelab-requires: vl_runner
 // `visemelab run`: one participant's session in a window (issue 4 §2). Glue over vl_runner.
 #include <memory>
 #include <regex>

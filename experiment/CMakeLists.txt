@@ -1,1 +1,26 @@
-# experiment: see README in this folder.
+# vl_experiment: counterbalanced plans, the crash-safe trial store, the tidy trials CSV and
+# simulated observers (issue 4 §1, §3, §4). The session runner (GLFW) lives in runner/.
+add_library(vl_experiment
+  src/clock.cpp
+  src/plan.cpp
+  src/seeded_random.cpp
+  src/trial_store.cpp
+  src/trials_csv.cpp
+  src/observer.cpp
+  src/simulate.cpp)
+target_include_directories(vl_experiment PUBLIC include)
+target_link_libraries(vl_experiment
+  PUBLIC vl_common vl_wordlists vl_stimuli nlohmann_json::nlohmann_json
+  PRIVATE SQLite::SQLite3)
+
+file(GLOB VL_EXPERIMENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*_test.cpp)
+if(VL_EXPERIMENT_TESTS)
+  vl_add_test(NAME experiment_test SOURCES ${VL_EXPERIMENT_TESTS} LIBS vl_experiment SQLite::SQLite3)
+  if(TARGET experiment_test)
+    add_dependencies(experiment_test visemelab)   # the CLI tests run `visemelab plan/export/simulate`
+  endif()
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runner/CMakeLists.txt)
+  add_subdirectory(runner)
+endif()

@@ -105,6 +105,13 @@ void build_fields(Head::Impl& impl) {
     const double phi = v.phi;
     const double lo = v.column >= 0 ? lower_side_weight(phi) : 0.5;
     const double up = 1.0 - lo;
+    // The lips' share of the jaw opening tapers from the midline to the corners, where both lips
+    // meet at 0.5: the lower lip follows the jaw fully at the midline, the corners go half way
+    // down, and the opening becomes a lens with pointed corners instead of a slot with vertical
+    // ends (a step from 0 to 1 across the corner). taper = (1 - c^2)^0.7, c = cos(phi).
+    const double cphi = std::cos(phi);
+    const double taper = v.column >= 0 ? std::pow(std::max(0.0, 1.0 - cphi * cphi), 0.7) : 0.0;
+    const double lo_jaw = 0.5 + (lo - 0.5) * taper;
     const double u = std::clamp(p.x / 25.0, -1.0, 1.0);  // across the mouth: -1 left corner .. 1 right
     const double lat = 0.35 + 0.65 * (1.0 - u * u);      // lip raising is strongest mid-lip
     const bool lip = ctx.is_lip(v.zone);
@@ -113,10 +120,11 @@ void build_fields(Head::Impl& impl) {
     // from the side weight at the vermilion border to the position field over 10 mm.
     double jaw = 0.0;
     if (v.zone == Zone::CavityPole) jaw = 0.5;
-    else if (lip || v.zone == Zone::Cavity) jaw = lo;
+    else if (lip) jaw = lo_jaw;
+    else if (v.zone == Zone::Cavity) jaw = lo;  // the pocket round the teeth opens fully
     else if (v.zone == Zone::Skin) {
       const double t = smoothstep(0.0, 10.0, glm::distance(p, ctx.border(v.column)));
-      jaw = lo + (jaw_field(p) - lo) * t;
+      jaw = lo_jaw + (jaw_field(p) - lo_jaw) * t;
     }
     if (p.z <= -100.0 || p.y >= 55.0) jaw = 0.0;  // the skull never moves (exactly)
     impl.jaw_weight[i] = static_cast<float>(jaw);
@@ -145,7 +153,7 @@ void build_fields(Head::Impl& impl) {
     // The lower lip rises along the front of the proclined lower incisors: up and a little
     // forward. Its weight follows the jaw's (the side weight), so raising closes what the jaw
     // opened evenly across the mouth.
-    add(Param::LowerLipRaise, lo * ctx.lip_region(i, 12.0, 10.0) * glm::normalize(dvec3(0, 0.92, 0.42)));
+    add(Param::LowerLipRaise, std::max(0.0, 2.0 * (lo_jaw - 0.5)) * ctx.lip_region(i, 12.0, 10.0) * glm::normalize(dvec3(0, 0.92, 0.42)));
 
     // Tuck (patch morph to a target shape): the lower lip rotated up and back about its root so
     // that its edge goes under the upper incisors; the inner lip stays in front of the lower teeth.

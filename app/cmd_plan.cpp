@@ -1,0 +1,81 @@
+// visemelab-requires: vl_experiment
+// `visemelab plan`: test + practice word lists, talkers, participants, seed -> a counterbalanced
+// plan folder (plan.json + one CSV per participant). Glue over vl_experiment (plan.hpp).
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "command_registry.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/experiment/plan.hpp"
+
+namespace {
+
+struct Options {
+  vl::PlanOptions plan;
+  std::string talkers = "natural,synthetic";
+  std::string output;
+  bool force = false;
+};
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+bool same_trials(const vl::Plan& a, const vl::Plan& b) {
+  if (a.participants() != b.participants() || a.seed() != b.seed() || a.talkers() != b.talkers() ||
+      a.words_input().sha256 != b.words_input().sha256 || a.practice_input().sha256 != b.practice_input().sha256)
+    return false;
+  for (const auto& p : a.participants())
+    if (a.trials(p) != b.trials(p)) return false;
+  return true;
+}
+
+vl::cli::Action setup(CLI::App& cmd) {
+  auto o = std::make_shared<Options>();
+  cmd.add_option("--words", o->plan.words, "Test word list (one word per line)")->required();
+  cmd.add_option("--practice", o->plan.practice, "Practice word list (words not in the test list)")->required();
+  cmd.add_option("--talkers", o->talkers, "Comma-separated talker names (>= 2), as in the stimulus manifests")
+      ->capture_default_str();
+  cmd.add_option("--participants", o->plan.participants, "Number of participants (P01, P02, ...)")->capture_default_str();
+  cmd.add_option("--seed", o->plan.seed, "Random seed (same inputs and seed -> byte-identical plan)")->capture_default_str();
+  cmd.add_option("--sessions", o->plan.sessions, "Sessions per participant (the seed: 4)")->capture_default_str();
+  cmd.add_option("--practice-per-session", o->plan.practice_per_session, "Unscored practice trials opening each session")
+      ->capture_default_str();
+  cmd.add_option("-o,--output", o->output, "Plan folder to write (plan.json + <participant>.csv)")->required();
+  cmd.add_flag("--force", o->force, "Overwrite an existing, different plan in the folder");
+  cmd.footer(
+      "Example:\n"
+      "  visemelab plan --words wordlists/test_words.txt --practice wordlists/practice_words.txt \\\n"
+      "                 --talkers natural,synthetic --participants 12 --seed 7 -o PLAN");
+  return [o] {
+    o->plan.talkers = split_commas(o->talkers);
+    vl::Plan plan = vl::make_plan(o->plan);
+    const std::filesystem::path existing = std::filesystem::path(o->output) / "plan.json";
+    if (!o->force && std::filesystem::exists(existing)) {
+      // Sessions may already have run from the plan here (their stores record its hash), so it
+      // is kept when it gives the same trials (e.g. rerun after a rebuild changed only the
+      // version stamp) and refused when it differs.
+      if (same_trials(vl::Plan::load(o->output), plan)) {
+        std::cerr << "kept " << o->output << ": the plan there has the same inputs, seed and trials\n";
+        return 0;
+      }
+      throw vl::InputError(existing.string(), "a different plan is already here (sessions may have run from it); "
+                                              "choose another folder or pass --force");
+    }
+    plan.write(o->output);
+    std::cerr << "wrote " << o->output << ": " << plan.participants().size() << " participants in groups";
+    for (const auto& g : plan.groups()) std::cerr << " " << g;
+    std::cerr << ", " << plan.sessions() << " sessions x (" << plan.practice_per_session() << " practice + "
+              << plan.test_trials_per_session() << " test) trials, seed " << plan.seed() << "\n";
+    return 0;
+  };
+}
+
+const vl::cli::Registration reg{"plan", "Counterbalanced experiment plan (plan.json + one CSV per participant)", setup};
+
+}  // namespace

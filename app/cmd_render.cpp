@@ -1,0 +1,125 @@
+// visemelab-requires: vl_render vl_head vl_speech vl_synthesis
+// `visemelab render`: one word (or a segments file) rendered as PNG frames, speech WAV, H.264+AAC
+// MP4 and clip.json (issue 3 §2). Thin glue over vl::render::ClipRenderer.
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include "command_registry.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/render/clip_renderer.hpp"
+#include "visemelab/speech/speech.hpp"
+#include "visemelab/synthesis/coarticulation.hpp"
+
+namespace {
+
+struct Options {
+  std::string text;
+  std::string segments_path;
+  std::string params_path;
+  std::string model = "cohen-massaro";
+  double fps = 30.0;
+  std::string size = "640x480";
+  std::string view = "front";
+  std::vector<std::string> stills;
+  bool no_frames = false;
+  std::string output;
+};
+
+void parse_size(const std::string& text, int& width, int& height) {
+  static const std::regex pattern(R"(^(\d{2,4})x(\d{2,4})$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) throw vl::InputError("--size", "expected WIDTHxHEIGHT, e.g. 640x480, got '" + text + "'");
+  width = std::stoi(m[1]);
+  height = std::stoi(m[2]);
+  if (width < 16 || height < 16 || width > 4096 || height > 4096 || width % 2 || height % 2) {
+    throw vl::InputError("--size", "width and height must be even and between 16 and 4096 (H.264 4:2:0), got '" + text + "'");
+  }
+}
+
+vl::cli::Action setup(CLI::App& cmd) {
+  auto o = std::make_shared<Options>();
+  auto* text = cmd.add_option("--text", o->text, "A word: espeak-ng speech (its timing gives the segments, its audio the sound track)");
+  auto* segs = cmd.add_option("--segments", o->segments_path,
+                              "Segments file (.csv phoneme,start_s,end_s or .TextGrid) from 0 s; the sound track is silence");
+  text->excludes(segs);
+  cmd.add_option("--params", o->params_path, "Parameter set JSON (default: bundled baseline)");
+  cmd.add_option("--model", o->model, "Coarticulation model")
+      ->capture_default_str()
+      ->check(CLI::IsMember(vl::coarticulation_model_names()));
+  cmd.add_option("--fps", o->fps, "Frames per second")->capture_default_str()->check(CLI::Range(1.0, 120.0));
+  cmd.add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+  cmd.add_option("--view", o->view, "Camera: front, three-quarter or side")->capture_default_str();
+  cmd.add_option("--still", o->stills,
+                 "Also write DIR/still-PH.png at the peak of phoneme PH's first segment (or 'neutral'); repeatable");
+  cmd.add_flag("--no-frames", o->no_frames, "Skip DIR/frames/*.png (the MP4 is still written)");
+  cmd.add_option("-o,--output", o->output, "Clip folder (created; its clip files are replaced)")->required();
+  cmd.footer(
+      "Writes DIR/frames/NNNNN.png, DIR/speech.wav, DIR/clip.mp4 (H.264 + AAC), DIR/tracks.csv and\n"
+      "DIR/clip.json (docs/formats/render.md). With --segments the sound track is silence as long as\n"
+      "the segments (audio_source \"silence\" in clip.json). Runs without a display (EGL surfaceless).\n\n"
+      "Examples:\n"
+      "  visemelab render --text bin -o out/bin\n"
+      "  visemelab render --text father --still aa --view three-quarter --size 1280x960 -o out/father\n"
+      "  visemelab render --segments stew.csv --params revised.json --fps 60 -o out/stew");
+  return [o] {
+    if (o->text.empty() && o->segments_path.empty()) throw vl::InputError("render", "give --text WORD or --segments FILE");
+    vl::render::ClipSettings settings;
+    parse_size(o->size, settings.width_px, settings.height_px);
+    settings.fps = o->fps;
+    settings.view = vl::render::view_from_name(o->view);
+    settings.model = o->model;
+    settings.write_frames = !o->no_frames;
+    const vl::ParameterSet set = vl::ParameterSet::load(
+        o->params_path.empty() ? vl::ParameterSet::bundled_path("baseline") : std::filesystem::path(o->params_path));
+
+    vl::render::ClipRequest request;
+    if (!o->text.empty()) {
+      request.word = o->text;
+      request.speech = vl::synthesize_word(o->text, &vl::Lexicon::bundled());
+      request.segments = vl::to_segments(request.speech);
+      request.audio_source = "espeak-ng";
+    } else {
+      request.segments = vl::read_segments(o->segments_path);
+      request.word = std::filesystem::path(o->segments_path).stem().string();
+      request.speech = vl::render::silent_speech(request.word, request.segments);
+      request.audio_source = "silence";
+    }
+    // Check the stills' phonemes before spending time on the clip.
+    std::vector<std::pair<std::string, double>> stills;  // name, time (negative: neutral)
+    for (const std::string& name : o->stills) {
+      if (name == "neutral") {
+        stills.emplace_back(name, -1.0);
+        continue;
+      }
+      const auto phoneme = vl::phoneme_from_arpabet(name);
+      if (!phoneme) throw vl::InputError("--still", "'" + name + "' is not an ARPAbet phoneme or 'neutral'");
+      std::size_t index = request.segments.size();
+      for (std::size_t i = 0; i < request.segments.size() && index == request.segments.size(); ++i) {
+        if (request.segments[i].phoneme == *phoneme) index = i;
+      }
+      if (index == request.segments.size()) {
+        throw vl::InputError("--still", "phoneme '" + name + "' does not occur in '" + request.word + "'");
+      }
+      stills.emplace_back(std::string(vl::arpabet(*phoneme)), vl::render::peak_time_s(set, request.segments, index));
+    }
+
+    vl::render::ClipRenderer renderer(set, settings);
+    const vl::render::ClipResult r = renderer.render(request, o->output);
+    for (const auto& [name, t_s] : stills) {
+      const std::filesystem::path path = std::filesystem::path(o->output) / ("still-" + name + ".png");
+      const vl::render::Image img = t_s < 0 ? renderer.draw(renderer.neutral_values()) : renderer.draw_at(request.segments, t_s);
+      vl::render::write_png(path, img, 6);
+      std::cerr << "render: " << path.string() << (t_s < 0 ? std::string(" (neutral)") : " (t = " + std::to_string(t_s) + " s)") << "\n";
+    }
+    std::cerr << "render: " << r.frames << " frames, " << r.duration_s << " s of speech, " << r.render_wall_s
+              << " s wall (" << r.frames / std::max(r.render_wall_s, 1e-9) << " frames/s), " << renderer.renderer_description()
+              << "\n";
+    std::cout << (std::filesystem::path(o->output) / "clip.json").string() << "\n";
+    return 0;
+  };
+}
+
+const vl::cli::Registration reg{"render", "Render a word as PNG frames, speech WAV and an H.264+AAC MP4 clip", setup};
+
+}  // namespace

@@ -1,0 +1,71 @@
+// visemelab-requires: vl_experiment
+// `visemelab simulate`: a plan + an observer model -> the trials CSV a participant would have
+// produced (rows marked simulated=1). Glue over vl_experiment (simulate.hpp).
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "command_registry.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/experiment/simulate.hpp"
+#include "visemelab/experiment/trials_csv.hpp"
+
+namespace {
+
+struct Options {
+  std::string plan, participant, observer, lexicon, visemes, stimuli, output;
+  bool all = false;
+  std::uint64_t seed = 1;
+};
+
+vl::cli::Action setup(CLI::App& cmd) {
+  auto o = std::make_shared<Options>();
+  cmd.add_option("--plan", o->plan, "Plan folder written by `visemelab plan`")->required();
+  auto* one = cmd.add_option("--participant", o->participant, "One participant (P03)");
+  auto* all = cmd.add_flag("--all", o->all, "Every participant of the plan");
+  one->excludes(all);
+  cmd.add_option("--observer", o->observer, "Observer model JSON (docs/formats/experiment.md)")->required();
+  cmd.add_option("--seed", o->seed, "Random seed of the simulated responses")->capture_default_str();
+  cmd.add_option("--lexicon", o->lexicon, "Lexicon TSV (default: bundled wordlists/lexicon.tsv)");
+  cmd.add_option("--visemes", o->visemes, "Viseme map JSON (default: bundled wordlists/visemes/default.json)");
+  cmd.add_option("--stimuli", o->stimuli, "Stimulus set folder(s), comma-separated: fill stimulus/parameter-set hashes");
+  cmd.add_option("-o,--output", o->output, "Trials CSV to write")->required();
+  cmd.footer(
+      "Example:\n"
+      "  visemelab simulate --plan PLAN --all --observer data/observers/example.json -o trials.csv");
+  return [o] {
+    if (!o->all && o->participant.empty()) throw vl::InputError("simulate", "give --participant P or --all");
+    const vl::Plan plan = vl::Plan::load(o->plan);
+    const vl::Lexicon lexicon = o->lexicon.empty() ? vl::Lexicon::bundled() : vl::Lexicon::load(o->lexicon);
+    const vl::VisemeMap map = vl::VisemeMap::load(o->visemes.empty() ? vl::VisemeMap::default_path()
+                                                                     : std::filesystem::path(o->visemes));
+    const vl::ObserverModel observer = vl::ObserverModel::load(o->observer, map);
+    std::vector<vl::StimulusManifest> sets;
+    std::stringstream dirs(o->stimuli);
+    for (std::string d; std::getline(dirs, d, ',');)
+      if (!d.empty()) sets.push_back(vl::StimulusManifest::load(d));
+    const std::vector<std::string> who = o->all ? plan.participants() : std::vector<std::string>{o->participant};
+    for (const auto& p : who) (void)plan.trials(p);  // unknown id -> InputError before any work
+    const auto rows = vl::simulate_trials(plan, who, observer, lexicon, {.seed = o->seed, .stimuli = sets});
+    vl::write_trials_csv(o->output, rows);
+    // Report the simulated accuracy on the initial-consonant class per talker (test trials).
+    std::map<std::string, std::pair<int, int>> score;
+    for (const auto& r : rows) {
+      if (r.plan.practice) continue;
+      auto& [correct, total] = score[r.plan.talker];
+      correct += vl::initial_class(r.plan.word, lexicon, observer) == vl::initial_class(r.response->response, lexicon, observer);
+      ++total;
+    }
+    std::cerr << "wrote " << o->output << ": " << rows.size() << " simulated trials of " << who.size()
+              << " participant(s); class accuracy";
+    for (const auto& [talker, ct] : score)
+      std::cerr << " " << talker << " " << static_cast<double>(ct.first) / ct.second;
+    std::cerr << "\n";
+    return 0;
+  };
+}
+
+const vl::cli::Registration reg{"simulate", "Simulated participants: plan + observer model -> trials CSV", setup};
+
+}  // namespace

@@ -1,0 +1,47 @@
+# vl_runner: the session runner (issue 4 §2): a GLFW window with OpenGL 3.3 core, text by Dear
+# ImGui in DejaVu Sans, clips pre-decoded with FFmpeg, feedback audio through PortAudio, and
+# the flow (instructions, trials, feedback, closing) writing to the vl_experiment trial store.
+if(NOT IMGUI_FOUND)
+  message(WARNING "imgui (pkg-config) not found: vl_runner and `visemelab run` are not built")
+  return()
+endif()
+
+add_library(vl_runner
+  src/clock.cpp
+  src/glfw_window.cpp
+  src/decoded_clip.cpp
+  src/audio_output.cpp
+  src/frame_pacer.cpp
+  src/clip_presenter.cpp
+  src/response_field.cpp
+  src/event_log.cpp
+  src/preflight.cpp
+  src/screens.cpp
+  src/session.cpp)
+target_include_directories(vl_runner PUBLIC include)
+target_link_libraries(vl_runner
+  PUBLIC vl_experiment vl_stimuli vl_wordlists vl_common nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::IMGUI glfw OpenGL::GL Freetype::Freetype PkgConfig::FFMPEG PkgConfig::PORTAUDIO
+          Threads::Threads)
+
+# Pure logic: no display, no audio device.
+vl_add_test(NAME runner_unit_test
+  SOURCES src/response_field_test.cpp src/frame_pacer_test.cpp
+  LIBS vl_runner)
+
+# The rest need the helper programs the tests drive (ffmpeg, Xvfb, xdotool, jackd, import).
+set(VL_RUNNER_HARNESS tests/harness.cpp)
+vl_add_test(NAME runner_media_test
+  SOURCES src/decoded_clip_test.cpp src/audio_output_test.cpp ${VL_RUNNER_HARNESS}
+  LIBS vl_runner)
+vl_add_test(NAME runner_window_test TIMEOUT 600
+  SOURCES tests/runner_window_test.cpp ${VL_RUNNER_HARNESS}
+  LIBS vl_runner vl_experiment vl_stimuli)
+foreach(t runner_media_test runner_window_test)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE tests)
+  endif()
+endforeach()
+if(TARGET runner_window_test)
+  add_dependencies(runner_window_test visemelab)   # it runs the real `visemelab run`
+endif()

@@ -1,0 +1,50 @@
+// One participant's session, start to end: the flow of issue 4 §2 over the trial store.
+//
+//   preflight (plan, stimuli hashes, audio device) -> window + display pacing probe
+//   -> instructions (any key) -> per unanswered trial: ready cue, silent clip, response prompt
+//   (letters echoed, Backspace, Enter; non-words refused and kept) -> response committed to the
+//   store -> feedback (clip with audio, written word on the left) -> ... -> closing screen.
+// Escape asks y/n and ends cleanly (status "paused"; rerunning resumes). Rerunning after a
+// crash resumes at the first trial without an accepted response (TrialStore guarantees
+// exactly-once responses). Every event is stored and printed as a JSON line (event_log.hpp).
+//
+//   vl::runner::SessionOptions o; o.plan = "PLAN"; o.participant = "P03"; o.session = 2; ...
+//   int exit_code = vl::runner::run_session(o);   // see ExitCode
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "visemelab/runner/window.hpp"
+
+namespace vl::runner {
+
+struct SessionOptions {
+  std::filesystem::path plan;
+  std::string participant;
+  int session = 0;
+  std::vector<std::filesystem::path> stimuli;   ///< stimulus-set folders, searched in order
+  std::filesystem::path store;
+  WindowOptions window;
+  std::string events;              ///< "" none, "-" stdout, else a file (appended)
+  bool force = false;              ///< run a complete session again (a new attempt)
+  bool no_audio = false;           ///< allow running without an audio device (silent feedback)
+  std::string audio_device;        ///< PortAudio device name (or part of it); "" = default
+  double ready_cue_s = 1.0;        ///< fixation cross before each clip
+  double inter_trial_s = 0.6;      ///< blank screen after feedback
+  double closing_timeout_s = 60;   ///< the closing screen closes itself after this long
+};
+
+/// Exit codes of `visemelab run`.
+enum class ExitCode : int {
+  complete = 0,     ///< every trial answered
+  failure = 1,      ///< unexpected error (message on stderr)
+  refused = 2,      ///< bad input or preflight failure: nothing was run
+  paused = 3,       ///< ended early by Escape + Y (or the window was closed); resumable
+};
+
+/// Runs the session. InputError propagates (the CLI prints it, exit 2); preflight problems are
+/// printed to stderr, one per line, and give ExitCode::refused.
+ExitCode run_session(const SessionOptions& options);
+
+}  // namespace vl::runner

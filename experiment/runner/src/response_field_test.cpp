@@ -1,0 +1,48 @@
+#include "visemelab/runner/response_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include "visemelab/wordlists/lexicon.hpp"
+
+namespace vl::runner {
+namespace {
+
+TEST(RunnerResponseField, EchoesLettersAndBackspaceEdits) {
+  ResponseField f;
+  EXPECT_TRUE(f.type(U'B'));
+  EXPECT_TRUE(f.type(U'x'));
+  EXPECT_TRUE(f.backspace());
+  EXPECT_TRUE(f.type(U'i'));
+  EXPECT_TRUE(f.type(U'n'));
+  EXPECT_EQ(f.text(), "Bin");
+  EXPECT_FALSE(f.type(U'3'));
+  EXPECT_FALSE(f.type(U' '));
+  EXPECT_FALSE(f.type(U'\u00e9'));
+  EXPECT_EQ(f.text(), "Bin");
+  f.clear();
+  EXPECT_FALSE(f.backspace());
+}
+
+TEST(RunnerResponseField, StopsAtMaximumLength) {
+  ResponseField f(3);
+  EXPECT_TRUE(f.type(U'a'));
+  EXPECT_TRUE(f.type(U'b'));
+  EXPECT_TRUE(f.type(U'c'));
+  EXPECT_FALSE(f.type(U'd'));
+  EXPECT_EQ(f.text(), "abc");
+}
+
+TEST(RunnerResponseField, JudgesAgainstTheLexiconCaseInsensitively) {
+  const Lexicon& lex = Lexicon::bundled();
+  ASSERT_TRUE(lex.contains("bin"));
+  Judgement ok = judge_response("BiN", lex);
+  EXPECT_EQ(ok.verdict, Judgement::Verdict::accepted);
+  EXPECT_EQ(ok.word, "bin");
+  Judgement no = judge_response("bnix", lex);
+  EXPECT_EQ(no.verdict, Judgement::Verdict::refused);
+  EXPECT_NE(no.message.find("bnix"), std::string::npos);
+  EXPECT_EQ(judge_response("", lex).verdict, Judgement::Verdict::empty);
+}
+
+}  // namespace
+}  // namespace vl::runner

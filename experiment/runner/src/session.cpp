@@ -1,0 +1,438 @@
+#include "visemelab/runner/session.hpp"
+
+#include <algorithm>
+#include <iostream>
+
+#include "screens.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/experiment/clock.hpp"
+#include "visemelab/experiment/plan.hpp"
+#include "visemelab/experiment/trial_store.hpp"
+#include "visemelab/runner/audio_output.hpp"
+#include "visemelab/runner/clip_presenter.hpp"
+#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/runner/event_log.hpp"
+#include "visemelab/runner/frame_pacer.hpp"
+#include "visemelab/runner/preflight.hpp"
+#include "visemelab/runner/response_field.hpp"
+#include "visemelab/stimuli/manifest.hpp"
+#include "visemelab/wordlists/lexicon.hpp"
+
+namespace vl::runner {
+namespace {
+
+using nlohmann::json;
+
+enum class Flow { go_on, end_requested };
+
+std::string key_name(const KeyInput& k) {
+  switch (k.kind) {
+    case KeyInput::Kind::backspace: return "backspace";
+    case KeyInput::Kind::enter: return "enter";
+    case KeyInput::Kind::escape: return "escape";
+    case KeyInput::Kind::character: break;
+  }
+  return "char";
+}
+
+std::string utf8(char32_t c) {
+  std::string s;
+  if (c < 0x80) s += static_cast<char>(c);
+  else if (c < 0x800) { s += static_cast<char>(0xC0 | (c >> 6)); s += static_cast<char>(0x80 | (c & 0x3F)); }
+  else if (c < 0x10000) {
+    s += static_cast<char>(0xE0 | (c >> 12)); s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    s += static_cast<char>(0xF0 | (c >> 18)); s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    s += static_cast<char>(0x80 | ((c >> 6) & 0x3F)); s += static_cast<char>(0x80 | (c & 0x3F));
+  }
+  return s;
+}
+
+json timing_json(const PresentationReport& r, TimePoint replaced_at) {
+  return {{"first_frame_s", monotonic_s(r.first_frame)},
+          {"last_frame_s", monotonic_s(r.last_frame)},
+          {"end_s", monotonic_s(replaced_at)},
+          {"scheduled_start_s", monotonic_s(r.scheduled_start)},
+          {"start_error_s", seconds_between(r.scheduled_start, r.first_frame)},
+          {"duration_s", seconds_between(r.first_frame, replaced_at)},
+          {"frames_expected", r.frames_expected},
+          {"frames_shown", r.frames_shown},
+          {"frames_dropped", r.frames_dropped},
+          {"frames_skipped", r.frames_skipped},
+          {"max_lateness_s", r.max_lateness_s}};
+}
+
+class SessionRun {
+ public:
+  SessionRun(const SessionOptions& opt, Window& win, EventLog& log, TrialStore& store, SessionId id,
+             const DisplayPacing& pacing, AudioOutput* audio, const std::vector<StimulusManifest>& sets, int total)
+      : opt_(opt), win_(win), log_(log), store_(store), id_(id), pacing_(pacing), audio_(audio), sets_(sets),
+        total_(total) {}
+
+  ExitCode run(bool resumed, int first_trial) {
+    if (instructions(resumed, first_trial) == Flow::end_requested) return pause();
+    while (auto trial = store_.next_unanswered_trial(id_)) {
+      if (run_trial(*trial) == Flow::end_requested) return pause();
+    }
+    store_.end_session(id_, "complete");
+    log_.print_only("session_end", {{"status", "complete"}});
+    closing(true);
+    return ExitCode::complete;
+  }
+
+ private:
+  // --- screens that wait -------------------------------------------------------------------
+
+  /// Draws `draw` and swaps; returns the swap time.
+  template <class F>
+  TimePoint show(F&& draw, std::optional<TimePoint> at = std::nullopt) {
+    win_.begin_frame();
+    draw();
+    win_.finish_drawing();
+    if (at) sleep_until(after_seconds(*at, -pacing_.swap_lead_s()));
+    return win_.present();
+  }
+
+  /// Escape (or the window closing) asks for confirmation; true if the session should end.
+  bool confirm_end(const screens::Progress& p) {
+    log_.emit("escape_pressed", {{"trial_index", p.trial_index}});
+    while (true) {
+      if (win_.close_requested()) break;
+      show([&] { screens::confirm_end(win_, p); });
+      win_.wait_for_input(0.5);
+      for (const KeyInput& k : win_.take_input()) {
+        if (k.kind == KeyInput::Kind::character && (k.codepoint == U'y' || k.codepoint == U'Y')) {
+          log_.emit("end_confirmed", {{"trial_index", p.trial_index}}, k.time);
+          return true;
+        }
+        if ((k.kind == KeyInput::Kind::character && (k.codepoint == U'n' || k.codepoint == U'N')) ||
+            k.kind == KeyInput::Kind::escape) {
+          log_.emit("end_cancelled", {{"trial_index", p.trial_index}}, k.time);
+          return false;
+        }
+      }
+    }
+    log_.emit("window_closed", {{"trial_index", p.trial_index}});
+    return true;
+  }
+
+  /// Shows a screen for `duration_s`, handling Escape; keys other than Escape are ignored.
+  template <class F>
+  Flow hold(F&& draw, double duration_s, const screens::Progress& p, std::optional<TimePoint> at = std::nullopt) {
+    TimePoint shown = show(draw, at);
+    const TimePoint until = after_seconds(shown, duration_s);
+    while (now() < until) {
+      win_.wait_for_input(std::max(0.0, seconds_between(now(), until)));
+      bool escape = win_.close_requested();
+      for (const KeyInput& k : win_.take_input()) escape = escape || k.kind == KeyInput::Kind::escape;
+      if (escape) {
+        if (confirm_end(p)) return Flow::end_requested;
+        show(draw);
+      }
+    }
+    return Flow::go_on;
+  }
+
+  Flow instructions(bool resumed, int first_trial) {
+    auto draw = [&] { screens::instructions(win_, resumed, first_trial, total_); };
+    show(draw);
+    log_.emit("instructions_shown", {{"resumed", resumed}, {"first_trial", first_trial}});
+    while (true) {
+      win_.wait_for_input(0.5);
+      if (win_.close_requested() && confirm_end({first_trial, total_, false})) return Flow::end_requested;
+      for (const KeyInput& k : win_.take_input()) {
+        if (k.kind == KeyInput::Kind::escape) {
+          if (confirm_end({first_trial, total_, false})) return Flow::end_requested;
+          show(draw);
+          continue;
+        }
+        log_.emit("instructions_done", {{"key", key_name(k)}}, k.time);
+        return Flow::go_on;
+      }
+    }
+  }
+
+  // --- one trial ---------------------------------------------------------------------------
+
+  Flow run_trial(const PlanTrial& trial) {
+    const screens::Progress progress{trial.trial_index, total_, trial.practice};
+    auto stim = find_stimulus(sets_, trial.word, trial.talker);
+    if (!stim) throw InputError(trial.word, "no clip for talker " + trial.talker + " (preflight should have caught this)");
+    const TimePoint decode_start = now();
+    AudioFormat fmt = audio_ ? audio_->format() : AudioFormat{};
+    DecodedClip clip = decode_clip(stim->clip, audio_ && stim->audio.empty() ? &fmt : nullptr);
+    if (audio_ && !stim->audio.empty()) {
+      clip.audio = decode_audio(stim->audio, fmt);
+      clip.audio_format = fmt;
+    }
+    log_.emit("trial_start", {{"trial_index", trial.trial_index}, {"practice", trial.practice},
+                              {"word", trial.word}, {"talker", trial.talker}, {"clip", stim->clip.string()},
+                              {"frames", clip.frames.size()}, {"fps", clip.fps},
+                              {"audio_frames", clip.audio_frames()},
+                              {"decode_s", seconds_between(decode_start, now())}});
+
+    if (hold([&] { screens::ready_cue(win_, progress); }, opt_.ready_cue_s, progress) == Flow::end_requested) {
+      return Flow::end_requested;
+    }
+
+    // Silent presentation, then the prompt replaces the last frame at the clip's due end.
+    PresentationRequest silent;
+    silent.lead_s = 0.05;
+    silent.centre = screens::kClipCentre;
+    silent.max_width = screens::kClipMaxWidth;
+    silent.max_height = screens::kClipMaxHeight;
+    const std::string presented_at_utc = utc_now_iso8601();
+    log_.emit("presentation_start", {{"trial_index", trial.trial_index}, {"kind", "silent"}});
+    const PresentationReport shown = present_clip(win_, pacing_, clip, silent);
+
+    ResponseField field;
+    std::string message;
+    auto draw_prompt = [&] { screens::response_prompt(win_, progress, field.text(), message); };
+    const TimePoint clip_end = show(draw_prompt, shown.end);
+    log_.emit("presentation_end", [&] {
+      json j = timing_json(shown, clip_end);
+      j["trial_index"] = trial.trial_index;
+      j["kind"] = "silent";
+      return j;
+    }());
+    win_.poll();
+    const std::size_t early_keys = win_.take_input().size();  // typed during the clip: not part of the answer
+    log_.emit("response_prompt", {{"trial_index", trial.trial_index}, {"keys_ignored", early_keys}}, clip_end);
+
+    // Typing.
+    std::vector<std::string> refused;
+    std::optional<double> rt_first_key_s, rt_enter_s;
+    std::string accepted;
+    while (accepted.empty()) {
+      win_.wait_for_input(0.5);
+      bool dirty = false;
+      bool escape = win_.close_requested();
+      for (const KeyInput& k : win_.take_input()) {
+        const double rt_s = seconds_between(clip_end, k.time);
+        if (k.kind == KeyInput::Kind::escape) {
+          escape = true;
+          continue;
+        }
+        if (!rt_first_key_s) rt_first_key_s = rt_s;
+        json key{{"trial_index", trial.trial_index}, {"key", key_name(k)}, {"rt_s", rt_s}};
+        if (k.kind == KeyInput::Kind::character) {
+          key["char"] = utf8(k.codepoint);
+          key["echoed"] = field.type(k.codepoint);
+        } else if (k.kind == KeyInput::Kind::backspace) {
+          field.backspace();
+        }
+        key["text"] = field.text();
+        log_.emit("keystroke", key, k.time);
+        dirty = true;
+        if (k.kind != KeyInput::Kind::enter) continue;
+        const Judgement j = judge_response(field.text(), Lexicon::bundled());
+        if (j.verdict == Judgement::Verdict::refused) {
+          refused.push_back(field.text());
+          log_.emit("response_refused", {{"trial_index", trial.trial_index}, {"entry", field.text()}, {"rt_s", rt_s}},
+                    k.time);
+          message = j.message;
+          field.clear();
+        } else if (j.verdict == Judgement::Verdict::accepted) {
+          accepted = j.word;
+          rt_enter_s = rt_s;
+          break;  // keys after Enter belong to no answer
+        }
+      }
+      if (escape && accepted.empty()) {
+        if (confirm_end(progress)) return Flow::end_requested;
+        dirty = true;
+      }
+      if (dirty) show(draw_prompt);
+    }
+
+    // Durable before feedback (issue 4 §3).
+    TrialResponse response;
+    response.response = accepted;
+    response.refused_entries = refused;
+    response.rt_first_key_s = rt_first_key_s;
+    response.rt_enter_s = rt_enter_s;
+    response.presented_at_utc = presented_at_utc;
+    response.stimulus_sha256 = stim->entry->sha256;
+    response.parameter_set_sha256 = stim->entry->parameter_set_sha256;
+    response.frames_shown = shown.frames_shown;
+    response.frames_dropped = shown.frames_dropped;
+    const RecordOutcome outcome = store_.record_response(id_, trial.trial_index, response);
+    log_.print_only(outcome == RecordOutcome::Recorded ? "response_accepted" : "response_already_recorded",
+                    {{"trial_index", trial.trial_index}, {"response", accepted}, {"refused_entries", refused},
+                     {"rt_first_key_s", *rt_first_key_s}, {"rt_enter_s", *rt_enter_s}, {"committed", true}});
+
+    // Feedback: the clip again with its audio, the written word on the left.
+    PresentationRequest fb = silent;
+    fb.audio = audio_;
+    fb.lead_s = audio_ ? audio_->output_latency_s() + 0.1 : 0.05;
+    fb.overlay = [&] { screens::feedback_word(win_, trial.word, clip); };
+    log_.emit("feedback_start", {{"trial_index", trial.trial_index}, {"word", trial.word}, {"audio", audio_ != nullptr}});
+    const PresentationReport fed = present_clip(win_, pacing_, clip, fb);
+    const TimePoint fb_end = show([] {}, fed.end);
+    json fj = timing_json(fed, fb_end);
+    fj["trial_index"] = trial.trial_index;
+    if (fed.audio) {
+      const double expected_s = static_cast<double>(clip.audio_frames()) / fmt.sample_rate_hz;
+      fj["audio_frames_scheduled"] = fed.audio->frames_scheduled;
+      fj["audio_frames_delivered"] = fed.audio->frames_delivered;
+      fj["audio_complete"] = fed.audio->completed;
+      fj["audio_expected_s"] = expected_s;
+      fj["audio_duration_s"] = fed.audio->duration_s();
+      fj["audio_duration_error_s"] = fed.audio->duration_s() - expected_s;
+      fj["audio_fitted_duration_s"] = fed.audio->fitted_duration_s;
+      fj["audio_callbacks"] = fed.audio->callbacks;
+      fj["audio_max_callback_gap_s"] = fed.audio->max_callback_gap_s;
+      fj["audio_started_late"] = fed.audio->started_late;
+      fj["audio_underflows"] = fed.audio->underflows;
+      if (fed.av_offset_s) fj["av_offset_s"] = *fed.av_offset_s;
+    }
+    log_.emit("feedback_end", fj, fb_end);
+    if (hold([&] { screens::blank(win_); }, opt_.inter_trial_s, progress, fb_end) == Flow::end_requested) {
+      log_.emit("trial_end", {{"trial_index", trial.trial_index}});
+      return Flow::end_requested;
+    }
+    log_.emit("trial_end", {{"trial_index", trial.trial_index}});
+    return Flow::go_on;
+  }
+
+  // --- the end -------------------------------------------------------------------------------
+
+  ExitCode pause() {
+    store_.end_session(id_, "paused");
+    log_.print_only("session_end", {{"status", "paused"}});
+    closing(false);
+    return ExitCode::paused;
+  }
+
+  void closing(bool complete) {
+    const SessionInfo info = store_.session_info(id_);
+    auto draw = [&] { screens::closing(win_, complete, info.answered, info.total); };
+    show(draw);
+    log_.emit("closing_shown", {{"complete", complete}});
+    win_.take_input();
+    const TimePoint until = after_seconds(now(), complete ? opt_.closing_timeout_s : std::min(3.0, opt_.closing_timeout_s));
+    std::string reason = "timeout";
+    while (now() < until) {
+      if (win_.close_requested()) {
+        reason = "window_closed";
+        break;
+      }
+      win_.wait_for_input(std::max(0.0, seconds_between(now(), until)));
+      const auto keys = win_.take_input();
+      if (!keys.empty()) {
+        reason = "key " + key_name(keys.front());
+        break;
+      }
+      show(draw);
+    }
+    log_.emit("closing_done", {{"reason", reason}});
+  }
+
+  const SessionOptions& opt_;
+  Window& win_;
+  EventLog& log_;
+  TrialStore& store_;
+  SessionId id_;
+  DisplayPacing pacing_;
+  AudioOutput* audio_;
+  const std::vector<StimulusManifest>& sets_;
+  int total_;
+};
+
+/// The store refuses a complete session in begin_session(); asking first avoids opening a
+/// window (and the preflight) for nothing.
+void refuse_if_complete(const SessionOptions& opt) {
+  if (opt.force || !std::filesystem::exists(opt.store)) return;
+  const TrialStore store = TrialStore::open_read_only(opt.store);
+  for (const SessionInfo& s : store.latest_sessions()) {
+    if (s.participant == opt.participant && s.session == opt.session && s.status == "complete") {
+      throw InputError(opt.store.string(), "participant " + opt.participant + " session " + std::to_string(opt.session) +
+                                               " is already complete (" + std::to_string(s.answered) + " of " +
+                                               std::to_string(s.total) +
+                                               " trials answered); pass --force to run it again as a new attempt");
+    }
+  }
+}
+
+json pacing_json(const DisplayPacing& p) {
+  return {{"nominal_refresh_hz", p.nominal_refresh_hz},
+          {"measured_swap_interval_s", p.measured_swap_interval_s},
+          {"swap_interval", 1},
+          {"swap_returns_early", p.swap_returns_early},
+          {"measured_swap_cost_s", p.measured_swap_cost_s},
+          {"pacing", p.swap_returns_early ? "clock (swaps return early: vsync is not pacing this display)"
+                                          : "vsync + clock"},
+          {"swap_lead_s", p.swap_lead_s()}};
+}
+
+}  // namespace
+
+ExitCode run_session(const SessionOptions& opt) {
+  const Plan plan = Plan::load(opt.plan);
+  const std::vector<PlanTrial> trials = plan.session_trials(opt.participant, opt.session);
+  EventLog log = EventLog::for_sink(opt.events);
+  log.set_identity(opt.participant, opt.session);
+  refuse_if_complete(opt);
+
+  // Preflight: stimuli and the audio device, every problem listed.
+  std::vector<StimulusManifest> sets;
+  for (const auto& dir : opt.stimuli) sets.push_back(StimulusManifest::load(dir));
+  std::vector<std::string> problems = preflight_stimuli(sets, trials);
+  std::unique_ptr<AudioOutput> audio;
+  if (!opt.no_audio) {
+    try {
+      audio = AudioOutput::open(opt.audio_device);
+    } catch (const InputError& e) {
+      problems.push_back(e.what());
+    }
+  }
+  if (!problems.empty()) {
+    log.print_only("preflight_failed", {{"problems", problems}});
+    std::cerr << "visemelab run: refusing to start; " << problems.size() << " problem(s):\n";
+    for (const auto& p : problems) std::cerr << "  " << p << "\n";
+    return ExitCode::refused;
+  }
+  const auto needed = clips_needed(trials);
+  log.print_only("preflight_ok", {{"clips_verified", needed.size()}, {"stimulus_sets", opt.stimuli.size()}});
+
+  TrialStore store = TrialStore::open(opt.store);
+  auto window = open_window(opt.window);
+  const DisplayPacing pacing = probe_display_pacing(*window, [] {});
+
+  SessionSpec spec;
+  spec.plan_path = opt.plan.string();
+  spec.plan_sha256 = plan.sha256();
+  spec.participant = opt.participant;
+  spec.group = plan.group_of(opt.participant);
+  spec.session = opt.session;
+  for (const auto& s : sets) spec.stimuli.push_back({s.folder().string(), s.sha256()});
+  spec.software_version = software_version();
+  json audio_info = audio ? json{{"device", audio->device_description()},
+                                 {"sample_rate_hz", audio->format().sample_rate_hz},
+                                 {"channels", audio->format().channels},
+                                 {"output_latency_s", audio->output_latency_s()}}
+                          : json{{"device", nullptr}, {"disabled_by", "--no-audio"}};
+  spec.extra = {{"display", window->description()}, {"pacing", pacing_json(pacing)}, {"audio", audio_info}};
+  const SessionStart started =
+      store.begin_session(spec, trials, opt.force ? RerunPolicy::NewAttempt : RerunPolicy::RefuseComplete);
+  log.attach(store, started.id);
+
+  const auto next = store.next_unanswered_trial(started.id);
+  const int first_trial = next ? next->trial_index : static_cast<int>(trials.size()) + 1;
+  log.emit("runner_start", {{"attempt", started.attempt}, {"resumed", started.resumed},
+                            {"answered", started.answered}, {"total", started.total}, {"first_trial", first_trial},
+                            {"display", window->description()}, {"audio", audio_info},
+                            {"software_version", software_version()}});
+  log.emit("display_pacing", pacing_json(pacing));
+  if (pacing.swap_returns_early) {
+    std::cerr << "visemelab run: swaps return early (measured " << pacing.measured_swap_interval_s * 1e3
+              << " ms apart, refresh " << pacing.refresh_interval_s() * 1e3
+              << " ms): vsync is not pacing this display; frames are paced by the clock\n";
+  }
+  SessionRun run(opt, *window, log, store, started.id, pacing, audio.get(), sets, started.total);
+  return run.run(started.resumed && started.answered > 0, first_trial);
+}
+
+}  // namespace vl::runner

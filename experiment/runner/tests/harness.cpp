@@ -1,0 +1,262 @@
+#include "harness.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace vl::runner::test {
+namespace {
+
+std::vector<std::string> merged_environment(const Env& extra) {
+  std::map<std::string, std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string kv = *e;
+    const auto eq = kv.find('=');
+    if (eq != std::string::npos) env[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  for (const auto& [k, v] : extra) env[k] = v;
+  std::vector<std::string> out;
+  for (const auto& [k, v] : env) out.push_back(k + "=" + v);
+  return out;
+}
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+}  // namespace
+
+Process::Process(const std::vector<std::string>& argv, const Env& extra_env, bool capture_stdout,
+                 const std::filesystem::path& stderr_file) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  int pipe_fd[2] = {-1, -1};
+  if (capture_stdout) {
+    if (pipe(pipe_fd) != 0) throw std::runtime_error("pipe failed");
+    posix_spawn_file_actions_adddup2(&actions, pipe_fd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, pipe_fd[0]);
+    posix_spawn_file_actions_addclose(&actions, pipe_fd[1]);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  }
+  const std::string err = stderr_file.empty() ? "/dev/null" : stderr_file.string();
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const std::vector<std::string> env = merged_environment(extra_env);
+  std::vector<char*> envp;
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const int rc = posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (capture_stdout) {
+    close(pipe_fd[1]);
+    out_fd_ = pipe_fd[0];
+  }
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+}
+
+Process::~Process() {
+  if (running()) {
+    ::kill(pid_, SIGKILL);
+    wait(10);
+  }
+  if (out_fd_ >= 0) close(out_fd_);
+}
+
+std::optional<std::string> Process::read_line(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (true) {
+    const auto nl = buffer_.find('\n');
+    if (nl != std::string::npos) {
+      std::string line = buffer_.substr(0, nl);
+      buffer_.erase(0, nl + 1);
+      return line;
+    }
+    if (out_fd_ < 0) return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    pollfd p{out_fd_, POLLIN, 0};
+    if (poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
+    char buf[4096];
+    const ssize_t n = read(out_fd_, buf, sizeof buf);
+    if (n <= 0) {
+      close(out_fd_);
+      out_fd_ = -1;
+      if (buffer_.empty()) return std::nullopt;
+      std::string rest;
+      rest.swap(buffer_);
+      return rest;
+    }
+    buffer_.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+void Process::kill_now(int signal) {
+  if (!exited_) ::kill(pid_, signal);
+}
+
+bool Process::running() {
+  if (exited_ || pid_ <= 0) return false;
+  if (waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
+  return !exited_;
+}
+
+std::optional<int> Process::wait(double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (running()) {
+    if (std::chrono::steady_clock::now() > deadline) return std::nullopt;
+    sleep_s(0.01);
+  }
+  if (WIFEXITED(status_)) return WEXITSTATUS(status_);
+  if (WIFSIGNALED(status_)) return 128 + WTERMSIG(status_);
+  return -1;
+}
+
+RunResult run_program(const std::vector<std::string>& argv, const Env& extra_env, double timeout_s) {
+  const std::filesystem::path log = std::filesystem::temp_directory_path() /
+                                    ("vl-runner-test-" + std::to_string(getpid()) + ".stderr");
+  std::filesystem::remove(log);
+  RunResult r;
+  {
+    Process p(argv, extra_env, /*capture_stdout=*/true, log);
+    while (auto line = p.read_line(timeout_s)) r.output += *line + "\n";
+    auto code = p.wait(timeout_s);
+    r.exit_code = code ? *code : -1;
+  }
+  std::ifstream err(log);
+  r.output += std::string(std::istreambuf_iterator<char>(err), {});
+  std::filesystem::remove(log);
+  return r;
+}
+
+VirtualDisplay::VirtualDisplay() {
+  for (int n = 90 + getpid() % 50; n < 400; ++n) {
+    const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
+    const std::string sock = "/tmp/.X11-unix/X" + std::to_string(n);
+    if (std::filesystem::exists(lock) || std::filesystem::exists(sock)) continue;
+    name_ = ":" + std::to_string(n);
+    server_ = std::make_unique<Process>(
+        std::vector<std::string>{"Xvfb", name_, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"});
+    for (int i = 0; i < 500; ++i) {
+      if (std::filesystem::exists(sock)) return;
+      if (!server_->running()) break;  // lost a race for this number: try the next
+      sleep_s(0.01);
+    }
+    server_.reset();
+  }
+  throw std::runtime_error("could not start Xvfb on any display number");
+}
+
+VirtualDisplay::~VirtualDisplay() {
+  if (server_) {
+    server_->kill_now(SIGTERM);
+    server_->wait(5);
+  }
+}
+
+JackDummy::JackDummy(const std::filesystem::path& work_dir, int rate_hz, int period) {
+  server_name_ = "visemelab-test-" + std::to_string(getpid());
+  asoundrc_ = work_dir / "asoundrc";
+  std::ofstream(asoundrc_) << "# The `jack` PCM: ALSA's jack plugin on the private dummy server.\n"
+                              "pcm.jack {\n  type jack\n  playback_ports {\n"
+                              "    0 system:playback_1\n    1 system:playback_2\n  }\n}\n";
+  server_ = std::make_unique<Process>(std::vector<std::string>{"jackd", "-n", server_name_, "--no-realtime", "-d",
+                                                               "dummy", "-r", std::to_string(rate_hz), "-p",
+                                                               std::to_string(period)},
+                                      Env{}, false, work_dir / "jackd.log");
+  for (int i = 0; i < 100; ++i) {
+    RunResult r = run_program({"jack_lsp"}, {{"JACK_DEFAULT_SERVER", server_name_}}, 10);
+    if (r.exit_code == 0 && r.output.find("system:playback_1") != std::string::npos) return;
+    sleep_s(0.1);
+  }
+  throw std::runtime_error("jackd dummy server did not come up (see " + (work_dir / "jackd.log").string() + ")");
+}
+
+JackDummy::~JackDummy() {
+  server_->kill_now(SIGTERM);
+  if (!server_->wait(5)) server_->kill_now(SIGKILL);
+}
+
+Env JackDummy::env() const {
+  return {{"JACK_DEFAULT_SERVER", server_name_},
+          {"JACK_NO_START_SERVER", "1"},
+          {"ALSA_CONFIG_PATH", "/usr/share/alsa/alsa.conf:" + asoundrc_.string()}};
+}
+
+void make_clip(const std::filesystem::path& out, double seconds, int fps, int width, int height, int tone_hz) {
+  const std::string d = std::to_string(seconds);
+  RunResult r = run_program(
+      {"ffmpeg", "-y", "-loglevel", "error", "-f", "lavfi", "-i",
+       "testsrc=size=" + std::to_string(width) + "x" + std::to_string(height) + ":rate=" + std::to_string(fps) +
+           ":duration=" + d,
+       "-f", "lavfi", "-i", "sine=frequency=" + std::to_string(tone_hz) + ":sample_rate=22050:duration=" + d,
+       "-c:v", "libx264", "-preset", "ultrafast", "-bf", "0", "-pix_fmt", "yuv420p", "-c:a", "aac", "-b:a", "64k",
+       "-shortest", out.string()});
+  if (r.exit_code != 0) throw std::runtime_error("ffmpeg failed: " + r.output);
+}
+
+nlohmann::json EventFollower::wait_for(const std::string& type, double timeout_s,
+                                       const std::function<bool(const nlohmann::json&)>& match) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (true) {
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) throw std::runtime_error("timed out waiting for event " + type);
+    auto line = process_.read_line(left);
+    if (!line) throw std::runtime_error("runner output ended before event " + type);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(*line);
+    } catch (const std::exception&) {
+      throw std::runtime_error("runner printed a line that is not JSON: " + *line);
+    }
+    seen_.push_back(j);
+    if (j.value("type", "") == type && (!match || match(j))) return j;
+  }
+}
+
+std::vector<nlohmann::json> EventFollower::of_type(const std::string& type) const {
+  std::vector<nlohmann::json> out;
+  for (const auto& j : seen_) if (j.value("type", "") == type) out.push_back(j);
+  return out;
+}
+
+Typist::Typist(std::string display, const std::string& window_name) : display_(std::move(display)) {
+  RunResult r = run_program({"xdotool", "search", "--sync", "--name", window_name}, {{"DISPLAY", display_}}, 30);
+  if (r.exit_code != 0 || r.output.empty()) throw std::runtime_error("xdotool found no window: " + r.output);
+  wid_ = r.output.substr(0, r.output.find('\n'));
+  run_program({"xdotool", "windowfocus", "--sync", wid_}, {{"DISPLAY", display_}}, 30);
+}
+
+void Typist::type(const std::string& text) {
+  RunResult r = run_program({"xdotool", "type", "--window", wid_, "--delay", "20", text}, {{"DISPLAY", display_}}, 30);
+  if (r.exit_code != 0) throw std::runtime_error("xdotool type failed: " + r.output);
+}
+
+void Typist::key(const std::string& keysym) {
+  RunResult r = run_program({"xdotool", "key", "--window", wid_, keysym}, {{"DISPLAY", display_}}, 30);
+  if (r.exit_code != 0) throw std::runtime_error("xdotool key failed: " + r.output);
+}
+
+void screenshot(const std::string& display, const std::string& window, const std::filesystem::path& png) {
+  RunResult r = run_program({"import", "-display", display, "-window", window, png.string()}, {{"DISPLAY", display}}, 60);
+  if (r.exit_code != 0) throw std::runtime_error("import failed: " + r.output);
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(VISEMELAB_BINARY_DIR) / "runner-test" / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace vl::runner::test

@@ -1,0 +1,113 @@
+// Test harness for the runner's real-window tests: child processes (the real `visemelab`
+// binary, Xvfb, jackd, xdotool, ffmpeg, ImageMagick's import) and a follower for the runner's
+// JSON event lines. Each fixture owns what it starts and stops it in its destructor.
+#pragma once
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace vl::runner::test {
+
+using Env = std::map<std::string, std::string>;
+
+/// A child process; stdout optionally captured through a pipe (line by line).
+class Process {
+ public:
+  Process(const std::vector<std::string>& argv, const Env& extra_env = {}, bool capture_stdout = false,
+          const std::filesystem::path& stderr_file = {});
+  ~Process();  ///< SIGKILLs the child if still running
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  /// Next stdout line, or nullopt at EOF or when `timeout_s` passed.
+  std::optional<std::string> read_line(double timeout_s);
+  void kill_now(int signal);
+  /// Waits for exit; returns the exit code, 128+signal if killed, or nullopt on timeout.
+  std::optional<int> wait(double timeout_s);
+  bool running();
+
+ private:
+  pid_t pid_ = -1;
+  int out_fd_ = -1;
+  std::string buffer_;
+  bool exited_ = false;
+  int status_ = 0;
+};
+
+/// Runs to completion; returns exit code and stdout+stderr.
+struct RunResult {
+  int exit_code = -1;
+  std::string output;
+};
+RunResult run_program(const std::vector<std::string>& argv, const Env& extra_env = {}, double timeout_s = 120);
+
+/// An Xvfb server on a free display number (:90 and up), 1280x1024x24.
+class VirtualDisplay {
+ public:
+  VirtualDisplay();
+  ~VirtualDisplay();
+  const std::string& name() const { return name_; }   ///< ":93"
+ private:
+  std::string name_;
+  std::unique_ptr<Process> server_;
+};
+
+/// A JACK dummy server (real-time paced, no sound card) with a private name, and an ALSA
+/// configuration that defines the `jack` PCM on it; env() gives the variables a client needs.
+class JackDummy {
+ public:
+  explicit JackDummy(const std::filesystem::path& work_dir, int rate_hz = 22050, int period = 1024);
+  ~JackDummy();
+  Env env() const;
+ private:
+  std::string server_name_;
+  std::filesystem::path asoundrc_;
+  std::unique_ptr<Process> server_;
+};
+
+/// Encodes a test clip with the ffmpeg program: testsrc video (moving pattern) + a sine tone,
+/// H.264 without B-frames + AAC in MP4.
+void make_clip(const std::filesystem::path& out, double seconds, int fps, int width, int height, int tone_hz);
+
+/// Follows the runner's --events - stdout.
+class EventFollower {
+ public:
+  explicit EventFollower(Process& p) : process_(p) {}
+  /// Reads lines until one with "type" == type (and `match` true); throws on timeout / EOF.
+  nlohmann::json wait_for(const std::string& type, double timeout_s = 30,
+                          const std::function<bool(const nlohmann::json&)>& match = {});
+  const std::vector<nlohmann::json>& seen() const { return seen_; }
+  std::vector<nlohmann::json> of_type(const std::string& type) const;
+ private:
+  Process& process_;
+  std::vector<nlohmann::json> seen_;
+};
+
+/// xdotool typing into the window named like `name` on `display`, as a participant would.
+class Typist {
+ public:
+  Typist(std::string display, const std::string& window_name);
+  void type(const std::string& text);
+  void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape"
+  const std::string& window_id() const { return wid_; }
+ private:
+  std::string display_, wid_;
+};
+
+/// Screenshot of one window (an xdotool id; "root" for the whole display) as PNG, with
+/// ImageMagick's `import -window`.
+void screenshot(const std::string& display, const std::string& window, const std::filesystem::path& png);
+
+/// A fresh empty directory under the build tree for one test.
+std::filesystem::path fresh_dir(const std::string& name);
+
+}  // namespace vl::runner::test

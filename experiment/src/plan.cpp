@@ -1,0 +1,289 @@
+#include "visemelab/experiment/plan.hpp"
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "seeded_random.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/wordlists/word_list.hpp"
+
+namespace vl {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+
+const std::vector<std::string>& participant_columns() {
+  static const std::vector<std::string> kColumns = {"participant", "group",    "session", "trial_index",
+                                                    "practice",    "word",     "talker"};
+  return kColumns;
+}
+
+std::string group_name(int g) { return std::string(1, static_cast<char>('A' + g)); }
+
+// An item of the shared order: a test word and the talker *slot* it is shown with; group g
+// maps slot s to talker (s + g) mod k, the rows of a k x k Latin square.
+struct Item {
+  std::string word;
+  int slot = 0;
+  bool practice = false;
+};
+
+constexpr const char* kAssignment =
+    "All groups share one random order of (word, talker slot) items; group g (A=0, B=1, ...) "
+    "shows slot s with talkers[(s + g) mod k] (Latin square; with two talkers group B is group A "
+    "with every talker swapped). Participant i (1-based) is in group (i - 1) mod k.";
+constexpr const char* kTestOrder =
+    "The test words are shuffled once and cut into `sessions` equal chunks; session j (0-based) "
+    "shows chunk (j + s) mod sessions with slot s, so each word appears once per slot, each "
+    "session has the same number of trials of every talker, and (when talkers <= sessions) a "
+    "word never appears twice in one session. The items of each session are then shuffled.";
+constexpr const char* kPracticeSelection =
+    "The practice words are shuffled once; practice trial p (0-based) of session j takes word "
+    "(j * practice_per_session + p) mod (practice words) and talker slot of the same index mod "
+    "k, so practice trials rotate through the talkers (swapped between groups like test "
+    "trials). Practice trials come first in every session and are not scored.";
+
+}  // namespace
+
+std::string participant_id(int number, int participant_count) {
+  int width = 2;
+  for (int n = participant_count; n >= 100; n /= 10) ++width;
+  std::string digits = std::to_string(number);
+  if (static_cast<int>(digits.size()) < width) digits.insert(0, width - digits.size(), '0');
+  return "P" + digits;
+}
+
+Plan make_plan(const PlanOptions& o) {
+  const std::string words_src = o.words.string(), practice_src = o.practice.string();
+  const int k = static_cast<int>(o.talkers.size());
+  if (k < 2) throw InputError("--talkers", "need at least 2 talkers, got " + std::to_string(k));
+  if (k > 26) throw InputError("--talkers", "at most 26 talkers (groups are named A..Z)");
+  std::set<std::string> seen;
+  for (const auto& t : o.talkers) {
+    if (t.empty() || t.find_first_of(",\"\n\r") != std::string::npos)
+      throw InputError("--talkers", "talker name '" + t + "' must be non-empty without commas or quotes");
+    if (!seen.insert(t).second) throw InputError("--talkers", "talker '" + t + "' is given twice");
+  }
+  if (o.participants < 1) throw InputError("--participants", "must be at least 1");
+  if (o.sessions < 1) throw InputError("--sessions", "must be at least 1");
+  if (o.practice_per_session < 0) throw InputError("--practice-per-session", "must be >= 0");
+
+  const std::vector<std::string> words = load_word_list(o.words);
+  const std::vector<std::string> practice = load_word_list(o.practice);
+  const int n_words = static_cast<int>(words.size());
+  const int n_practice = static_cast<int>(practice.size());
+  if (n_words == 0) throw InputError(words_src, "the test word list is empty");
+  if (n_words % o.sessions != 0) {
+    const int below = n_words - n_words % o.sessions;
+    throw InputError(words_src, std::to_string(n_words) + " test words cannot be divided into " +
+                                    std::to_string(o.sessions) + " sessions with " + std::to_string(k) +
+                                    " talkers each: the design needs a multiple of " +
+                                    std::to_string(o.sessions) + " test words (e.g. " + std::to_string(below) +
+                                    " or " + std::to_string(below + o.sessions) + ")");
+  }
+  if (n_practice < o.practice_per_session)
+    throw InputError(practice_src, "only " + std::to_string(n_practice) + " practice words; each session needs " +
+                                       std::to_string(o.practice_per_session) + " different practice words");
+  const std::set<std::string> test_set(words.begin(), words.end());
+  for (const auto& w : practice)
+    if (test_set.count(w))
+      throw InputError(practice_src, "practice word '" + w + "' is also a test word (" + words_src +
+                                         "); practice must use additional words");
+
+  detail::SeededRandom rng(o.seed);
+  const int chunk = n_words / o.sessions;
+  std::vector<std::string> order = words;
+  rng.shuffle(order);
+  std::vector<std::string> practice_order = practice;
+  rng.shuffle(practice_order);
+
+  // The shared order of items, session by session (practice first).
+  std::vector<std::vector<Item>> sessions(o.sessions);
+  for (int j = 0; j < o.sessions; ++j) {
+    std::vector<Item> test;
+    for (int s = 0; s < k; ++s) {
+      const int c = (j + s) % o.sessions;
+      for (int i = 0; i < chunk; ++i) test.push_back({order[c * chunk + i], s, false});
+    }
+    rng.shuffle(test);
+    for (int p = 0; p < o.practice_per_session; ++p) {
+      const int idx = j * o.practice_per_session + p;
+      sessions[j].push_back({practice_order[idx % n_practice], idx % k, true});
+    }
+    sessions[j].insert(sessions[j].end(), test.begin(), test.end());
+  }
+
+  Plan plan;
+  plan.talkers_ = o.talkers;
+  plan.sessions_ = o.sessions;
+  plan.practice_per_session_ = o.practice_per_session;
+  plan.test_per_session_ = chunk * k;
+  plan.seed_ = o.seed;
+  plan.words_ = {words_src, sha256_file(o.words), n_words};
+  plan.practice_ = {practice_src, sha256_file(o.practice), n_practice};
+  plan.software_version_ = software_version();
+  for (int g = 0; g < k; ++g) plan.groups_.push_back(group_name(g));
+  for (int i = 0; i < o.participants; ++i) {
+    const std::string id = participant_id(i + 1, o.participants);
+    const int g = i % k;
+    plan.participants_.push_back(id);
+    plan.participant_group_.push_back(plan.groups_[g]);
+    std::vector<PlanTrial> trials;
+    for (int j = 0; j < o.sessions; ++j) {
+      int index = 0;
+      for (const Item& item : sessions[j])
+        trials.push_back({id, plan.groups_[g], j + 1, ++index, item.practice, item.word,
+                          o.talkers[(item.slot + g) % k]});
+    }
+    plan.trials_.push_back(std::move(trials));
+  }
+  return plan;
+}
+
+std::size_t Plan::index_of(const std::string& participant) const {
+  auto it = std::find(participants_.begin(), participants_.end(), participant);
+  if (it == participants_.end()) {
+    std::string known = participants_.empty() ? "" : participants_.front() + ".." + participants_.back();
+    throw InputError("--participant", "'" + participant + "' is not in the plan (participants " + known + ")");
+  }
+  return static_cast<std::size_t>(it - participants_.begin());
+}
+
+const std::string& Plan::group_of(const std::string& participant) const {
+  return participant_group_[index_of(participant)];
+}
+
+const std::vector<PlanTrial>& Plan::trials(const std::string& participant) const {
+  return trials_[index_of(participant)];
+}
+
+std::vector<PlanTrial> Plan::session_trials(const std::string& participant, int session) const {
+  if (session < 1 || session > sessions_)
+    throw InputError("--session", std::to_string(session) + " is out of range: the plan has sessions 1.." +
+                                      std::to_string(sessions_));
+  std::vector<PlanTrial> out;
+  for (const auto& t : trials(participant))
+    if (t.session == session) out.push_back(t);
+  return out;
+}
+
+std::string Plan::csv_text(const std::string& participant) const {
+  std::ostringstream out;
+  CsvWriter w(out);
+  w.row(participant_columns());
+  for (const auto& t : trials(participant))
+    w.row({t.participant, t.group, std::to_string(t.session), std::to_string(t.trial_index),
+           t.practice ? "1" : "0", t.word, t.talker});
+  return out.str();
+}
+
+std::string Plan::json_text() const {
+  auto input = [](const PlanInput& in) {
+    return ordered_json{{"path", in.path}, {"sha256", in.sha256}, {"words", in.words}};
+  };
+  ordered_json groups = ordered_json::array();
+  const int k = static_cast<int>(talkers_.size());
+  for (int g = 0; g < k; ++g) {
+    ordered_json slots = ordered_json::array();
+    for (int s = 0; s < k; ++s) slots.push_back(talkers_[(s + g) % k]);
+    groups.push_back({{"name", groups_[g]}, {"talker_of_slot", slots}});
+  }
+  ordered_json people = ordered_json::array();
+  for (std::size_t i = 0; i < participants_.size(); ++i)
+    people.push_back({{"id", participants_[i]},
+                      {"group", participant_group_[i]},
+                      {"file", participants_[i] + ".csv"},
+                      {"sha256", sha256_hex(csv_text(participants_[i]))}});
+  ordered_json j = {
+      {"format", kFormat},
+      {"software_version", software_version_},
+      {"seed", seed_},
+      {"inputs", {{"words", input(words_)}, {"practice", input(practice_)}}},
+      {"design",
+       {{"talkers", talkers_},
+        {"sessions", sessions_},
+        {"practice_trials_per_session", practice_per_session_},
+        {"test_trials_per_session", test_per_session_},
+        {"test_trials_per_participant", test_per_session_ * sessions_},
+        {"groups", groups},
+        {"assignment", kAssignment},
+        {"test_order", kTestOrder},
+        {"practice_selection", kPracticeSelection}}},
+      {"participants", people}};
+  return j.dump(2) + "\n";
+}
+
+void Plan::write(const std::filesystem::path& dir) const {
+  std::filesystem::create_directories(dir);
+  for (const auto& p : participants_) write_file_atomically(dir / (p + ".csv"), csv_text(p));
+  // plan.json last: a folder with a plan.json is a complete plan.
+  const std::string text = json_text();
+  write_file_atomically(dir / "plan.json", text);
+  sha256_ = sha256_hex(text);
+}
+
+Plan Plan::load(const std::filesystem::path& dir) {
+  const std::filesystem::path json_path = dir / "plan.json";
+  const std::string src = json_path.string();
+  const std::string text = read_file(json_path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(src, std::string("not valid JSON: ") + e.what());
+  }
+  Plan plan;
+  try {
+    if (j.value("format", "") != kFormat)
+      throw InputError(src, std::string("format: expected '") + kFormat + "'");
+    plan.software_version_ = j.at("software_version").get<std::string>();
+    plan.seed_ = j.at("seed").get<std::uint64_t>();
+    auto input = [](const nlohmann::json& in) {
+      return PlanInput{in.at("path").get<std::string>(), in.at("sha256").get<std::string>(), in.at("words").get<int>()};
+    };
+    plan.words_ = input(j.at("inputs").at("words"));
+    plan.practice_ = input(j.at("inputs").at("practice"));
+    const auto& d = j.at("design");
+    plan.talkers_ = d.at("talkers").get<std::vector<std::string>>();
+    plan.sessions_ = d.at("sessions").get<int>();
+    plan.practice_per_session_ = d.at("practice_trials_per_session").get<int>();
+    plan.test_per_session_ = d.at("test_trials_per_session").get<int>();
+    for (const auto& g : d.at("groups")) plan.groups_.push_back(g.at("name").get<std::string>());
+    for (const auto& p : j.at("participants")) {
+      const std::string id = p.at("id").get<std::string>();
+      const std::string group = p.at("group").get<std::string>();
+      const std::filesystem::path csv_path = dir / p.at("file").get<std::string>();
+      const std::string csv = read_file(csv_path);
+      if (sha256_hex(csv) != p.at("sha256").get<std::string>())
+        throw InputError(csv_path.string(), "sha256 does not match plan.json (the file was changed)");
+      CsvTable t = parse_csv(csv, csv_path.string());
+      t.require_exact_header(participant_columns());
+      std::vector<PlanTrial> trials;
+      for (const auto& row : t.rows) {
+        PlanTrial tr{t.text(row, "participant"), t.text(row, "group"),
+                     static_cast<int>(t.integer(row, "session")), static_cast<int>(t.integer(row, "trial_index")),
+                     t.integer(row, "practice") != 0, t.text(row, "word"), t.text(row, "talker")};
+        if (tr.participant != id || tr.group != group)
+          throw InputError(SourceLocation{csv_path.string(), row.line},
+                           "row is for " + tr.participant + "/" + tr.group + ", plan.json says " + id + "/" + group);
+        trials.push_back(std::move(tr));
+      }
+      plan.participants_.push_back(id);
+      plan.participant_group_.push_back(group);
+      plan.trials_.push_back(std::move(trials));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(src, std::string("malformed plan: ") + e.what());
+  }
+  plan.sha256_ = sha256_hex(text);
+  return plan;
+}
+
+}  // namespace vl

@@ -1,0 +1,187 @@
+// Plans: the seed's design (section 2), Latin squares for more talkers, determinism, messages.
+#include "visemelab/experiment/plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "test_fixtures.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/error.hpp"
+
+namespace vl {
+namespace {
+
+struct PlanFixture : ::testing::Test {
+  test::ScratchDir dir{"plan"};
+  PlanOptions options(int words, int practice, std::vector<std::string> talkers = {"natural", "synthetic"}) {
+    PlanOptions o;
+    o.words = test::write_word_list(dir / "test.txt", test::letter_words(words, "t"));
+    o.practice = test::write_word_list(dir / "practice.txt", test::letter_words(practice, "p"));
+    o.talkers = std::move(talkers);
+    o.participants = 12;
+    o.seed = 7;
+    return o;
+  }
+};
+
+TEST_F(PlanFixture, SeedDesignFor264WordsAndTwoTalkers) {
+  const Plan plan = make_plan(options(264, 20));
+  ASSERT_EQ(plan.participants().size(), 12u);
+  EXPECT_EQ(plan.participants().front(), "P01");
+  EXPECT_EQ(plan.participants().back(), "P12");
+  EXPECT_EQ(plan.test_trials_per_session(), 132);
+  for (std::size_t i = 0; i < 12; ++i) {
+    const std::string& id = plan.participants()[i];
+    EXPECT_EQ(plan.group_of(id), i % 2 == 0 ? "A" : "B") << id;  // participants alternate
+    const auto& trials = plan.trials(id);
+    ASSERT_EQ(trials.size(), 4u * (132 + 5));
+    std::map<std::pair<std::string, std::string>, int> seen;  // (word, talker) -> count
+    for (int s = 1; s <= 4; ++s) {
+      const auto session = plan.session_trials(id, s);
+      ASSERT_EQ(session.size(), 137u);
+      std::map<std::string, int> per_talker;
+      std::set<std::string> words_in_session;
+      for (std::size_t k = 0; k < session.size(); ++k) {
+        const PlanTrial& t = session[k];
+        EXPECT_EQ(t.trial_index, static_cast<int>(k) + 1);  // from 1, practice included
+        EXPECT_EQ(t.practice, k < 5) << id << " s" << s << " #" << t.trial_index;
+        EXPECT_EQ(t.participant, id);
+        EXPECT_EQ(t.session, s);
+        if (t.practice) {
+          EXPECT_EQ(t.word[0], 'p');
+          continue;
+        }
+        EXPECT_EQ(t.word[0], 't');
+        ++seen[{t.word, t.talker}];
+        ++per_talker[t.talker];
+        EXPECT_TRUE(words_in_session.insert(t.word).second) << t.word << " twice in session " << s;
+      }
+      EXPECT_EQ(per_talker["natural"], 66);
+      EXPECT_EQ(per_talker["synthetic"], 66);
+    }
+    ASSERT_EQ(seen.size(), 528u);  // every word with every talker...
+    for (const auto& [key, n] : seen) EXPECT_EQ(n, 1) << key.first << "/" << key.second;  // ...once
+  }
+  // Groups: the same order of words, every talker swapped.
+  const auto& a = plan.trials("P01");
+  const auto& b = plan.trials("P02");
+  const auto& a2 = plan.trials("P03");
+  int swapped = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].word, b[k].word);
+    EXPECT_EQ(a[k].trial_index, b[k].trial_index);
+    EXPECT_NE(a[k].talker, b[k].talker);
+    EXPECT_EQ(a[k].talker, a2[k].talker);  // same group, same plan
+    swapped += a[k].talker != b[k].talker;
+  }
+  EXPECT_EQ(swapped, static_cast<int>(a.size()));
+  // Practice: 5 distinct words per session, 20 practice words -> no reuse across sessions.
+  std::set<std::string> practice_words;
+  for (const auto& t : a)
+    if (t.practice) practice_words.insert(t.word);
+  EXPECT_EQ(practice_words.size(), 20u);
+}
+
+TEST_F(PlanFixture, ThreeTalkersRotateAsALatinSquare) {
+  PlanOptions o = options(12, 5, {"natural", "baseline", "revised"});
+  o.participants = 6;
+  const Plan plan = make_plan(o);
+  EXPECT_EQ(plan.groups(), (std::vector<std::string>{"A", "B", "C"}));
+  EXPECT_EQ(plan.group_of("P04"), "A");
+  EXPECT_EQ(plan.group_of("P06"), "C");
+  const auto& a = plan.trials("P01");
+  const auto& b = plan.trials("P02");
+  const auto& c = plan.trials("P03");
+  ASSERT_EQ(a.size(), 4u * (9 + 5));
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].word, b[k].word);
+    EXPECT_EQ(a[k].word, c[k].word);
+    // Each item is shown by a different talker in each group.
+    EXPECT_EQ(std::set<std::string>({a[k].talker, b[k].talker, c[k].talker}).size(), 3u);
+  }
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& t : a)
+    if (!t.practice) {
+      EXPECT_TRUE(seen.insert({t.word, t.talker}).second);
+    }
+  EXPECT_EQ(seen.size(), 36u);
+}
+
+TEST_F(PlanFixture, SameInputsAndSeedGiveByteIdenticalFiles) {
+  const PlanOptions o = options(264, 20);
+  make_plan(o).write(dir / "one");
+  make_plan(o).write(dir / "two");
+  for (const char* f : {"plan.json", "P01.csv", "P02.csv", "P12.csv"})
+    EXPECT_EQ(read_file(dir / "one" / f), read_file(dir / "two" / f)) << f;
+  PlanOptions other = o;
+  other.seed = 8;
+  make_plan(other).write(dir / "three");
+  EXPECT_NE(read_file(dir / "one" / "P01.csv"), read_file(dir / "three" / "P01.csv"));
+  // Pinned header and a well-formed first row.
+  const std::string csv = read_file(dir / "one" / "P01.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "participant,group,session,trial_index,practice,word,talker");
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 14), "P01,A,1,1,1,pa");
+}
+
+TEST_F(PlanFixture, LoadGivesBackTheSamePlanAndNoticesTampering) {
+  const Plan plan = make_plan(options(264, 20));
+  plan.write(dir / "plan");
+  const Plan loaded = Plan::load(dir / "plan");
+  EXPECT_EQ(loaded.sha256(), plan.sha256());
+  EXPECT_EQ(loaded.participants(), plan.participants());
+  EXPECT_EQ(loaded.trials("P07"), plan.trials("P07"));
+  EXPECT_EQ(loaded.seed(), 7u);
+  EXPECT_EQ(loaded.words_input().sha256, plan.words_input().sha256);
+  EXPECT_EQ(loaded.json_text(), plan.json_text());
+  std::string csv = read_file(dir / "plan" / "P03.csv");
+  csv[csv.size() - 3] = csv[csv.size() - 3] == 'a' ? 'b' : 'a';
+  test::write_text(dir / "plan" / "P03.csv", csv);
+  try {
+    Plan::load(dir / "plan");
+    FAIL() << "tampered plan loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("P03.csv"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PlanFixture, ListsThatCannotFillTheDesignGetAClearMessage) {
+  try {
+    make_plan(options(263, 20));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.txt: 263 test words cannot be divided into 4 sessions"),
+              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("260 or 264"), std::string::npos) << e.what();
+  }
+  try {
+    make_plan(options(264, 4));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("practice.txt: only 4 practice words"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_plan(options(264, 20, {"natural"})), InputError);
+  EXPECT_THROW(make_plan(options(264, 20, {"natural", "natural"})), InputError);
+}
+
+TEST_F(PlanFixture, CliWritesThePlanAndRefusesABadListWithExitCode2) {
+  const PlanOptions o = options(264, 20);
+  const std::string base = std::string(VISEMELAB_CLI) + " plan --words " + o.words.string() + " --practice " +
+                           o.practice.string() + " --talkers natural,synthetic --participants 12 --seed 7 -o ";
+  ASSERT_EQ(std::system((base + (dir / "cli").string() + " 2>/dev/null").c_str()), 0);
+  make_plan(o).write(dir / "lib");
+  EXPECT_EQ(read_file(dir / "cli" / "P05.csv"), read_file(dir / "lib" / "P05.csv"));
+  EXPECT_EQ(read_file(dir / "cli" / "plan.json"), read_file(dir / "lib" / "plan.json"));
+
+  test::write_word_list(dir / "short.txt", test::letter_words(262, "t"));
+  const std::string bad = std::string(VISEMELAB_CLI) + " plan --words " + (dir / "short.txt").string() +
+                          " --practice " + o.practice.string() + " -o " + (dir / "bad").string() + " 2>/dev/null";
+  const int rc = std::system(bad.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "plan.json"));
+}
+
+}  // namespace
+}  // namespace vl

@@ -1,0 +1,106 @@
+// Export: the pinned trials CSV, row by row, through the library and the CLI.
+#include "visemelab/experiment/trials_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "test_fixtures.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
+
+namespace vl {
+namespace {
+
+const char* kHeader =
+    "participant,group,session,trial_index,practice,word,talker,response,refused_entries,rt_first_key_s,rt_enter_s,"
+    "presented_at_utc,stimulus_sha256,parameter_set_sha256,frames_shown,frames_dropped,software_version,simulated";
+
+void fill_store(const std::filesystem::path& path, const std::string& participant, const std::string& group) {
+  TrialStore store = TrialStore::open(path);
+  SessionSpec spec;
+  spec.plan_path = "PLAN";
+  spec.plan_sha256 = std::string(64, '1');
+  spec.participant = participant;
+  spec.group = group;
+  spec.session = 1;
+  spec.software_version = "0.1.0+gtest";
+  std::vector<PlanTrial> trials = {{participant, group, 1, 1, true, "sing", "natural"},
+                                   {participant, group, 1, 2, false, "bin", "synthetic"},
+                                   {participant, group, 1, 3, false, "dung", "natural"}};
+  SessionId id = store.begin_session(spec, trials).id;
+  TrialResponse r;
+  r.response = "sing";
+  r.rt_first_key_s = 0.75;
+  r.rt_enter_s = 2.5;
+  r.presented_at_utc = "2024-05-01T10:00:00.125Z";
+  r.stimulus_sha256 = std::string(64, 'a');
+  r.parameter_set_sha256 = "";
+  r.frames_shown = 21;
+  r.frames_dropped = 1;
+  ASSERT_EQ(store.record_response(id, 1, r), RecordOutcome::Recorded);
+  r.response = "pin";
+  r.refused_entries = {"bni", "pni"};
+  r.rt_first_key_s = 1.0 / 3.0;
+  r.rt_enter_s = 4.0;
+  r.stimulus_sha256 = std::string(64, 'b');
+  r.parameter_set_sha256 = std::string(64, 'c');
+  r.frames_shown = 24;
+  r.frames_dropped = 0;
+  ASSERT_EQ(store.record_response(id, 2, r), RecordOutcome::Recorded);
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
+  test::ScratchDir dir("export");
+  fill_store(dir / "p02.sqlite", "P02", "B");
+  fill_store(dir / "p01.sqlite", "P01", "A");
+  const std::string cmd = std::string(VISEMELAB_CLI) + " export --store " + (dir / "p02.sqlite").string() +
+                          " --store " + (dir / "p01.sqlite").string() + " -o " + (dir / "trials.csv").string() +
+                          " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto lines = lines_of(read_file(dir / "trials.csv"));
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[0], kHeader);
+  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c');
+  // Sorted by participant, then trial: P01 first although its store came second.
+  EXPECT_EQ(lines[1], "P01,A,1,1,1,sing,natural,sing,,0.75,2.5,2024-05-01T10:00:00.125Z," + a + ",,21,1,0.1.0+gtest,0");
+  EXPECT_EQ(lines[2], "P01,A,1,2,0,bin,synthetic,pin,bni|pni,0.3333333333333333,4,2024-05-01T10:00:00.125Z," + b +
+                          "," + c + ",24,0,0.1.0+gtest,0");
+  EXPECT_EQ(lines[3], "P01,A,1,3,0,dung,natural,,,,,,,,,,0.1.0+gtest,0");  // unanswered: empty fields
+  EXPECT_EQ(lines[4].substr(0, 8), "P02,B,1,");
+  // The rt written reads back as the same double.
+  const auto rows = read_trials_csv(dir / "trials.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(*rows[1].response->rt_first_key_s, 1.0 / 3.0);
+  EXPECT_EQ(rows[1].response->refused_entries, (std::vector<std::string>{"bni", "pni"}));
+  EXPECT_FALSE(rows[2].response);
+  EXPECT_EQ(trials_csv_text(rows), read_file(dir / "trials.csv"));  // lossless round trip
+}
+
+TEST(TrialsCsv, TheSameSessionInTwoStoresIsRefused) {
+  test::ScratchDir dir("export_dup");
+  fill_store(dir / "one.sqlite", "P01", "A");
+  std::filesystem::copy_file(dir / "one.sqlite", dir / "two.sqlite");
+  try {
+    export_rows({dir / "one.sqlite", dir / "two.sqlite"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two.sqlite: holds P01 session 1"), std::string::npos) << e.what();
+  }
+  const std::string cmd = std::string(VISEMELAB_CLI) + " export --store " + (dir / "missing.sqlite").string() +
+                          " -o " + (dir / "t.csv").string() + " 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.csv"));
+}
+
+}  // namespace
+}  // namespace vl

@@ -1,0 +1,42 @@
+// Camera views of the head, framed from its landmarks the way a lipreading video is shot.
+//
+// `front` (default) shows the whole head, chin to crown, with the mouth in the lower middle
+// of the picture (about 68% of the way down) and a long lens (18° vertical field of view, like a
+// camera a couple of metres away). `three-quarter` turns the camera 35° and `side` 90° about the
+// head's vertical axis towards the head's left (+x), keeping the same framing distance.
+//
+//   vl::render::FaceLandmarks marks{head.mouth_centre_mm(), head.eye_centre_mm(false), head.eye_centre_mm(true)};
+//   vl::render::Camera cam = vl::render::make_camera(vl::render::view_from_name("front"), marks, 640.0 / 480.0);
+#pragma once
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace vl::render {
+
+enum class View { Front, ThreeQuarter, Side };
+
+/// "front", "three-quarter" or "side"; anything else is InputError("--view", ...).
+View view_from_name(const std::string& name);
+std::string view_name(View view);
+std::vector<std::string> view_names();
+
+/// Neutral-mesh points the framing is derived from (millimetres, head coordinates).
+struct FaceLandmarks {
+  glm::vec3 mouth_centre_mm{0.0f};
+  glm::vec3 left_eye_mm{-32.0f, 70.0f, -15.0f};
+  glm::vec3 right_eye_mm{32.0f, 70.0f, -15.0f};
+};
+
+struct Camera {
+  glm::mat4 view{1.0f};        ///< head (world) millimetres -> eye space
+  glm::mat4 projection{1.0f};  ///< eye space -> clip space
+  glm::vec3 position_mm{0.0f}; ///< eye point in head coordinates
+  glm::vec3 right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f}, forward{0.0f, 0.0f, -1.0f};  ///< world axes of the camera
+};
+
+Camera make_camera(View view, const FaceLandmarks& marks, double aspect);
+
+}  // namespace vl::render

@@ -1,0 +1,47 @@
+// clip.json: what a rendered clip is and what made it (format "visemelab.clip.v1",
+// docs/formats/render.md). Written last into a clip folder, so its presence marks a complete
+// clip; the stimulus generator reads it back to decide whether a clip must be re-rendered.
+//
+//   vl::render::ClipMetadata m = vl::render::read_clip_metadata("out/bin/clip.json");
+//   if (m.parameter_set_sha256 != set.sha256()) { ... re-render ... }
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "visemelab/synthesis/segments.hpp"
+
+namespace vl::render {
+
+inline constexpr const char* kClipFormat = "visemelab.clip.v1";
+
+struct ClipMetadata {
+  std::string word;
+  Segments segments;
+  std::string parameter_set;         ///< the set's name
+  std::string parameter_set_path;    ///< file it was loaded from (empty if built in memory)
+  std::string parameter_set_sha256;
+  std::string coarticulation_model;  ///< "cohen-massaro"
+  double fps = 30.0;
+  std::size_t frames = 0;
+  double duration_s = 0.0;
+  int width_px = 0, height_px = 0;
+  std::string view;                  ///< "front", "three-quarter", "side"
+  std::string audio_source;          ///< "espeak-ng" or "silence"
+  int audio_sample_rate_hz = 0;
+  std::string speech_sha256;         ///< of speech.wav
+  std::string clip_sha256;           ///< of clip.mp4 (empty if no video was written)
+  std::string video_codec;           ///< e.g. "libx264 veryfast crf 18 yuv420p, no B-frames"
+  std::string audio_codec;           ///< "aac 64 kbit/s"
+  bool frames_written = true;        ///< frames/NNNNN.png present
+  std::string renderer;              ///< GL_RENDERER; GL_VERSION
+  std::string software_version;
+};
+
+nlohmann::ordered_json to_json(const ClipMetadata& m);
+/// Throws InputError naming the file and the key on a missing or mistyped field.
+ClipMetadata read_clip_metadata(const std::filesystem::path& path);
+
+}  // namespace vl::render

@@ -1,0 +1,105 @@
+// ClipRenderer: one word's clip from its segments and audio, the whole pipeline
+//   segments -> Cohen–Massaro tracks at the frame times -> head deform -> draw -> readback
+//   -> PNG frames + H.264/AAC MP4
+// with the stages overlapped: this thread deforms and draws (llvmpipe rasterises on its own
+// worker threads), one thread encodes the video and another writes the PNGs, handed frames
+// through bounded queues. Reuse one ClipRenderer for many clips (the stimulus set generator
+// renders hundreds): the GL context, head and encoder set-up are made once.
+//
+// Output folder (docs/formats/render.md):
+//   DIR/frames/00000.png ...   every video frame, as drawn (frame k shows time k / fps)
+//   DIR/speech.wav             the audio whose timing produced the segments
+//   DIR/clip.mp4               H.264 (yuv420p, no B-frames) + AAC, exactly the PNG frames
+//   DIR/tracks.csv             the parameter values drawn, one row per frame
+//   DIR/clip.json              metadata; written last, so its presence marks a complete clip
+// Each file is written to a temporary and renamed; the frames go to a hidden folder renamed
+// onto DIR/frames. A failure leaves no clip.json and no partial file.
+//
+//   vl::render::ClipRenderer clips(vl::ParameterSet::load(path), {});
+//   vl::render::ClipRequest req{"bin", vl::to_segments(speech), speech, "espeak-ng"};
+//   vl::render::ClipResult r = clips.render(req, "out/bin");
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "visemelab/head/head.hpp"
+#include "visemelab/render/camera.hpp"
+#include "visemelab/render/image.hpp"
+#include "visemelab/render/video_writer.hpp"
+#include "visemelab/speech/speech.hpp"
+#include "visemelab/synthesis/parameter_set.hpp"
+#include "visemelab/synthesis/segments.hpp"
+#include "visemelab/synthesis/tracks.hpp"
+
+namespace vl::render {
+
+struct ClipSettings {
+  int width_px = 640;
+  int height_px = 480;
+  double fps = 30.0;
+  View view = View::Front;
+  std::string model = "cohen-massaro";
+  int msaa_samples = 4;
+  bool write_frames = true;   ///< DIR/frames/*.png
+  bool write_video = true;    ///< DIR/clip.mp4
+  std::string x264_preset = "veryfast";
+  int crf = 18;
+};
+
+struct ClipRequest {
+  std::string word;
+  Segments segments;                     ///< contiguous, from 0 s; the clip lasts until the last end
+  Speech speech;                         ///< its samples become speech.wav and the MP4's audio
+  std::string audio_source = "espeak-ng";  ///< recorded in clip.json ("espeak-ng", "silence")
+};
+
+struct ClipResult {
+  std::size_t frames = 0;
+  double duration_s = 0.0;
+  double render_wall_s = 0.0;  ///< wall time of render(), all stages
+  std::filesystem::path folder;
+};
+
+class ClipRenderer {
+ public:
+  /// Creates the offscreen GL context on the calling thread; use the object from this thread.
+  ClipRenderer(const ParameterSet& set, const ClipSettings& settings);
+  ~ClipRenderer();
+  ClipRenderer(const ClipRenderer&) = delete;
+  ClipRenderer& operator=(const ClipRenderer&) = delete;
+
+  /// Renders and writes the clip folder (see above). Throws InputError for bad segments.
+  ClipResult render(const ClipRequest& request, const std::filesystem::path& folder);
+
+  /// The tracks the clip shows: the model at frame_times(duration, fps).
+  Tracks tracks(const Segments& segments) const;
+  /// One picture of the head at the given parameter values (set order).
+  Image draw(std::span<const double> values);
+  /// One picture at time t of the utterance (the model evaluated at t).
+  Image draw_at(const Segments& segments, double t_s);
+  /// Parameter values with every parameter at its neutral.
+  std::vector<double> neutral_values() const;
+
+  const ClipSettings& settings() const;
+  const ParameterSet& parameter_set() const;
+  const head::Head& head() const;
+  /// GL renderer description (recorded in clip.json).
+  std::string renderer_description() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The Cohen–Massaro peak of segment `index`: its centre plus the median peak offset of the
+/// phoneme's definitions (the moment a still of that phoneme shows).
+double peak_time_s(const ParameterSet& set, const Segments& segments, std::size_t index);
+
+/// Silent audio (22050 Hz) as long as the segments, for clips rendered from a segments file.
+Speech silent_speech(const std::string& word, const Segments& segments);
+
+}  // namespace vl::render

@@ -1,0 +1,280 @@
+#include "visemelab/render/clip_renderer.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "frame_queue.hpp"
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+#include "visemelab/common/version.hpp"
+#include "visemelab/render/clip_metadata.hpp"
+#include "visemelab/render/frame_target.hpp"
+#include "visemelab/render/gl_context.hpp"
+#include "visemelab/render/head_renderer.hpp"
+#include "visemelab/synthesis/coarticulation.hpp"
+
+namespace vl::render {
+namespace {
+
+constexpr int kSilenceRate_hz = 22050;
+constexpr std::size_t kQueueFrames = 6;  // ~3.5 MB at 640x480 per queue
+
+FaceLandmarks landmarks_of(const head::Head& head) {
+  FaceLandmarks marks;
+  marks.mouth_centre_mm = head.mouth_centre_mm();
+  marks.left_eye_mm = head.eye_centre_mm(false);
+  marks.right_eye_mm = head.eye_centre_mm(true);
+  return marks;
+}
+
+std::string frame_name(std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%05zu.png", k);
+  return name;
+}
+
+// Collects the first exception of any thread; later ones are consequences of the first.
+class FirstError {
+ public:
+  void capture() {
+    const std::lock_guard lock(mutex_);
+    if (!error_) error_ = std::current_exception();
+  }
+  void rethrow() {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr error_;
+};
+
+}  // namespace
+
+struct ClipRenderer::Impl {
+  ClipSettings settings;
+  ParameterSet set;
+  OffscreenContext context;  // before every GL object below
+  head::Head head;
+  head::HeadMesh mesh;
+  HeadRenderer renderer;
+  FrameTarget target;
+  Camera camera;
+  std::unique_ptr<CoarticulationModel> model;
+
+  Impl(const ParameterSet& s, const ClipSettings& cs)
+      : settings(cs),
+        set(s),
+        head(set),
+        mesh(head.neutral()),
+        renderer(mesh),
+        target(cs.width_px, cs.height_px, cs.msaa_samples),
+        camera(make_camera(cs.view, landmarks_of(head), double(cs.width_px) / cs.height_px)),
+        model(make_coarticulation_model(cs.model)) {
+    renderer.set_mouth_centre(head.mouth_centre_mm());
+  }
+
+  void draw_into(std::span<const double> values, Image& out) {
+    head.deform(values, mesh);
+    renderer.update(mesh);
+    target.bind();
+    renderer.draw(camera, target.width_px(), target.height_px());
+    target.read(out);
+  }
+};
+
+ClipRenderer::ClipRenderer(const ParameterSet& set, const ClipSettings& settings)
+    : impl_(std::make_unique<Impl>(set, settings)) {}
+ClipRenderer::~ClipRenderer() = default;
+
+const ClipSettings& ClipRenderer::settings() const { return impl_->settings; }
+const ParameterSet& ClipRenderer::parameter_set() const { return impl_->set; }
+const head::Head& ClipRenderer::head() const { return impl_->head; }
+std::string ClipRenderer::renderer_description() const { return impl_->context.description(); }
+
+std::vector<double> ClipRenderer::neutral_values() const {
+  std::vector<double> values;
+  for (const ParameterSpec& p : impl_->set.parameters()) values.push_back(p.neutral);
+  return values;
+}
+
+Tracks ClipRenderer::tracks(const Segments& segments) const {
+  const std::vector<double> times = frame_times(segments.back().end_s, impl_->settings.fps);
+  return impl_->model->evaluate(impl_->set, segments, times);
+}
+
+Image ClipRenderer::draw(std::span<const double> values) {
+  Image out;
+  impl_->draw_into(values, out);
+  return out;
+}
+
+Image ClipRenderer::draw_at(const Segments& segments, double t_s) {
+  const double times[1] = {t_s};
+  const Tracks t = impl_->model->evaluate(impl_->set, segments, times);
+  return draw(t.values);
+}
+
+ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesystem::path& folder) {
+  const auto started = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  const std::string source = request.word.empty() ? std::string("segments") : request.word;
+  validate_segments(request.segments, source);
+  if (std::abs(request.segments.front().start_s) > 1e-6) {
+    throw InputError(source, "segments must start at 0 s (the first audio sample)");
+  }
+  if (request.speech.samples.empty() || request.speech.sample_rate_hz <= 0) {
+    throw InputError(source, "no audio to go with the segments");
+  }
+  const double duration_s = request.segments.back().end_s;
+  const Tracks tracks = this->tracks(request.segments);
+  const std::size_t frames = tracks.frames();
+
+  std::filesystem::create_directories(folder);
+  // A stale clip.json would vouch for files about to be replaced: remove it first.
+  std::filesystem::remove(folder / "clip.json");
+  const std::filesystem::path frames_temp = folder / (".frames.partial-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(frames_temp);
+  if (m.settings.write_frames) std::filesystem::create_directories(frames_temp);
+  struct RemoveOnFailure {
+    std::filesystem::path path;
+    ~RemoveOnFailure() {
+      std::error_code ignored;
+      if (!path.empty()) std::filesystem::remove_all(path, ignored);
+    }
+  } cleanup{frames_temp};
+
+  using Frame = std::shared_ptr<const Image>;
+  FrameQueue<Frame> to_encoder(kQueueFrames), to_png(kQueueFrames);
+  FirstError error;
+  std::unique_ptr<VideoWriter> video;
+  if (m.settings.write_video) {
+    VideoSettings vs;
+    vs.width_px = m.settings.width_px;
+    vs.height_px = m.settings.height_px;
+    vs.fps = m.settings.fps;
+    vs.x264_preset = m.settings.x264_preset;
+    vs.crf = m.settings.crf;
+    video = std::make_unique<VideoWriter>(folder / "clip.mp4", vs, request.speech.samples,
+                                          request.speech.sample_rate_hz);
+  }
+  // The writers run beside the drawing; a failing writer closes both queues, which stops the
+  // drawing loop at its next push.
+  auto stop_all = [&] {
+    to_encoder.close();
+    to_png.close();
+  };
+  std::thread encoder([&] {
+    try {
+      while (auto frame = to_encoder.pop()) {
+        if (video) video->add_frame(**frame);
+      }
+      if (video) video->finish();
+    } catch (...) {
+      error.capture();
+      stop_all();
+    }
+  });
+  std::thread png_writer([&] {
+    try {
+      std::size_t k = 0;
+      while (auto frame = to_png.pop()) write_png_in_place(frames_temp / frame_name(k++), **frame);
+    } catch (...) {
+      error.capture();
+      stop_all();
+    }
+  });
+  try {
+    for (std::size_t k = 0; k < frames; ++k) {
+      auto image = std::make_shared<Image>();
+      m.draw_into(std::span<const double>(tracks.values).subspan(k * tracks.columns(), tracks.columns()), *image);
+      const Frame frame = std::move(image);
+      if (m.settings.write_video && !to_encoder.push(frame)) break;
+      if (m.settings.write_frames && !to_png.push(frame)) break;
+    }
+  } catch (...) {
+    error.capture();
+  }
+  // Closing a queue lets its consumer drain what is queued and stop.
+  to_encoder.close();
+  to_png.close();
+  encoder.join();
+  png_writer.join();
+  error.rethrow();
+
+  if (m.settings.write_frames) {
+    std::filesystem::remove_all(folder / "frames");
+    std::filesystem::rename(frames_temp, folder / "frames");
+  }
+  write_wav(folder / "speech.wav", request.speech);
+  write_tracks_csv(folder / "tracks.csv", tracks);
+
+  ClipMetadata meta;
+  meta.word = request.word;
+  meta.segments = request.segments;
+  meta.parameter_set = m.set.name();
+  meta.parameter_set_path = m.set.source_path().string();
+  meta.parameter_set_sha256 = m.set.sha256();
+  meta.coarticulation_model = m.model->name();
+  meta.fps = m.settings.fps;
+  meta.frames = frames;
+  meta.duration_s = duration_s;
+  meta.width_px = m.settings.width_px;
+  meta.height_px = m.settings.height_px;
+  meta.view = view_name(m.settings.view);
+  meta.audio_source = request.audio_source;
+  meta.audio_sample_rate_hz = request.speech.sample_rate_hz;
+  meta.speech_sha256 = sha256_file(folder / "speech.wav");
+  if (m.settings.write_video) meta.clip_sha256 = sha256_file(folder / "clip.mp4");
+  meta.video_codec = "libx264 " + m.settings.x264_preset + " crf " + std::to_string(m.settings.crf) +
+                     " yuv420p, no B-frames";
+  meta.audio_codec = "aac 64 kbit/s";
+  meta.frames_written = m.settings.write_frames;
+  meta.renderer = m.context.description();
+  meta.software_version = software_version();
+  write_file_atomically(folder / "clip.json", to_json(meta).dump(2) + "\n");
+
+  ClipResult result;
+  result.frames = frames;
+  result.duration_s = duration_s;
+  result.folder = folder;
+  result.render_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+double peak_time_s(const ParameterSet& set, const Segments& segments, std::size_t index) {
+  const Segment& s = segments.at(index);
+  std::vector<double> offsets;
+  for (std::size_t k = 0; k < set.parameter_count(); ++k) {
+    if (set.is_listed(s.phoneme, k)) offsets.push_back(set.definition(s.phoneme, k).peak_offset_s);
+  }
+  double offset = 0.0;
+  if (!offsets.empty()) {
+    std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
+    offset = offsets[offsets.size() / 2];
+  }
+  return std::clamp(s.centre_s() + offset, segments.front().start_s, segments.back().end_s);
+}
+
+Speech silent_speech(const std::string& word, const Segments& segments) {
+  Speech speech;
+  speech.text = word;
+  speech.sample_rate_hz = kSilenceRate_hz;
+  const auto n = static_cast<std::size_t>(std::lround(segments.back().end_s * kSilenceRate_hz));
+  speech.samples.assign(std::max<std::size_t>(n, 1), 0);
+  for (const Segment& s : segments) {
+    if (s.phoneme != Phoneme::SIL) speech.phonemes.push_back(TimedPhoneme{s.phoneme, s.start_s, s.end_s});
+  }
+  return speech;
+}
+
+}  // namespace vl::render

@@ -1,0 +1,275 @@
+#include "visemelab/render/head_renderer.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl_functions.hpp"
+
+namespace vl::render {
+namespace {
+
+// Lighting (both shaders): Blinn-Phong with a key and a fill light in linear space, sRGB out;
+// interior materials are scaled by an occlusion factor falling with depth behind the lips.
+// Material properties are looked up per vertex and interpolated, so a triangle spanning two
+// materials (the head assigns materials per vertex) blends across instead of showing the
+// provoking vertex's colour as a saw-tooth edge.
+//
+// Where it is evaluated is Appearance::lighting: per vertex (Gouraud; the default) or per
+// fragment. On llvmpipe the fragment shader runs for every MSAA sample, so per-fragment lighting
+// costs about twice the whole frame at 4x; the head is dense enough (about one vertex per
+// 2x2 pixels of face at 640x480) that per-vertex lighting looks the same but for slightly
+// softer highlights.
+constexpr const char* kLighting = R"(
+uniform vec3 u_eye_mm;
+uniform vec3 u_key_dir;
+uniform vec3 u_key_colour;
+uniform vec3 u_fill_dir;
+uniform vec3 u_fill_colour;
+uniform vec3 u_ambient;
+uniform vec3 u_mouth_mm;
+uniform float u_interior_depth_mm;
+
+vec3 shade(vec3 n, vec3 v, vec3 l, vec3 colour, vec3 albedo, float ks, float shininess) {
+  float diffuse = max(dot(n, l), 0.0);
+  vec3 h = normalize(l + v);
+  float spec = diffuse > 0.0 ? ks * pow(max(dot(n, h), 0.0), shininess) : 0.0;
+  return colour * (albedo * diffuse + vec3(spec));
+}
+
+// surface = (specular, shininess, interior); returns sRGB.
+vec3 lit(vec3 position_mm, vec3 n, vec3 albedo, vec3 surface, bool front_facing) {
+  vec3 v = normalize(u_eye_mm - position_mm);
+  if (!front_facing) n = -n;
+  vec3 c = albedo * u_ambient
+         + shade(n, v, u_key_dir, u_key_colour, albedo, surface.x, surface.y)
+         + shade(n, v, u_fill_dir, u_fill_colour, albedo, surface.x, surface.y);
+  float depth = max(u_mouth_mm.z - position_mm.z, 0.0);
+  c *= mix(1.0, clamp(1.0 - 0.85 * depth / u_interior_depth_mm, 0.15, 1.0), surface.z);
+  return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2));
+}
+)";
+
+constexpr const char* kVertexShader = R"(
+const int kMaterials = 9;
+layout(location = 0) in vec3 a_position_mm;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in uint a_material;
+uniform mat4 u_view_projection;
+uniform vec3 u_albedo[kMaterials];      // linear
+uniform float u_specular[kMaterials];
+uniform float u_shininess[kMaterials];
+uniform float u_interior[kMaterials];   // 1 for teeth, tongue, cavity, gums
+#ifdef VL_PER_VERTEX
+out vec3 v_front;                       // lit colour seen from the outward side
+out vec3 v_back;                        // ... and from the inward side (cavity, lip insides)
+#else
+out vec3 v_position_mm;
+out vec3 v_normal;
+out vec3 v_albedo;
+out vec3 v_surface;
+#endif
+void main() {
+  int m = min(int(a_material), kMaterials - 1);
+  vec3 surface = vec3(u_specular[m], u_shininess[m], u_interior[m]);
+#ifdef VL_PER_VERTEX
+  vec3 n = normalize(a_normal);
+  v_front = lit(a_position_mm, n, u_albedo[m], surface, true);
+  v_back = lit(a_position_mm, n, u_albedo[m], surface, false);
+#else
+  v_position_mm = a_position_mm;
+  v_normal = a_normal;
+  v_albedo = u_albedo[m];
+  v_surface = surface;
+#endif
+  gl_Position = u_view_projection * vec4(a_position_mm, 1.0);
+}
+)";
+
+constexpr const char* kFragmentShader = R"(
+#ifdef VL_PER_VERTEX
+in vec3 v_front;
+in vec3 v_back;
+#else
+in vec3 v_position_mm;
+in vec3 v_normal;
+in vec3 v_albedo;
+in vec3 v_surface;
+#endif
+out vec4 o_colour;
+void main() {
+#ifdef VL_PER_VERTEX
+  o_colour = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
+#else
+  o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), 1.0);
+#endif
+}
+)";
+
+GLuint compile(GLenum type, const char* body, bool per_vertex) {
+  const GLuint shader = gl::CreateShader(type);
+  const char* sources[] = {"#version 330 core\n", per_vertex ? "#define VL_PER_VERTEX\n" : "",
+                           type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
+  gl::ShaderSource(shader, 4, sources, nullptr);
+  gl::CompileShader(shader);
+  GLint ok = 0;
+  gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl::GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl::DeleteShader(shader);
+    throw std::runtime_error(std::string("head shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+GLuint link_program(bool per_vertex) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, per_vertex);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, per_vertex);
+  const GLuint program = gl::CreateProgram();
+  gl::AttachShader(program, vs);
+  gl::AttachShader(program, fs);
+  gl::LinkProgram(program);
+  gl::DeleteShader(vs);
+  gl::DeleteShader(fs);
+  GLint ok = 0;
+  gl::GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    gl::GetProgramInfoLog(program, sizeof log, nullptr, log);
+    gl::DeleteProgram(program);
+    throw std::runtime_error(std::string("head shader does not link: ") + log);
+  }
+  return program;
+}
+
+glm::vec3 srgb_to_linear(const glm::vec3& c) {
+  return {std::pow(c.r, 2.2f), std::pow(c.g, 2.2f), std::pow(c.b, 2.2f)};
+}
+
+void check_mesh(const head::HeadMesh& mesh) {
+  if (mesh.positions_mm.empty() || mesh.normals.size() != mesh.positions_mm.size() ||
+      mesh.materials.size() != mesh.positions_mm.size() || mesh.indices.size() % 3 != 0) {
+    throw std::invalid_argument("HeadRenderer: positions, normals and materials must have one entry per vertex");
+  }
+}
+
+bool is_interior(head::Material m) {
+  return m == head::Material::Teeth || m == head::Material::Tongue || m == head::Material::Cavity ||
+         m == head::Material::Gums;
+}
+
+}  // namespace
+
+HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appearance) : appearance_(appearance) {
+  check_mesh(mesh);
+  vertex_count_ = mesh.positions_mm.size();
+  index_count_ = mesh.indices.size();
+  for (std::uint32_t i : mesh.indices) {
+    if (i >= vertex_count_) throw std::invalid_argument("HeadRenderer: index out of range");
+  }
+  program_ = link_program(appearance_.lighting == Lighting::PerVertex);
+  gl::GenVertexArrays(1, &vao_);
+  gl::BindVertexArray(vao_);
+  const auto vec3_bytes = static_cast<GLsizeiptr>(vertex_count_ * sizeof(glm::vec3));
+  gl::GenBuffers(1, &position_vbo_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, position_vbo_);
+  gl::BufferData(GL_ARRAY_BUFFER, vec3_bytes, mesh.positions_mm.data(), GL_STREAM_DRAW);
+  gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  gl::EnableVertexAttribArray(0);
+  gl::GenBuffers(1, &normal_vbo_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, normal_vbo_);
+  gl::BufferData(GL_ARRAY_BUFFER, vec3_bytes, mesh.normals.data(), GL_STREAM_DRAW);
+  gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  gl::EnableVertexAttribArray(1);
+  static_assert(sizeof(head::Material) == 1, "materials are uploaded as bytes");
+  gl::GenBuffers(1, &material_vbo_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, material_vbo_);
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count_), mesh.materials.data(), GL_STATIC_DRAW);
+  gl::VertexAttribIPointer(2, 1, GL_UNSIGNED_BYTE, 1, nullptr);
+  gl::EnableVertexAttribArray(2);
+  gl::GenBuffers(1, &ebo_);
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_count_ * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+  gl::BindVertexArray(0);
+
+  // Material constants never change: set them once.
+  gl::UseProgram(program_);
+  std::vector<glm::vec3> albedo;
+  std::vector<float> specular, shininess, interior;
+  for (std::size_t k = 0; k < kMaterialCount; ++k) {
+    const auto& m = appearance_.materials[k];
+    albedo.push_back(srgb_to_linear(m.colour_srgb));
+    specular.push_back(m.specular);
+    shininess.push_back(m.shininess);
+    interior.push_back(is_interior(static_cast<head::Material>(k)) ? 1.0f : 0.0f);
+  }
+  const auto n = static_cast<GLsizei>(kMaterialCount);
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_albedo"), n, glm::value_ptr(albedo[0]));
+  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_specular"), n, specular.data());
+  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_shininess"), n, shininess.data());
+  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_interior"), n, interior.data());
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_ambient"), 1, glm::value_ptr(appearance_.ambient));
+  gl::Uniform1f(gl::GetUniformLocation(program_, "u_interior_depth_mm"), appearance_.interior_depth_mm);
+  gl::UseProgram(0);
+  gl::check_error("HeadRenderer setup");
+}
+
+HeadRenderer::~HeadRenderer() {
+  const GLuint buffers[] = {position_vbo_, normal_vbo_, material_vbo_, ebo_};
+  gl::DeleteBuffers(4, buffers);
+  gl::DeleteVertexArrays(1, &vao_);
+  gl::DeleteProgram(program_);
+}
+
+void HeadRenderer::update(const head::HeadMesh& mesh) {
+  check_mesh(mesh);
+  if (mesh.positions_mm.size() != vertex_count_ || mesh.indices.size() != index_count_) {
+    throw std::invalid_argument("HeadRenderer::update: mesh topology differs from the constructor's");
+  }
+  const auto bytes = static_cast<GLsizeiptr>(vertex_count_ * sizeof(glm::vec3));
+  gl::BindBuffer(GL_ARRAY_BUFFER, position_vbo_);
+  gl::BufferSubData(GL_ARRAY_BUFFER, 0, bytes, mesh.positions_mm.data());
+  gl::BindBuffer(GL_ARRAY_BUFFER, normal_vbo_);
+  gl::BufferSubData(GL_ARRAY_BUFFER, 0, bytes, mesh.normals.data());
+  gl::BindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const {
+  const glm::vec3 bg = appearance_.background_srgb;
+  gl::Viewport(0, 0, width_px, height_px);
+  gl::ClearColor(bg.r, bg.g, bg.b, 1.0f);
+  gl::Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl::Enable(GL_DEPTH_TEST);
+  gl::DepthFunc(GL_LESS);
+  gl::Disable(GL_CULL_FACE);  // the cavity and the insides of the lips are seen from within
+  gl::Enable(GL_MULTISAMPLE);
+
+  gl::UseProgram(program_);
+  const glm::mat4 view_projection = camera.projection * camera.view;
+  gl::UniformMatrix4fv(gl::GetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_eye_mm"), 1, glm::value_ptr(camera.position_mm));
+  // Lights are fixed to the camera: turn their camera-space directions into head space.
+  const auto to_world = [&](const glm::vec3& d) {
+    return glm::normalize(d.x * camera.right + d.y * camera.up - d.z * camera.forward);
+  };
+  const glm::vec3 key = to_world(appearance_.key.direction_camera);
+  const glm::vec3 fill = to_world(appearance_.fill.direction_camera);
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_key_dir"), 1, glm::value_ptr(key));
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_key_colour"), 1, glm::value_ptr(appearance_.key.colour));
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_dir"), 1, glm::value_ptr(fill));
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_colour"), 1, glm::value_ptr(appearance_.fill.colour));
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_mouth_mm"), 1, glm::value_ptr(mouth_mm_));
+
+  gl::BindVertexArray(vao_);
+  gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  gl::BindVertexArray(0);
+  gl::UseProgram(0);
+}
+
+}  // namespace vl::render
