@@ -7,8 +7,9 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   -10..-20 mm for /uw w/, +5 mm spreading for /iy/.
 - Targets encode the textbook articulations the foundation issue lists: bilabials close the
   lips (lower lip raised against the upper, jaw nearly closed), /f v/ tuck the lower lip under
-  the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~12 deg,
-  about 18 mm between the incisors), /th dh/ put the tongue tip between the teeth, /l/ raises
+  the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~14 deg,
+  about 15 mm between the incisal edges, dominant alpha 2.5; the upper lip rises 3 mm), /th dh/ put
+  the tongue tip between the teeth, /l/ raises
   the tip, /k g ng/ raise the tongue body.
 - Dominance: alpha 1, theta 12 /s, c 1 by default (Cohen & Massaro 1993 use exponential
   dominance of this order); /s t d n/ etc. are weak for lip shape (alpha 0.3) so that a strong
@@ -45,7 +46,7 @@ JAW = {  # degrees of jaw rotation per phoneme
     "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
     "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
-    "aa": 12.0, "ae": 11.0, "ah": 8.0, "ao": 10.0, "aw": 10.0, "ay": 10.0, "eh": 8.0,
+    "aa": 14.0, "ae": 12.0, "ah": 9.0, "ao": 11.5, "aw": 11.0, "ay": 11.0, "eh": 8.0,
     "er": 5.0, "ey": 6.0, "ih": 4.5, "iy": 3.0, "ow": 6.5, "oy": 7.0, "uh": 5.0, "uw": 3.0,
 }
 
@@ -54,7 +55,7 @@ TARGETS = {
     "jaw_thrust": {"s": 1.0, "z": 1.0, "sh": 1.0, "zh": 1.0, "ch": 1.0, "jh": 1.0, "th": 1.5,
                    "dh": 1.5, "iy": 0.5, "f": -1.0, "v": -1.0},
     "mouth_width": {"uw": -15.0, "w": -16.0, "ow": -10.0, "oy": -8.0, "uh": -6.0, "ao": -5.0,
-                    "aw": -4.0, "r": -6.0, "er": -4.0, "sh": -6.0, "zh": -6.0, "ch": -6.0,
+                    "aw": -4.0, "aa": -5.0, "r": -6.0, "er": -4.0, "sh": -6.0, "zh": -6.0, "ch": -6.0,
                     "jh": -6.0, "iy": 5.0, "ih": 3.0, "ey": 3.0, "eh": 2.0, "ae": 3.0,
                     "s": 2.0, "z": 2.0, "y": 4.0},
     "lip_protrusion": {"uw": 8.0, "w": 7.0, "ow": 6.0, "oy": 5.0, "uh": 4.0, "ao": 3.0,
@@ -63,9 +64,10 @@ TARGETS = {
                      "aw": 0.3, "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
     "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
                        "z": 0.4, "y": 0.6},
-    "upper_lip_raise": {"f": 1.5, "v": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
+    "upper_lip_raise": {"f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
                         "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
-    "lower_lip_raise": {"p": 3.0, "b": 3.0, "m": 3.0, "f": 1.5, "v": 1.5},
+    "lower_lip_raise": {"p": 3.0, "b": 3.0, "m": 3.0, "f": 1.5, "v": 1.5, "aa": 1.5, "ae": 1.5,
+                        "ao": 1.5},
     "lower_lip_tuck": {"f": 0.9, "v": 0.9},
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
     "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
@@ -93,7 +95,9 @@ DOMINANCE = [
     (["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 2.0),
     (["iy", "ih", "ey"], ["lip_retraction", "mouth_width"], 2.0),
     (["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise", "lower_lip_roll", "jaw_rotation"], 6.0),
-    (["f", "v"], ["lower_lip_tuck", "lower_lip_raise", "lower_lip_roll", "upper_lip_raise", "jaw_rotation"], 5.0),
+    (["f", "v"], ["lower_lip_tuck", "lower_lip_raise", "lower_lip_roll", "upper_lip_raise"], 5.0),
+    # An open jaw is the visible goal of the open vowels (a lipreader sees it first).
+    (["aa", "ae", "ao", "aw", "ay"], ["jaw_rotation"], 2.5),
     (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
     (["t", "d", "n", "l", "s", "z"], ["tongue_tip_height"], 3.0),
     (["k", "g", "ng"], ["tongue_body_height"], 3.0),
@@ -147,8 +151,8 @@ def revised_tables():
         t["mouth_width"][ph] = max(-20.0, t["mouth_width"][ph] * 1.2)
     t["tongue_tip_advance"]["th"] = t["tongue_tip_advance"]["dh"] = 14.0
     t["lower_lip_tuck"]["f"] = t["lower_lip_tuck"]["v"] = 1.0
-    t["jaw_rotation"]["aa"] = 14.0
-    t["jaw_rotation"]["ae"] = 12.5
+    t["jaw_rotation"]["aa"] = 16.0
+    t["jaw_rotation"]["ae"] = 13.5
     dom = list(DOMINANCE) + [(["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise"], 8.0)]
     ant = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 8.0)]
     return t, dom, ant

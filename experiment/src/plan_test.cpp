@@ -173,7 +173,8 @@ TEST_F(PlanFixture, CliWritesThePlanAndRefusesABadListWithExitCode2) {
   ASSERT_EQ(std::system((base + (dir / "cli").string() + " 2>/dev/null").c_str()), 0);
   make_plan(o).write(dir / "lib");
   EXPECT_EQ(read_file(dir / "cli" / "P05.csv"), read_file(dir / "lib" / "P05.csv"));
-  EXPECT_EQ(read_file(dir / "cli" / "plan.json"), read_file(dir / "lib" / "plan.json"));
+  EXPECT_EQ(test::mask_version(read_file(dir / "cli" / "plan.json")),
+            test::mask_version(read_file(dir / "lib" / "plan.json")));
 
   test::write_word_list(dir / "short.txt", test::letter_words(262, "t"));
   const std::string bad = std::string(VISEMELAB_CLI) + " plan --words " + (dir / "short.txt").string() +

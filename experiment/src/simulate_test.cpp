@@ -143,7 +143,7 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
                           " --seed 5 -o " + (dir / "sim.csv").string() + " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string csv = read_file(dir / "sim.csv");
-  EXPECT_EQ(csv, trials_csv_text(p03));
+  EXPECT_EQ(test::mask_version(csv), test::mask_version(trials_csv_text(p03)));
   const auto back = read_trials_csv(dir / "sim.csv");
   for (const auto& r : back) EXPECT_TRUE(r.response && r.response->simulated);
   EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");

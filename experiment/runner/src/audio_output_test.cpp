@@ -17,18 +17,17 @@ namespace {
 // a stall the DAC span was within -4.0..+6.9 ms of the clip's audio duration and the fitted
 // duration within -3.9..+1.9 ms; the wall clock from play_at() to the end of playback was
 // the 0.15 s lead + the duration to within 7 ms. A run in which the machine starved the
-// callbacks (a gap longer than the buffer) is reported by the report's own figures and not held
-// to the tolerance (seen once in ~20 runs: a 106 ms gap that stretched playback by 117 ms).
+// callbacks (a gap as long as the buffer) is reported by the report's own figures and not held
+// to the tolerance (seen in ~2 of 30 runs).
 constexpr double kFittedTolerance_s = 0.008;
 constexpr double kRawTolerance_s = 0.015;
 constexpr int kJackPeriod = 1024;
 constexpr int kJackRate = 22050;
 
-// A callback gap longer than the buffer (output latency) plus most of a period starves the
-// device: the machine, not the code, stretched that playback.
-bool disturbed(const PlaybackReport& r, double latency_s) {
-  return r.max_callback_gap_s > latency_s + 0.8 * kJackPeriod / double(kJackRate);
-}
+// A callback gap as long as the buffer (output latency, two periods here; undisturbed gaps are
+// 46-70 ms) means the machine starved the audio thread or jackd itself: the machine, not the
+// code, stretched that playback (seen: a 112 ms gap, +56 ms).
+bool disturbed(const PlaybackReport& r, double latency_s) { return r.max_callback_gap_s > 0.9 * latency_s; }
 
 TEST(RunnerAudioOutput, JackDummyDeliversEverySampleInRealTime) {
   const auto dir = test::fresh_dir("audio_jack");

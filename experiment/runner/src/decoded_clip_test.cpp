@@ -53,6 +53,23 @@ TEST(RunnerDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
   EXPECT_EQ(only.size(), a.audio.size());
 }
 
+TEST(RunnerDecodedClip, DecodesASeparateAudioFile) {
+  // A manifest row may name a separate `audio` file (e.g. a WAV): feedback then plays that.
+  const auto dir = test::fresh_dir("decode_wav");
+  ASSERT_EQ(test::run_program({"ffmpeg", "-y", "-loglevel", "error", "-f", "lavfi", "-i",
+                               "sine=frequency=500:sample_rate=44100:duration=0.8", "-ac", "2",
+                               (dir / "word.wav").string()})
+                .exit_code,
+            0);
+  const AudioFormat mono{22050, 1};
+  const std::vector<float> pcm = decode_audio(dir / "word.wav", mono);
+  EXPECT_NEAR(static_cast<double>(pcm.size()), 0.8 * 22050, 2.0);
+  DecodedClip c;
+  c.audio = pcm;
+  c.audio_format = mono;
+  EXPECT_NEAR(tone_hz(c, 0), 500.0, 3.0);
+}
+
 TEST(RunnerDecodedClip, NamesTheFileWhenItCannotDecode) {
   const auto dir = test::fresh_dir("decode_bad");
   try {

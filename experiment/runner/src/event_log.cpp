@@ -77,7 +77,7 @@ nlohmann::json EventLog::emit(std::string_view type, const nlohmann::json& paylo
 }
 
 nlohmann::json EventLog::write(std::string_view type, const nlohmann::json& payload, std::optional<TimePoint> at) {
-  if (!store_) return print_only(type, payload, at);
+  if (!store_) return print_unstored(type, payload, at);
   std::optional<double> t;
   if (at) t = monotonic_s(*at);
   nlohmann::json line = store_->log_event(id_, type, payload, t);
@@ -87,6 +87,12 @@ nlohmann::json EventLog::write(std::string_view type, const nlohmann::json& payl
 
 nlohmann::json EventLog::print_only(std::string_view type, const nlohmann::json& payload,
                                     std::optional<TimePoint> at) {
+  drain();
+  return print_unstored(type, payload, at);
+}
+
+nlohmann::json EventLog::print_unstored(std::string_view type, const nlohmann::json& payload,
+                                        std::optional<TimePoint> at) {
   nlohmann::json line = {{"type", type},
                          {"monotonic_s", at ? monotonic_s(*at) : monotonic_now_s()},
                          {"utc", utc_now_iso8601()}};

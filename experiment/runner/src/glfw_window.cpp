@@ -25,7 +25,7 @@ namespace vl::runner {
 namespace {
 
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-// Pixel heights at a 720-pixel-high window; scaled with the real height.
+// Pixel heights in a 1280x720 window; scaled with the window (see the constructor).
 constexpr float kFontPx720[] = {26.0f, 38.0f, 54.0f, 104.0f};
 // Neutral mid-grey background, near-white text (a common psychophysics screen).
 constexpr float kBackground[3] = {0.42f, 0.42f, 0.42f};
@@ -109,7 +109,8 @@ class GlfwWindow final : public Window {
     if (!std::filesystem::exists(kFontPath)) {
       throw std::runtime_error(std::string("font missing: ") + kFontPath + " (Debian package fonts-dejavu-core)");
     }
-    const float scale = static_cast<float>(fb_h_) / 720.0f;
+    // Designed for 1280x720: scale by the tighter dimension so 4:3 and 5:4 screens fit too.
+    const float scale = std::min(static_cast<float>(fb_h_) / 720.0f, static_cast<float>(fb_w_) / 1280.0f);
     for (int i = 0; i < 4; ++i) {
       font_px_[i] = kFontPx720[i] * scale;
       fonts_[i] = io.Fonts->AddFontFromFileTTF(kFontPath, font_px_[i]);

@@ -76,6 +76,7 @@ class SessionRun {
     while (auto trial = store_.next_unanswered_trial(id_)) {
       if (run_trial(*trial) == Flow::end_requested) return pause();
     }
+    log_.drain();
     store_.end_session(id_, "complete");
     log_.print_only("session_end", {{"status", "complete"}});
     closing(true);
@@ -224,14 +225,14 @@ class SessionRun {
           field.backspace();
         }
         key["text"] = field.text();
-        log_.emit("keystroke", key, k.time);
+        log_.emit_deferred("keystroke", key, k.time);  // an fsync here would delay the next key's timestamp
         dirty = true;
         if (k.kind != KeyInput::Kind::enter) continue;
         const Judgement j = judge_response(field.text(), Lexicon::bundled());
         if (j.verdict == Judgement::Verdict::refused) {
           refused.push_back(field.text());
-          log_.emit("response_refused", {{"trial_index", trial.trial_index}, {"entry", field.text()}, {"rt_s", rt_s}},
-                    k.time);
+          log_.emit_deferred("response_refused",
+                             {{"trial_index", trial.trial_index}, {"entry", field.text()}, {"rt_s", rt_s}}, k.time);
           message = j.message;
           field.clear();
         } else if (j.verdict == Judgement::Verdict::accepted) {
@@ -258,6 +259,7 @@ class SessionRun {
     response.parameter_set_sha256 = stim->entry->parameter_set_sha256;
     response.frames_shown = shown.frames_shown;
     response.frames_dropped = shown.frames_dropped;
+    log_.drain();  // the keystrokes are in the store before the response that ends them
     const RecordOutcome outcome = store_.record_response(id_, trial.trial_index, response);
     log_.print_only(outcome == RecordOutcome::Recorded ? "response_accepted" : "response_already_recorded",
                     {{"trial_index", trial.trial_index}, {"response", accepted}, {"refused_entries", refused},
@@ -300,6 +302,7 @@ class SessionRun {
   // --- the end -------------------------------------------------------------------------------
 
   ExitCode pause() {
+    log_.drain();  // the store is used directly below: no deferred writer in flight
     store_.end_session(id_, "paused");
     log_.print_only("session_end", {{"status", "paused"}});
     closing(false);
@@ -372,9 +375,11 @@ json pacing_json(const DisplayPacing& p) {
 ExitCode run_session(const SessionOptions& opt) {
   const Plan plan = Plan::load(opt.plan);
   const std::vector<PlanTrial> trials = plan.session_trials(opt.participant, opt.session);
-  EventLog log = EventLog::for_sink(opt.events);
+  std::unique_ptr<EventLog> log_ptr = EventLog::for_sink(opt.events);
+  EventLog& log = *log_ptr;
   log.set_identity(opt.participant, opt.session);
   refuse_if_complete(opt);
+  Lexicon::bundled();  // load now (it throws naming the file if broken), not at the first Enter
 
   // Preflight: stimuli and the audio device, every problem listed.
   std::vector<StimulusManifest> sets;
@@ -397,9 +402,21 @@ ExitCode run_session(const SessionOptions& opt) {
   const auto needed = clips_needed(trials);
   log.print_only("preflight_ok", {{"clips_verified", needed.size()}, {"stimulus_sets", opt.stimuli.size()}});
 
-  TrialStore store = TrialStore::open(opt.store);
+  // The window first: a missing display or monitor must not leave a new store file behind.
   auto window = open_window(opt.window);
   const DisplayPacing pacing = probe_display_pacing(*window, [] {});
+  TrialStore store = TrialStore::open(opt.store);
+  // Destroyed before `store`: no deferred event may be written into a closed store.
+  struct DrainFirst {
+    EventLog& log;
+    ~DrainFirst() {
+      try {
+        log.drain();
+      } catch (...) {
+        // already failing: the exception in flight says why
+      }
+    }
+  } drain_first{log};
 
   SessionSpec spec;
   spec.plan_path = opt.plan.string();

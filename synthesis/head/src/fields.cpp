@@ -153,7 +153,7 @@ void build_fields(Head::Impl& impl) {
     // The lower lip rises along the front of the proclined lower incisors: up and a little
     // forward. Its weight follows the jaw's (the side weight), so raising closes what the jaw
     // opened evenly across the mouth.
-    add(Param::LowerLipRaise, std::max(0.0, 2.0 * (lo_jaw - 0.5)) * ctx.lip_region(i, 12.0, 10.0) * glm::normalize(dvec3(0, 0.92, 0.42)));
+    add(Param::LowerLipRaise, lo * ctx.lip_region(i, 12.0, 10.0) * glm::normalize(dvec3(0, 0.92, 0.42)));
 
     // Tuck (patch morph to a target shape): the lower lip rotated up and back about its root so
     // that its edge goes under the upper incisors; the inner lip stays in front of the lower teeth.

@@ -2,13 +2,12 @@
 // with the frame that carries time zero, and reports what actually happened.
 //
 // The clip is already in memory (decoded_clip.hpp). Frame 0 is drawn first (the first upload
-// of a clip's texture can take a while), then the start T0 = now + lead_s is fixed, the audio
-// armed for T0, and frame k is due at T0 + k / fps; it is
-// drawn ahead, then swapped at its due time (frame_pacer.hpp). A frame whose whole period has
-// passed before it could be drawn is skipped (counted as dropped) so the picture stays in step
-// with the clock and the sound. Audio, when given, is armed to reach the DAC at `start`, the
-// due time of frame 0; the A/V offset reported is (first audio sample at the DAC) - (swap
-// return of frame 0): positive means the sound came late.
+// of a clip's texture can take a while); then the start T0 = now + lead_s is fixed, the audio
+// (if any) armed to reach the DAC at T0, and frame k is due at T0 + k / fps: drawn ahead,
+// swapped at its due time (frame_pacer.hpp). A frame whose whole period has passed before it
+// could be drawn is skipped (counted as dropped) so the picture stays in step with the clock
+// and the sound. The A/V offset reported is (first audio sample at the DAC) - (swap return of
+// frame 0): positive means the sound came late.
 //
 //   vl::runner::PresentationReport r = vl::runner::present_clip(window, pacing, clip, request);
 //   r.frames_shown; r.frames_dropped; r.av_offset_s;

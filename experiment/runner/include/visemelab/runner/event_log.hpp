@@ -70,6 +70,7 @@ class EventLog {
     TimePoint at;
   };
   nlohmann::json write(std::string_view type, const nlohmann::json& payload, std::optional<TimePoint> at);
+  nlohmann::json print_unstored(std::string_view type, const nlohmann::json& payload, std::optional<TimePoint> at);
   void print(const nlohmann::json& line);
   void worker_loop();
 

@@ -39,7 +39,7 @@ struct KeyInput {
   TimePoint time;          ///< monotonic time the platform delivered it
 };
 
-/// Text sizes scale with the window height (designed at 720 px high).
+/// Text sizes scale with the window (designed for 1280x720; the tighter dimension decides).
 enum class TextSize { small, medium, large, huge };
 enum class TextTone { normal, dim, warning };
 enum class Align { left, centre };
