@@ -1,1 +1,28 @@
-# training: see README in this folder.
+# vl_training: fitting phoneme definitions to measured tracks (stage 2) and control parameters
+# to marker positions (stage 1) with Ceres Solver; seed section 7, issue "training".
+add_library(vl_training
+  src/corpus.cpp
+  src/frame_cost.cpp
+  src/trainer.cpp
+  src/fit_report.cpp
+  src/synthetic_corpus.cpp
+  src/rigid_alignment.cpp
+  src/markers.cpp)
+target_include_directories(vl_training PUBLIC include)
+target_link_libraries(vl_training PUBLIC vl_synthesis vl_common Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
+
+# Stage 1 (marker positions -> control parameters) needs the canonical head.
+if(TARGET vl_head)
+  target_sources(vl_training PRIVATE src/marker_fit.cpp src/synthetic_markers.cpp)
+  target_link_libraries(vl_training PUBLIC vl_head)
+  target_compile_definitions(vl_training PUBLIC VISEMELAB_TRAINING_HAS_HEAD=1)
+endif()
+
+set(VL_TRAINING_TESTS src/corpus_test.cpp src/frame_cost_test.cpp src/trainer_test.cpp src/rigid_alignment_test.cpp)
+if(TARGET vl_head)
+  list(APPEND VL_TRAINING_TESTS src/marker_fit_test.cpp)
+endif()
+vl_add_test(NAME training_test SOURCES ${VL_TRAINING_TESTS} LIBS vl_training TIMEOUT 600)
+if(TARGET training_test AND "app" IN_LIST VISEMELAB_PARTS)  # the CLI tests run `visemelab`
+  add_dependencies(training_test visemelab)
+endif()

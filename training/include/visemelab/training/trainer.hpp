@@ -1,0 +1,97 @@
+// Stage-2 training (seed section 7): fit phoneme definitions so that the pinned Cohen–Massaro
+// tracks match measured tracks in least squares (Ceres Solver, Levenberg–Marquardt).
+//
+// One Ceres problem per parameter (parameters are independent in the model), solved in
+// parallel threads. Per problem, each definition slot (phoneme, or "s+next" context pair)
+// seen in the training utterances is a parameter block (frame_cost.hpp); one residual per
+// measured frame. Constraints:
+//   - alpha, theta (both sides), c > 0: fitted as logs, with generous bounds (trainer.cpp);
+//   - c fixed unless asked (FitFields::c);
+//   - peak_offset_s within ± half the shortest duration of that slot's segments in the
+//     training utterances (so the peak stays inside every segment of that phoneme);
+//   - targets within the parameter's [min, max] (Ceres parameter bounds).
+// Phonemes (and pairs) never seen in training keep their initial definitions; parameters
+// without tracks keep theirs. Held-out utterances are never used in fitting.
+//
+// With context_following, a first fit of the per-phoneme definitions is followed by a joint fit
+// in which every pair (phoneme, following phoneme) seen at least min_count times in the
+// training utterances gets its own slot, initialised from the phoneme's fitted definition and
+// written to the set's "context" section.
+//
+//   vl::training::TrainOptions opts;  opts.holdout_fraction = 0.2;
+//   vl::training::TrainResult r = vl::training::train(init, corpus, opts);
+//   r.trained.save("trained.json");
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "visemelab/synthesis/parameter_set.hpp"
+#include "visemelab/training/corpus.hpp"
+
+namespace vl::training {
+
+/// Which definition fields are adjusted ("theta" = both thetas).
+struct FitFields {
+  bool target = true, alpha = true, theta = true, peak_offset = true, c = false;
+  /// Parses "target,alpha,theta,peak_offset[,c]"; throws InputError("--fit", ...).
+  static FitFields parse(const std::string& list);
+  std::string to_string() const;
+};
+
+enum class RobustLoss { None, Huber, Cauchy };
+RobustLoss parse_robust_loss(const std::string& name);  ///< "none" | "huber" | "cauchy"
+std::string to_string(RobustLoss loss);
+
+enum class JacobianMode { PerTermAutoDiff, FullAutoDiff };  ///< frame_cost.hpp
+
+struct TrainOptions {
+  FitFields fit;
+  std::vector<std::string> parameters;   ///< empty: every parameter of the set with tracks
+  double holdout_fraction = 0.0;
+  std::uint64_t seed = 1;
+  bool context_following = false;
+  int min_count = 5;
+  RobustLoss robust = RobustLoss::None;
+  double robust_scale = 0.05;            ///< in normalised units (fraction of max - min)
+  int max_iterations = 100;
+  int threads = 2;                       ///< parameter problems solved at once
+  JacobianMode jacobian = JacobianMode::PerTermAutoDiff;
+  /// Raised (e.g. by a SIGINT handler) to stop: running solves end after their current
+  /// iteration with their best parameters so far, pending ones are skipped.
+  const std::atomic<bool>* stop = nullptr;
+  /// Progress lines ("jaw_rotation: iteration 3 cost 0.0123"); called from solver threads,
+  /// serialised by the trainer.
+  std::function<void(const std::string&)> progress;
+};
+
+/// How the solve of one parameter went.
+struct ParameterFit {
+  std::string parameter;
+  bool solved = false;             ///< false: skipped (interrupted before it started)
+  int iterations = 0;              ///< Ceres iterations, both stages
+  double initial_cost = 0.0, final_cost = 0.0;  ///< 0.5 sum of squared normalised residuals
+  std::size_t residuals = 0;       ///< frames used
+  std::size_t slots = 0;           ///< definitions fitted (phoneme + context slots)
+  std::string termination;         ///< Ceres' message of the last stage
+  double time_s = 0.0;
+};
+
+struct TrainResult {
+  ParameterSet trained;
+  HoldoutSplit split;
+  std::vector<std::string> parameters;   ///< the fitted parameters, set order
+  std::vector<ParameterFit> fits;        ///< one per fitted parameter
+  std::size_t context_pairs = 0;         ///< (phoneme, next) pairs that got context slots
+  bool interrupted = false;
+  double wall_time_s = 0.0;
+  int total_iterations() const;
+};
+
+/// Fits; throws InputError for an unknown --parameters name or a parameter with no tracks.
+/// The result's description records the corpus hash, the initial set and the settings.
+TrainResult train(const ParameterSet& init, const Corpus& corpus, const TrainOptions& options);
+
+}  // namespace vl::training

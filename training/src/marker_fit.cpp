@@ -1,0 +1,288 @@
+// Stage 1: marker positions -> control parameters (see marker_fit.hpp).
+#include "visemelab/training/marker_fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
+
+namespace vl::training {
+
+namespace {
+
+Eigen::Vector3d to_eigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+// Model marker positions for parameter values; reuses one mesh buffer per thread.
+struct MarkerModel {
+  const head::Head& head;
+  std::vector<MarkerPoint> points;      ///< the fitted markers
+  std::vector<double> base_values;      ///< all set parameters; fitted ones overwritten
+  std::vector<std::size_t> fitted;      ///< set indices of the fitted parameters
+
+  std::vector<Eigen::Vector3d> positions(const double* x) const {
+    thread_local head::HeadMesh mesh;
+    thread_local const head::Head* mesh_of = nullptr;
+    if (mesh_of != &head) {
+      mesh = head.neutral();
+      mesh_of = &head;
+    }
+    std::vector<double> values = base_values;
+    for (std::size_t j = 0; j < fitted.size(); ++j) values[fitted[j]] = x[j];
+    head.deform(values, mesh);
+    return marker_positions(mesh, points);
+  }
+};
+
+// Residuals: model minus measured, per fitted marker present in the frame (3 each). The
+// Jacobian is a forward difference (one deformation per parameter; the residual itself is
+// exact, so Jacobian error only costs iterations) with an absolute step of 1e-3 of each
+// parameter's range:
+// the head mesh is single precision, so Ceres' relative steps (down to 1.5e-8 at a value of 0)
+// would see only rounding.
+class FrameCost final : public ceres::CostFunction {
+ public:
+  FrameCost(const MarkerModel& model, std::vector<int> present, std::vector<Eigen::Vector3d> measured, std::vector<double> step)
+      : model_(model), present_(std::move(present)), measured_(std::move(measured)), step_(std::move(step)) {
+    set_num_residuals(3 * static_cast<int>(present_.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(step_.size()));
+  }
+
+  bool Evaluate(double const* const* x, double* r, double** jacobians) const override {
+    residuals(x[0], r);
+    if (!jacobians || !jacobians[0]) return true;
+    const std::size_t P = step_.size(), R = 3 * present_.size();
+    std::vector<double> xp(x[0], x[0] + P), up(R);
+    for (std::size_t j = 0; j < P; ++j) {
+      const double h = step_[j];
+      xp[j] = x[0][j] + h;
+      residuals(xp.data(), up.data());
+      xp[j] = x[0][j];
+      for (std::size_t i = 0; i < R; ++i) jacobians[0][i * P + j] = (up[i] - r[i]) / h;
+    }
+    return true;
+  }
+
+ private:
+  void residuals(const double* x, double* r) const {
+    const auto p = model_.positions(x);
+    for (std::size_t i = 0; i < present_.size(); ++i) {
+      const Eigen::Vector3d d = p[static_cast<std::size_t>(present_[i])] - measured_[i];
+      r[3 * i] = d.x();
+      r[3 * i + 1] = d.y();
+      r[3 * i + 2] = d.z();
+    }
+  }
+
+  const MarkerModel& model_;
+  std::vector<int> present_;
+  std::vector<Eigen::Vector3d> measured_;
+  std::vector<double> step_;
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> marker_positions(const head::HeadMesh& mesh, const std::vector<MarkerPoint>& points) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    Eigen::Vector3d pos, normal;
+    if (p.vertex) {
+      pos = to_eigen(mesh.positions_mm[*p.vertex]);
+      normal = to_eigen(mesh.normals[*p.vertex]);
+    } else {
+      pos.setZero();
+      normal.setZero();
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::uint32_t v = mesh.indices[3 * static_cast<std::size_t>(*p.triangle) + c];
+        pos += p.barycentric[c] * to_eigen(mesh.positions_mm[v]);
+        normal += p.barycentric[c] * to_eigen(mesh.normals[v]);
+      }
+    }
+    const double n = normal.norm();
+    out.push_back(pos + (n > 0 ? p.normal_offset_mm / n : 0.0) * normal);
+  }
+  return out;
+}
+
+MarkerFitResult fit_markers(const head::Head& head, const ParameterSet& set, const MarkerRecording& rec,
+                            const MarkerPoints& points, const MarkerFitOptions& options) {
+  const head::HeadMesh& neutral = head.neutral();
+  // --- which marker is what --------------------------------------------------------------------
+  std::vector<std::size_t> reference;   // recording indices
+  std::vector<std::size_t> fit_rec;     // recording indices of fitted markers
+  std::vector<MarkerPoint> fit_points;  // same order
+  std::vector<std::size_t> located_rec; // markers with a mesh location used for the alignment
+  std::vector<MarkerPoint> located_points;
+  for (const auto& name : options.reference_markers)
+    if (!rec.index_of(name)) throw InputError("--reference-markers", "marker '" + name + "' is not in " + rec.source);
+  for (std::size_t m = 0; m < rec.markers.size(); ++m) {
+    const MarkerPoint* p = points.find(rec.markers[m]);
+    if (!p) throw InputError(points.source, "markers." + rec.markers[m] + ": missing (the marker is in " + rec.source + ")");
+    if (p->vertex && *p->vertex >= neutral.positions_mm.size())
+      throw InputError(points.source, "markers." + p->marker + ".vertex: " + std::to_string(*p->vertex) + " is not a vertex of the head (it has " +
+                                          std::to_string(neutral.positions_mm.size()) + ")");
+    if (p->triangle && *p->triangle >= neutral.triangle_count())
+      throw InputError(points.source, "markers." + p->marker + ".triangle: " + std::to_string(*p->triangle) +
+                                          " is not a triangle of the head (it has " + std::to_string(neutral.triangle_count()) + ")");
+    const bool is_ref = options.reference_markers.empty()
+                            ? p->reference
+                            : std::find(options.reference_markers.begin(), options.reference_markers.end(), p->marker) != options.reference_markers.end();
+    if (is_ref) reference.push_back(m);
+    if (!is_ref && p->fit) {
+      fit_rec.push_back(m);
+      fit_points.push_back(*p);
+    }
+    if (p->has_location() && (p->fit || is_ref)) {
+      located_rec.push_back(m);
+      located_points.push_back(*p);
+    }
+  }
+  if (reference.size() < 3) throw InputError(points.source, "need at least three reference markers to remove head motion (have " + std::to_string(reference.size()) + ")");
+  if (fit_rec.empty()) throw InputError(points.source, "no marker to fit (every marker is a reference or has \"fit\": false)");
+  const std::size_t frames = rec.time_s.size();
+  for (std::size_t f = 0; f < frames; ++f)
+    for (std::size_t m : reference)
+      if (!rec.positions_mm[f][m])
+        throw InputError(SourceLocation{rec.source, rec.first_line[f]}, "reference marker '" + rec.markers[m] + "' is missing from this frame");
+
+  // --- 1. head motion: every frame's references onto the first frame's -------------------------
+  std::vector<Eigen::Vector3d> ref0;
+  for (std::size_t m : reference) ref0.push_back(*rec.positions_mm[0][m]);
+  std::vector<std::vector<std::optional<Eigen::Vector3d>>> stable(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    std::vector<Eigen::Vector3d> ref;
+    for (std::size_t m : reference) ref.push_back(*rec.positions_mm[f][m]);
+    SimilarityTransform T;
+    try {
+      T = fit_similarity(ref, ref0, false);
+    } catch (const std::invalid_argument&) {
+      throw InputError(SourceLocation{rec.source, rec.first_line[f]}, "the reference markers are collinear");
+    }
+    stable[f].resize(rec.markers.size());
+    for (std::size_t m = 0; m < rec.markers.size(); ++m)
+      if (rec.positions_mm[f][m]) stable[f][m] = T.apply(*rec.positions_mm[f][m]);
+  }
+
+  // --- 2. the recording onto the model (first frame = rest) ------------------------------------
+  const auto model_rest = marker_positions(neutral, located_points);
+  std::vector<Eigen::Vector3d> from, to;
+  for (std::size_t i = 0; i < located_rec.size(); ++i)
+    if (stable[0][located_rec[i]]) {
+      from.push_back(*stable[0][located_rec[i]]);
+      to.push_back(model_rest[i]);
+    }
+  MarkerFitResult result;
+  try {
+    result.alignment = fit_similarity(from, to, true);
+  } catch (const std::invalid_argument&) {
+    throw InputError(SourceLocation{rec.source, rec.first_line[0]}, "need at least three non-collinear located markers in the first frame");
+  }
+
+  // --- which parameters move the fitted markers ------------------------------------------------
+  MarkerModel model{head, fit_points, {}, {}};
+  for (const auto& p : set.parameters()) model.base_values.push_back(p.neutral);
+  std::vector<std::size_t> candidates;
+  if (options.parameters.empty()) {
+    for (std::size_t k = 0; k < set.parameter_count(); ++k) candidates.push_back(k);
+  } else {
+    for (const auto& name : options.parameters) {
+      auto k = set.index_of(name);
+      if (!k) throw InputError("--parameters", "'" + name + "' is not a parameter of the set");
+      candidates.push_back(*k);
+    }
+    std::sort(candidates.begin(), candidates.end());
+  }
+  {
+    const auto rest = marker_positions(neutral, fit_points);
+    for (std::size_t k : candidates) {
+      const ParameterSpec& s = set.parameters()[k];
+      MarkerModel probe{head, fit_points, model.base_values, {k}};
+      const double v = s.neutral + 0.25 * s.range() <= s.max ? s.neutral + 0.25 * s.range() : s.neutral - 0.25 * s.range();
+      const auto moved = probe.positions(&v);
+      double most = 0.0;
+      for (std::size_t i = 0; i < rest.size(); ++i) most = std::max(most, (moved[i] - rest[i]).norm());
+      if (most > options.min_effect_mm) model.fitted.push_back(k);
+    }
+  }
+  if (model.fitted.empty()) throw InputError(points.source, "no parameter moves any fitted marker");
+  const std::size_t P = model.fitted.size();
+
+  result.tracks.names.clear();
+  for (std::size_t k : model.fitted) result.tracks.names.push_back(set.parameters()[k].name);
+  std::vector<double> x(P);
+  for (std::size_t j = 0; j < P; ++j) x[j] = set.parameters()[model.fitted[j]].neutral;
+
+  // --- 3. per frame, from the previous answer --------------------------------------------------
+  std::vector<double> step(P);
+  for (std::size_t j = 0; j < P; ++j) step[j] = 1e-3 * set.parameters()[model.fitted[j]].range();
+  for (std::size_t f = 0; f < frames; ++f) {
+    if (options.stop && options.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
+    std::vector<int> present_idx;
+    std::vector<Eigen::Vector3d> measured;
+    for (std::size_t i = 0; i < fit_rec.size(); ++i)
+      if (stable[f][fit_rec[i]]) {
+        present_idx.push_back(static_cast<int>(i));
+        measured.push_back(result.alignment.apply(*stable[f][fit_rec[i]]));
+      }
+    const int present = static_cast<int>(present_idx.size());
+    if (present > 0) {
+      auto* cost = new FrameCost(model, std::move(present_idx), std::move(measured), step);
+      ceres::Problem problem;
+      problem.AddResidualBlock(cost, nullptr, x.data());
+      for (std::size_t j = 0; j < P; ++j) {
+        const ParameterSpec& s = set.parameters()[model.fitted[j]];
+        x[j] = std::clamp(x[j], s.min, s.max);
+        problem.SetParameterLowerBound(x.data(), static_cast<int>(j), s.min);
+        problem.SetParameterUpperBound(x.data(), static_cast<int>(j), s.max);
+      }
+      ceres::Solver::Options so;
+      so.linear_solver_type = ceres::DENSE_QR;
+      so.max_num_iterations = options.max_iterations;
+      so.function_tolerance = 1e-7;   // relative cost change: far below the marker noise
+      so.parameter_tolerance = 1e-7;
+      so.logging_type = ceres::SILENT;
+      ceres::Solver::Summary summary;
+      ceres::Solve(so, &problem, &summary);
+      result.iterations += static_cast<int>(summary.iterations.size()) - 1;
+      result.residual_rms_mm.push_back(std::sqrt(2.0 * summary.final_cost / present));
+    } else {
+      result.residual_rms_mm.push_back(std::nan(""));
+    }
+    result.markers_used.push_back(present);
+    result.tracks.time_s.push_back(rec.time_s[f]);
+    result.tracks.values.insert(result.tracks.values.end(), x.begin(), x.end());
+    if (options.progress && ((f + 1) % 30 == 0 || f + 1 == frames)) {
+      std::ostringstream line;
+      line << "frame " << f + 1 << "/" << frames << " residual " << result.residual_rms_mm.back() << " mm";
+      options.progress(line.str());
+    }
+  }
+  return result;
+}
+
+void write_marker_residuals_csv(const std::filesystem::path& path, const MarkerFitResult& r) {
+  std::ostringstream out;
+  CsvWriter w(out);
+  w.row({"time_s", "residual_rms_mm", "markers"});
+  for (std::size_t f = 0; f < r.tracks.frames(); ++f)
+    w.row({format_number(r.tracks.time_s[f]), std::isfinite(r.residual_rms_mm[f]) ? format_number(r.residual_rms_mm[f]) : "",
+           std::to_string(r.markers_used[f])});
+  write_file_atomically(path, out.str());
+}
+
+std::filesystem::path residuals_path_for(const std::filesystem::path& tracks_csv) {
+  std::filesystem::path p = tracks_csv;
+  p.replace_extension();
+  p += ".residuals.csv";
+  return p;
+}
+
+}  // namespace vl::training

@@ -1,0 +1,115 @@
+// Stage 1: markers generated from the canonical head at known parameters, moved by a random
+// rigid head motion, a global similarity and noise, give back the parameters.
+#include "visemelab/training/marker_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/training/synthetic_markers.hpp"
+
+namespace vl::training {
+namespace {
+
+ParameterSet baseline() { return ParameterSet::load(ParameterSet::bundled_path("baseline")); }
+
+struct Scenario {
+  ParameterSet set = baseline();
+  head::Head head{set};
+  SyntheticMarkerTake take;
+  MarkerPoints& points;
+  MarkerRecording& rec;
+  std::vector<std::vector<double>>& truth;
+  Scenario(std::size_t frames, double noise_mm)
+      : take(synthetic_marker_take(head, set, frames, noise_mm, 17)), points(take.points), rec(take.recording), truth(take.truth) {}
+};
+
+constexpr double kNoiseMm = 0.02;  // per coordinate (Optotrak-class accuracy is ~0.1 mm)
+
+TEST(TrainingMarkerFit, RecoversParametersThroughHeadMotionAndAlignment) {
+  Scenario sc(30, kNoiseMm);
+  MarkerFitResult r = fit_markers(sc.head, sc.set, sc.rec, sc.points, {});
+  ASSERT_EQ(r.tracks.frames(), 30u);
+  EXPECT_FALSE(r.tracks.column_of("tongue_tip_height").has_value());  // moves no skin marker
+  EXPECT_NEAR(r.alignment.scale, 1.0 / 1.07, 1e-3);
+  // Tolerance: RMS over frames of the error within 3% of the parameter's range. (The error is
+  // noise amplified by the conditioning: parameters whose marker effects nearly coincide, e.g.
+  // cheek hollow and lip retraction on a 17-marker layout, spread the noise most.)
+  double worst = 0.0;
+  for (std::size_t c = 0; c < r.tracks.columns(); ++c) {
+    const std::size_t k = *sc.set.index_of(r.tracks.names[c]);
+    const double range = sc.set.parameters()[k].range();
+    double sq = 0.0, most = 0.0;
+    for (std::size_t f = 0; f < r.tracks.frames(); ++f) {
+      const double e = std::abs(r.tracks.value(f, c) - sc.truth[f][k]) / range;
+      sq += e * e;
+      most = std::max(most, e);
+    }
+    const double rms = std::sqrt(sq / static_cast<double>(r.tracks.frames()));
+    std::cout << r.tracks.names[c] << " error RMS " << 100 * rms << "%, max " << 100 * most << "% of range\n";
+    worst = std::max(worst, rms);
+    // Parameters that move the markers a lot are tight; the rest (lip rounding/retraction/roll,
+    // tuck, cheek hollow, philtrum indent: sub-millimetre marker effects) within 6%.
+    const bool strong = std::set<std::string>{"jaw_rotation", "jaw_thrust", "mouth_width", "lip_protrusion", "upper_lip_raise",
+                                              "lower_lip_raise"}.count(r.tracks.names[c]) > 0;
+    EXPECT_LT(rms, strong ? 0.015 : 0.06) << r.tracks.names[c];
+  }
+  EXPECT_GE(r.tracks.columns(), 10u);
+  // The residual floor is above the marker noise alone (~0.035 mm): reference-marker noise
+  // enters through every frame's rigid fit and the first frame's through the alignment. Bound:
+  // 15x the per-coordinate noise (measured: up to 0.21 mm); a wrong fit is millimetres off.
+  for (double res : r.residual_rms_mm) EXPECT_LT(res, 15.0 * kNoiseMm);
+  std::cout << "worst " << 100 * worst << "%, iterations " << r.iterations << "\n";
+}
+
+TEST(TrainingMarkerFit, ExactWithoutNoise) {
+  Scenario sc(8, 0.0);
+  MarkerFitResult r = fit_markers(sc.head, sc.set, sc.rec, sc.points, {});
+  for (std::size_t c = 0; c < r.tracks.columns(); ++c) {
+    const std::size_t k = *sc.set.index_of(r.tracks.names[c]);
+    for (std::size_t f = 0; f < r.tracks.frames(); ++f)
+      EXPECT_NEAR(r.tracks.value(f, c), sc.truth[f][k], 2e-3 * sc.set.parameters()[k].range()) << r.tracks.names[c] << " frame " << f;
+  }
+  for (double res : r.residual_rms_mm) EXPECT_LT(res, 1e-3);
+}
+
+TEST(TrainingMarkerFit, RoundTripsFilesAndReportsBadInput) {
+  Scenario sc(3, 0.0);
+  const auto dir = std::filesystem::temp_directory_path() / ("vl_markers_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_markers_csv(dir / "m.csv", sc.rec);
+  write_marker_points(dir / "p.json", sc.points);
+  const auto rec = read_markers_csv(dir / "m.csv");
+  const auto pts = read_marker_points(dir / "p.json");
+  ASSERT_EQ(rec.markers, sc.rec.markers);
+  EXPECT_NEAR((*rec.positions_mm[2][3] - *sc.rec.positions_mm[2][3]).norm(), 0.0, 1e-12);
+  EXPECT_EQ(pts.points.size(), sc.points.points.size());
+  EXPECT_TRUE(pts.find("head_2")->reference);
+  EXPECT_FALSE(pts.find("brow")->fit);
+
+  MarkerPoints bad = sc.points;
+  bad.points[0].vertex = 99999999;
+  EXPECT_THROW(fit_markers(sc.head, sc.set, sc.rec, bad, {}), InputError);
+  MarkerRecording missing = sc.rec;
+  missing.positions_mm[1][missing.markers.size() - 1].reset();  // a reference marker drops out
+  try {
+    fit_markers(sc.head, sc.set, missing, sc.points, {});
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("head_3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_marker_points(R"({"format":"visemelab.marker-points.v1","markers":{"a":{"triangle":3,"barycentric":[0.5,0.6,0]}}})", "p.json"), InputError);
+  EXPECT_THROW(parse_markers_csv("time_s,marker,x_mm,y_mm,z_mm\n0,a,1,2,3\n0,a,1,2,3\n", "m.csv"), InputError);
+  MarkerFitOptions o;
+  o.reference_markers = {"nope"};
+  EXPECT_THROW(fit_markers(sc.head, sc.set, sc.rec, sc.points, o), InputError);
+}
+
+}  // namespace
+}  // namespace vl::training

@@ -1,0 +1,303 @@
+// Stage-2 training: parameter recovery from synthesised noisy tracks, held-out data never used,
+// unseen phonemes kept, context pairs only above --min-count, interruption, the CLI.
+#include "visemelab/training/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <random>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/coarticulation.hpp"
+#include "visemelab/training/fit_report.hpp"
+#include "visemelab/training/synthetic_corpus.hpp"
+
+namespace vl::training {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("vl_trainer_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+ParameterSet baseline() { return ParameterSet::load(ParameterSet::bundled_path("baseline")); }
+
+const std::vector<std::string> kParams{"jaw_rotation", "lip_protrusion", "lower_lip_tuck", "tongue_tip_height"};
+constexpr double kNoise = 0.01;  // sigma / (max - min)
+
+Corpus synthetic_corpus(const ParameterSet& truth, std::size_t n, std::uint64_t seed, std::vector<Phoneme> phonemes = {}) {
+  SyntheticCorpusOptions o;
+  o.utterances = n;
+  o.parameters = kParams;
+  o.noise_fraction = kNoise;
+  o.seed = seed;
+  o.phonemes = std::move(phonemes);
+  Corpus c;
+  c.utterances = synthetic_utterances(truth, o);
+  c.sha256 = "synthetic";
+  return c;
+}
+
+// A phoneme is well covered for a parameter when it occurs often in training AND, under the
+// truth, its own dominance carries at least half of the weight at its segment centres on average
+// (a weak consonant between dominant vowels never shows its target; no fit can recover it).
+bool well_covered(const ParameterSet& truth, const Corpus& c, const std::vector<std::size_t>& utts, Phoneme p, std::size_t k) {
+  double share = 0.0;
+  int n = 0;
+  for (auto u : utts) {
+    const auto& segs = c.utterances[u].segments;
+    const auto defs = resolve_definitions(truth, segs);
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      if (segs[i].phoneme != p) continue;
+      const double t = segs[i].centre_s() + defs[i][k].peak_offset_s;
+      double own = 0.0, all = 0.0;
+      for (std::size_t s = 0; s < segs.size(); ++s) {
+        const auto& d = defs[s][k];
+        const double peak = segs[s].centre_s() + d.peak_offset_s;
+        const double w = d.alpha * std::exp(-(t < peak ? d.theta_anticipatory : d.theta_carryover) * std::pow(std::abs(peak - t), d.c));
+        all += w;
+        if (s == i) own = w;
+      }
+      share += own / all;
+      ++n;
+    }
+  }
+  return n >= 12 && share / n >= 0.5;
+}
+
+TEST(TrainingTrainer, RecoversTargetsAndReachesNoiseLevelOnHeldOutData) {
+  const ParameterSet truth = baseline();
+  const ParameterSet init = perturbed_set(truth, 11);
+  const Corpus corpus = synthetic_corpus(truth, 80, 5);
+  TrainOptions o;
+  o.holdout_fraction = 0.2;
+  o.seed = 3;
+  const TrainResult r = train(init, corpus, o);
+  ASSERT_FALSE(r.interrupted);
+  EXPECT_EQ(r.parameters, kParams);
+  const FitReport rep = evaluate_fit(init, corpus, r);
+  std::cout << report_text(rep, r);
+  // The start is clearly wrong, the trained set is at the noise level on unseen utterances.
+  EXPECT_GT(rep.initial_held_out.overall, 3.0 * kNoise);
+  EXPECT_LT(rep.trained_held_out.overall, 1.2 * kNoise);
+  EXPECT_LT(rep.trained_training.overall, 1.2 * kNoise);
+  int checked = 0;
+  for (const auto& name : kParams) {
+    const std::size_t k = *truth.index_of(name);
+    const double range = truth.parameters()[k].range();
+    for (Phoneme p : all_phonemes()) {
+      if (!well_covered(truth, corpus, r.split.training, p, k)) continue;
+      ++checked;
+      EXPECT_NEAR(r.trained.definition(p, k).target, truth.definition(p, k).target, 0.05 * range)
+          << name << " /" << arpabet(p) << "/ initial " << init.definition(p, k).target;
+    }
+  }
+  EXPECT_GT(checked, 4 * 15) << "too few well-covered phoneme/parameter pairs to mean anything";
+}
+
+TEST(TrainingTrainer, HeldOutUtterancesAreNeverUsed) {
+  const ParameterSet truth = baseline();
+  const ParameterSet init = perturbed_set(truth, 4);
+  Corpus a = synthetic_corpus(truth, 12, 8);
+  Corpus b = a;
+  TrainOptions o;
+  o.holdout_fraction = 0.25;
+  o.seed = 9;
+  o.max_iterations = 15;
+  o.threads = 1;
+  const auto split = split_holdout(a.utterances.size(), o.holdout_fraction, o.seed);
+  ASSERT_EQ(split.held_out.size(), 3u);
+  for (auto u : split.held_out)  // garbage: any use of it would move the fit
+    for (auto& v : b.utterances[u].tracks.values) v = 1000.0;
+  const TrainResult ra = train(init, a, o), rb = train(init, b, o);
+  for (const auto& name : kParams)
+    for (Phoneme p : all_phonemes()) {
+      const auto k = *truth.index_of(name);
+      EXPECT_EQ(ra.trained.definition(p, k).target, rb.trained.definition(p, k).target);
+      EXPECT_EQ(ra.trained.definition(p, k).alpha, rb.trained.definition(p, k).alpha);
+    }
+  EXPECT_GT(evaluate_fit(init, b, rb).trained_held_out.overall, 10.0);  // the garbage is there
+}
+
+TEST(TrainingTrainer, UnseenPhonemesAndUnfittedFieldsKeepInitialValues) {
+  const ParameterSet truth = baseline();
+  const ParameterSet init = perturbed_set(truth, 2);
+  const Corpus corpus = synthetic_corpus(truth, 10, 3, {Phoneme::AA, Phoneme::P, Phoneme::UW, Phoneme::S, Phoneme::F});
+  TrainOptions o;
+  o.fit = FitFields::parse("target,alpha");
+  o.parameters = {"lip_protrusion", "jaw_rotation"};
+  o.max_iterations = 20;
+  const TrainResult r = train(init, corpus, o);
+  const auto kp = *init.index_of("lip_protrusion"), kt = *init.index_of("lower_lip_tuck");
+  for (Phoneme p : all_phonemes()) {
+    const Definition &a = init.definition(p, kp), &b = r.trained.definition(p, kp);
+    EXPECT_EQ(a.theta_anticipatory, b.theta_anticipatory);
+    EXPECT_EQ(a.theta_carryover, b.theta_carryover);
+    EXPECT_EQ(a.peak_offset_s, b.peak_offset_s);
+    EXPECT_EQ(a.c, b.c);
+    const bool seen = p == Phoneme::AA || p == Phoneme::P || p == Phoneme::UW || p == Phoneme::S || p == Phoneme::F || p == Phoneme::SIL;
+    if (!seen) {
+      EXPECT_EQ(a.target, b.target) << arpabet(p);
+      EXPECT_EQ(a.alpha, b.alpha) << arpabet(p);
+    }
+    EXPECT_EQ(init.definition(p, kt).target, r.trained.definition(p, kt).target);  // not in --parameters
+  }
+  EXPECT_NE(init.definition(Phoneme::UW, kp).target, r.trained.definition(Phoneme::UW, kp).target);
+}
+
+TEST(TrainingTrainer, ContextPairsOnlyAboveMinCountAndTheyHelp) {
+  ParameterSet truth = baseline();
+  // Truth with context: /s/ before /uw/ is protruded (anticipatory rounding in the definition).
+  const auto kp = *truth.index_of("lip_protrusion");
+  Definition s_uw = truth.definition(Phoneme::S, kp);
+  s_uw.target = 8.0;
+  s_uw.alpha = 2.0;
+  truth.set_context_definition(Phoneme::S, Phoneme::UW, kp, s_uw);
+  const std::vector<Phoneme> few{Phoneme::S, Phoneme::UW, Phoneme::AA, Phoneme::T, Phoneme::IY, Phoneme::M};
+  const Corpus corpus = synthetic_corpus(truth, 30, 21, few);
+  TrainOptions o;
+  o.parameters = {"lip_protrusion"};
+  o.holdout_fraction = 0.2;
+  o.max_iterations = 40;
+  const ParameterSet init = baseline();
+  const TrainResult plain = train(init, corpus, o);
+  o.context_following = true;
+  o.min_count = 6;
+  const TrainResult ctx = train(init, corpus, o);
+  std::map<std::pair<Phoneme, Phoneme>, int> counts;
+  for (auto u : ctx.split.training) {
+    const auto& s = corpus.utterances[u].segments;
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) ++counts[{s[i].phoneme, s[i + 1].phoneme}];
+  }
+  std::size_t above = 0, below = 0;
+  for (Phoneme a : all_phonemes())
+    for (Phoneme b : all_phonemes()) {
+      const int n = counts.count({a, b}) ? counts[{a, b}] : 0;
+      const bool written = ctx.trained.context_definition(a, b, kp) != nullptr;
+      EXPECT_EQ(written, n >= 6) << arpabet(a) << "+" << arpabet(b) << " seen " << n;
+      (n >= 6 ? above : below) += n > 0;
+    }
+  EXPECT_GT(above, 5u);
+  EXPECT_GT(below, 0u);  // the threshold really excluded some seen pairs
+  EXPECT_EQ(ctx.context_pairs, above);
+  EXPECT_EQ(plain.trained.context_pair_count(), 0u);
+  // The context set fits better, and recovers the protruded /s/ before /uw/.
+  const auto rp = evaluate_fit(init, corpus, plain), rc = evaluate_fit(init, corpus, ctx);
+  EXPECT_LT(rc.trained_training.overall, rp.trained_training.overall);
+  EXPECT_LT(rc.trained_held_out.overall, 1.3 * kNoise);
+  EXPECT_NEAR(ctx.trained.context_definition(Phoneme::S, Phoneme::UW, kp)->target, 8.0, 0.1 * 12.0);
+  // It survives a save/load round trip (the format's context section).
+  const auto dir = fresh_dir("context");
+  ctx.trained.save(dir / "ctx.json");
+  const ParameterSet back = ParameterSet::load(dir / "ctx.json");
+  EXPECT_EQ(back.context_pair_count(), ctx.trained.context_pair_count());
+}
+
+TEST(TrainingTrainer, StopFlagEndsWithBestSoFar) {
+  const ParameterSet truth = baseline();
+  const ParameterSet init = perturbed_set(truth, 6);
+  const Corpus corpus = synthetic_corpus(truth, 20, 1);
+  std::atomic<bool> stop{false};
+  TrainOptions o;
+  o.stop = &stop;
+  o.threads = 1;
+  int lines = 0;
+  o.progress = [&](const std::string& line) {
+    EXPECT_NE(line.find("iteration"), std::string::npos);
+    if (++lines == 3) stop = true;  // as the SIGINT handler does
+  };
+  const TrainResult r = train(init, corpus, o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_LE(lines, 4);
+  EXPECT_TRUE(r.fits[0].solved);
+  EXPECT_FALSE(r.fits[1].solved);
+  EXPECT_NE(r.trained.description().find("INTERRUPTED"), std::string::npos);
+  const auto rep = evaluate_fit(init, corpus, r);
+  EXPECT_LT(rep.trained_training.per_parameter[0].normalised_rms, rep.initial_training.per_parameter[0].normalised_rms);
+  EXPECT_EQ(rep.trained_training.per_parameter[1].normalised_rms, rep.initial_training.per_parameter[1].normalised_rms);
+}
+
+TEST(TrainingTrainer, RobustLossResistsOutliers) {
+  const ParameterSet truth = baseline();
+  Corpus corpus = synthetic_corpus(truth, 30, 13);
+  std::mt19937 rng(1);
+  for (auto& u : corpus.utterances)  // 3% of frames are wild (marker dropouts)
+    for (std::size_t f = 0; f < u.tracks.frames(); ++f)
+      if (rng() % 33 == 0) u.tracks.value(f, 0) += 10.0;
+  TrainOptions o;
+  o.parameters = {"jaw_rotation"};
+  o.fit = FitFields::parse("target");
+  const ParameterSet init = perturbed_set(truth, 3, 0.15, 0.0, 0.0);
+  const TrainResult plain = train(init, corpus, o);
+  o.robust = RobustLoss::Huber;
+  o.robust_scale = 0.03;
+  const TrainResult robust = train(init, corpus, o);
+  const auto k = *truth.index_of("jaw_rotation");
+  double e_plain = 0, e_robust = 0;
+  for (Phoneme p : all_phonemes()) {
+    e_plain += std::abs(plain.trained.definition(p, k).target - truth.definition(p, k).target);
+    e_robust += std::abs(robust.trained.definition(p, k).target - truth.definition(p, k).target);
+  }
+  EXPECT_LT(e_robust, 0.6 * e_plain);
+}
+
+TEST(TrainingTrainer, RejectsUnknownParametersAndFields) {
+  const ParameterSet set = baseline();
+  const Corpus corpus = synthetic_corpus(set, 2, 1);
+  TrainOptions o;
+  o.parameters = {"eyebrow_raise"};
+  EXPECT_THROW(train(set, corpus, o), InputError);
+  o.parameters = {"mouth_width"};  // a parameter of the set without tracks
+  EXPECT_THROW(train(set, corpus, o), InputError);
+  EXPECT_THROW(FitFields::parse("target,beta"), InputError);
+  EXPECT_EQ(FitFields::parse("theta,target").to_string(), "target,theta");
+}
+
+// --- the CLI ---------------------------------------------------------------------------------
+
+int run(const std::string& args) { return WEXITSTATUS(std::system((std::string(VISEMELAB_CLI) + " " + args + " 2>/dev/null >/dev/null").c_str())); }
+
+TEST(TrainingCli, TrainWritesValidSetAndReport) {
+  const ParameterSet truth = baseline();
+  const auto dir = fresh_dir("cli");
+  SyntheticCorpusOptions so;
+  so.utterances = 15;
+  so.parameters = {"jaw_rotation", "lip_rounding"};
+  const auto corpus = write_corpus(dir / "corpus", synthetic_utterances(truth, so));
+  perturbed_set(truth, 5).save(dir / "init.json");
+  const std::string out = (dir / "trained.json").string(), rep = (dir / "fit.json").string();
+  ASSERT_EQ(run("train --corpus " + corpus.string() + " --init " + (dir / "init.json").string() + " -o " + out +
+                " --holdout 0.2 --seed 4 --max-iterations 20 --report " + rep),
+            0);
+  const ParameterSet trained = ParameterSet::load(out);
+  const Corpus c = read_corpus(corpus, truth);
+  EXPECT_NE(trained.description().find(c.sha256), std::string::npos) << trained.description();
+  EXPECT_NE(trained.description().find("fit target,alpha,theta,peak_offset"), std::string::npos);
+  std::ifstream in(rep);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "visemelab.training-report.v1");
+  EXPECT_EQ(j["corpus"]["sha256"], c.sha256);
+  EXPECT_EQ(j["utterances"]["held_out"].size(), 3u);
+  const double before = j["normalised_rms"]["initial"]["held_out"]["overall"], after = j["normalised_rms"]["trained"]["held_out"]["overall"];
+  EXPECT_LT(after, before);
+  EXPECT_TRUE(j["normalised_rms"]["trained"]["training"]["per_parameter"].contains("lip_rounding"));
+  EXPECT_GT(j["solver"]["total_iterations"].get<int>(), 0);
+
+  // Bad input: exit 2 and no output left behind.
+  std::ofstream(dir / "corpus" / "CORPUS.csv", std::ios::app) << "extra,missing.csv,u000.tracks.csv\n";
+  const std::string out2 = (dir / "bad.json").string();
+  EXPECT_EQ(run("train --corpus " + corpus.string() + " --init " + (dir / "init.json").string() + " -o " + out2), 2);
+  EXPECT_FALSE(std::filesystem::exists(out2));
+  EXPECT_EQ(run("train --corpus " + corpus.string() + " --init " + (dir / "init.json").string() + " -o " + out2 + " --fit gamma"), 2);
+}
+
+}  // namespace
+}  // namespace vl::training
