@@ -22,15 +22,6 @@ struct Options {
   bool quiet = false;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
   cmd.add_option("--markers", o->markers, "MARKERS.csv: time_s,marker,x_mm,y_mm,z_mm (one row per marker per frame)")->required();
@@ -53,8 +44,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     const tr::MarkerPoints points = tr::read_marker_points(o->points);
     const vl::head::Head head(set);
     tr::MarkerFitOptions opts;
-    opts.reference_markers = split_list(o->reference);
-    opts.parameters = split_list(o->parameters);
+    opts.reference_markers = vl::cli::split_list(o->reference);
+    opts.parameters = vl::cli::split_list(o->parameters);
     opts.max_iterations = o->max_iterations;
     opts.stop = &g_stop;
     if (!o->quiet) opts.progress = [](const std::string& line) { std::cerr << "fit-markers: " << line << "\n"; };

@@ -3,7 +3,6 @@
 // MP4 and clip.json (issue 3 §2). Thin glue over vl::render::ClipRenderer.
 #include <iostream>
 #include <memory>
-#include <regex>
 
 #include "command_registry.hpp"
 #include "visemelab/common/error.hpp"
@@ -25,17 +24,6 @@ struct Options {
   bool no_frames = false;
   std::string output;
 };
-
-void parse_size(const std::string& text, int& width, int& height) {
-  static const std::regex pattern(R"(^(\d{2,4})x(\d{2,4})$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern)) throw vl::InputError("--size", "expected WIDTHxHEIGHT, e.g. 640x480, got '" + text + "'");
-  width = std::stoi(m[1]);
-  height = std::stoi(m[2]);
-  if (width < 16 || height < 16 || width > 4096 || height > 4096 || width % 2 || height % 2) {
-    throw vl::InputError("--size", "width and height must be even and between 16 and 4096 (H.264 4:2:0), got '" + text + "'");
-  }
-}
 
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
@@ -65,7 +53,9 @@ vl::cli::Action setup(CLI::App& cmd) {
   return [o] {
     if (o->text.empty() && o->segments_path.empty()) throw vl::InputError("render", "give --text WORD or --segments FILE");
     vl::render::ClipSettings settings;
-    parse_size(o->size, settings.width_px, settings.height_px);
+    const auto size = vl::cli::parse_frame_size(o->size);
+    settings.width_px = size.width_px;
+    settings.height_px = size.height_px;
     settings.fps = o->fps;
     settings.view = vl::render::view_from_name(o->view);
     settings.model = o->model;

@@ -26,14 +26,6 @@ struct Options {
   std::string output;
 };
 
-std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x')
-    throw vl::InputError("--size", "'" + text + "' is not WIDTHxHEIGHT (e.g. 640x480)");
-  return {w, h};
-}
-
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
   cmd.add_option("--words", o->word_files, "Word list file(s), one word per line (repeat to combine lists)")->required();
@@ -69,7 +61,9 @@ vl::cli::Action setup(CLI::App& cmd) {
       return 0;
     }
     vl::SyntheticSetOptions so;
-    std::tie(so.width_px, so.height_px) = parse_size(o->size);
+    const auto size = vl::cli::parse_frame_size(o->size);
+    so.width_px = size.width_px;
+    so.height_px = size.height_px;
     so.fps = o->fps;
     so.view = o->view;
     so.workers = o->workers;

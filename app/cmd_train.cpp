@@ -33,15 +33,6 @@ struct Options {
   bool quiet = false;
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
   cmd.add_option("--corpus", o->corpus, "CORPUS.csv: utterance,segments,tracks (paths relative to it)")->required();
@@ -72,7 +63,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     const vl::ParameterSet init = vl::ParameterSet::load(o->init);
     tr::TrainOptions opts;
     opts.fit = tr::FitFields::parse(o->fit);
-    opts.parameters = split_list(o->parameters);
+    opts.parameters = vl::cli::split_list(o->parameters);
     opts.holdout_fraction = o->holdout;
     opts.seed = o->seed;
     opts.context_following = o->context == "following";

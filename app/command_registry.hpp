@@ -41,4 +41,15 @@ struct Registration {
 /// True when stderr is a terminal (progress bars there, plain lines otherwise).
 bool stderr_is_terminal();
 
+/// "a,b,,c" -> {"a", "b", "c"}: the comma-separated option values of several commands.
+std::vector<std::string> split_list(const std::string& text);
+
+/// Frame size "WIDTHxHEIGHT" for H.264 4:2:0: even sides between 16 and 4096. Throws
+/// InputError(option, ...) naming what is wrong.
+struct FrameSize {
+  int width_px = 0;
+  int height_px = 0;
+};
+FrameSize parse_frame_size(const std::string& text, const std::string& option = "--size");
+
 }  // namespace vl::cli
