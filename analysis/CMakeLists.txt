@@ -1,6 +1,6 @@
 # vl_analysis: trials CSV -> scores, viseme confusion matrices, the pinned statistics with
 # bootstrap intervals, information transfer, viseme classes from data, cairo plots, the HTML
-# report, and comparisons across experiments. See docs/formats/analysis.md for the outputs.
+# report, and comparisons across experiments. See docs/formats.md for the outputs.
 add_library(vl_analysis
   src/trials.cpp
   src/scoring.cpp

@@ -46,7 +46,7 @@ vl::cli::Action setup(CLI::App& cmd) {
       "Writes REPORT/summary.json, confusion_<talker>.csv, per_viseme.csv, per_participant.csv,\n"
       "per_word.csv, unscorable.csv, information_transfer.csv, visemes_from_<talker>.json,\n"
       "bubbles.png/.svg/.pdf, per_viseme_accuracy.png/.svg/.pdf and report.html\n"
-      "(docs/formats/analysis.md).\n\n"
+      "(docs/formats.md).\n\n"
       "Example:\n"
       "  visemelab analyze exp1/trials.csv --reference natural --bootstrap 2000 --seed 1 -o exp1/REPORT");
   return [o] {

@@ -1,6 +1,6 @@
 // visemelab-requires: vl_training vl_head
 // `visemelab fit-markers`: marker positions -> control-parameter tracks (stage 1, seed
-// section 7). Glue over vl_training (marker_fit.hpp); formats in docs/formats/training.md.
+// section 7). Glue over vl_training (marker_fit.hpp); formats in docs/formats.md.
 #include <atomic>
 #include <csignal>
 #include <iostream>

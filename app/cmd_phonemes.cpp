@@ -48,7 +48,7 @@ vl::cli::Action setup(CLI::App& cmd) {
                  "FILE with -<word> before the extension");
   cmd.footer(
       "Times are seconds from the first audio sample; the audio has 0.15 s of silence before the\n"
-      "first and after the last phoneme (docs/formats/speech.md).\n"
+      "first and after the last phoneme (docs/formats.md).\n"
       "Examples:\n"
       "  visemelab phonemes stew\n"
       "  visemelab phonemes stew bite zorbly\n"

@@ -44,7 +44,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("-o,--output", o->output, "Clip folder (created; its clip files are replaced)")->required();
   cmd.footer(
       "Writes DIR/frames/NNNNN.png, DIR/speech.wav, DIR/clip.mp4 (H.264 + AAC), DIR/tracks.csv and\n"
-      "DIR/clip.json (docs/formats/render.md). With --segments the sound track is silence as long as\n"
+      "DIR/clip.json (docs/formats.md). With --segments the sound track is silence as long as\n"
       "the segments (audio_source \"silence\" in clip.json). Runs without a display (EGL surfaceless).\n\n"
       "Examples:\n"
       "  visemelab render --text bin -o out/bin\n"

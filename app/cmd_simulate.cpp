@@ -25,7 +25,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   auto* one = cmd.add_option("--participant", o->participant, "One participant (P03)");
   auto* all = cmd.add_flag("--all", o->all, "Every participant of the plan");
   one->excludes(all);
-  cmd.add_option("--observer", o->observer, "Observer model JSON (docs/formats/experiment.md)")->required();
+  cmd.add_option("--observer", o->observer, "Observer model JSON (docs/formats.md)")->required();
   cmd.add_option("--seed", o->seed, "Random seed of the simulated responses")->capture_default_str();
   cmd.add_option("--lexicon", o->lexicon, "Lexicon TSV (default: bundled wordlists/lexicon.tsv)");
   cmd.add_option("--visemes", o->visemes, "Viseme map JSON (default: bundled wordlists/visemes/default.json)");

@@ -1,6 +1,6 @@
 // visemelab-requires: vl_training
 // `visemelab train`: fit phoneme definitions to measured tracks (stage 2, seed section 7).
-// Glue over vl_training (trainer.hpp, fit_report.hpp); formats in docs/formats/training.md.
+// Glue over vl_training (trainer.hpp, fit_report.hpp); formats in docs/formats.md.
 #include <atomic>
 #include <csignal>
 #include <iostream>

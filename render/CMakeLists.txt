@@ -1,7 +1,7 @@
 # vl_render: OpenGL 3.3 core rendering of the canonical head (offscreen through EGL surfaceless
 # on Mesa, or in a GLFW window: one drawing path), PNG frames (OpenImageIO), H.264+AAC MP4
 # clips (FFmpeg's libraries) and ClipRenderer, the whole tracks -> deform -> draw -> readback ->
-# encode pipeline with the stages overlapped across threads. See docs/formats/render.md.
+# encode pipeline with the stages overlapped across threads. See docs/formats.md.
 set(VL_RENDER_SOURCES
   src/gl_functions.cpp
   src/offscreen_context.cpp

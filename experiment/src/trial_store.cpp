@@ -17,7 +17,7 @@ using detail::Transaction;
 constexpr int kSchemaVersion = 1;
 constexpr const char* kStoreFormat = "visemelab.trial-store";
 
-// The schema (docs/formats/experiment.md). UNIQUE(trial_id) on responses is what makes an
+// The schema (docs/formats.md). UNIQUE(trial_id) on responses is what makes an
 // accepted response exactly-once, whatever the caller does.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(

@@ -1,5 +1,5 @@
 # vl_speech: espeak-ng (C library) audio and phoneme timing for words, mapped to ARPAbet and
-# aligned to the lexicon pronunciation; WAV output via libsndfile. See docs/formats/speech.md.
+# aligned to the lexicon pronunciation; WAV output via libsndfile. See docs/formats.md.
 add_library(vl_speech
   src/espeak_engine.cpp
   src/espeak_phonemes.cpp

@@ -77,7 +77,7 @@ int TrainResult::total_iterations() const {
 namespace {
 
 // Generous bounds on the log-fitted fields: they only stop a poorly determined slot from
-// drifting to where exp() over- or underflows; documented in docs/formats/training.md.
+// drifting to where exp() over- or underflows; documented in docs/formats.md.
 struct LogBounds {
   double lo, hi;
 };

@@ -1,5 +1,5 @@
 // Plays through a real-time device with no sound card: a private JACK dummy server behind the
-// ALSA `jack` PCM, reached through PortAudio's ALSA host API (docs/formats/runner.md).
+// ALSA `jack` PCM, reached through PortAudio's ALSA host API (docs/formats.md).
 #include "visemelab/runner/audio_output.hpp"
 
 #include <gtest/gtest.h>

@@ -367,7 +367,7 @@ TEST_F(RunnerWindow, ParticipantTypesRefusedWordCorrectsAndCompletesSession) {
   EXPECT_GT(fb.ink(0.02f, 0.4f, 0.2f, 0.6f, bg), 0.03) << "the written word on the left";
   EXPECT_LT(fb.ink(0.8f, 0.3f, 1.0f, 0.7f, bg), 0.001) << "nothing on the right";
 
-  // VISEMELAB_UPDATE_DOCS=1 refreshes the screenshots in docs/ (docs/formats/runner.md).
+  // VISEMELAB_UPDATE_DOCS=1 refreshes the screenshots in docs/ (docs/formats.md).
   if (const char* u = std::getenv("VISEMELAB_UPDATE_DOCS"); u && std::string(u) == "1") {
     fs::copy_file(dir_ / "response.png", fs::path(VISEMELAB_SOURCE_DIR) / "docs/runner-response.png",
                   fs::copy_options::overwrite_existing);

@@ -1,5 +1,5 @@
 // synthesize_word: espeak-ng events -> mapped ARPAbet intervals -> (lexicon alignment) ->
-// silence padding. See speech.hpp for the time base and docs/formats/speech.md.
+// silence padding. See speech.hpp for the time base and docs/formats.md.
 #include "visemelab/speech/speech.hpp"
 
 #include <algorithm>

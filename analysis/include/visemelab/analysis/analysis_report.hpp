@@ -1,7 +1,7 @@
 // `visemelab analyze`: trials CSVs -> the REPORT directory (issue 5 §1-§3, §5).
 //
 // Everything is computed before anything is written, and every file is written atomically, so
-// bad input leaves no partial report. Files (docs/formats/analysis.md): summary.json,
+// bad input leaves no partial report. Files (docs/formats.md): summary.json,
 // confusion_<talker>.csv, confusion_phonemes_<talker>.csv, per_viseme.csv, per_participant.csv,
 // per_word.csv, unscorable.csv, information_transfer.csv, visemes_from_<talker>.json,
 // bubbles.{png,svg,pdf}, per_viseme_accuracy.{png,svg,pdf}, report.html.

@@ -1,6 +1,6 @@
 // Seeded bootstrap intervals for the statistics of statistics.hpp.
 //
-// Resampling (documented in docs/formats/analysis.md): each replicate draws, with replacement,
+// Resampling (documented in docs/formats.md): each replicate draws, with replacement,
 // as many participants as there are (a cluster bootstrap: a drawn participant brings all of
 // their trials, once per draw); with `resample_items` it also draws as many stimulus words as
 // there are, and a trial then counts (draws of its participant) x (draws of its word) times.

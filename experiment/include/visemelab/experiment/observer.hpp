@@ -3,7 +3,7 @@
 // An observer file gives, for each talker, the probability of each RESPONSE class given the
 // STIMULUS class, the classes being those of a viseme map (the scoring unit of seed section 2:
 // the word-initial consonant) plus "vowel" for words that start with a vowel. Format
-// (docs/formats/experiment.md):
+// (docs/formats.md):
 //   {"format": "visemelab.observer.v1", "viseme_map": "default",
 //    "talkers": {"natural": {"default_accuracy": 0.7,
 //                            "confusions": {"p b m": {"p b m": 0.95, "f v": 0.05}, ...}}}}

@@ -1,5 +1,5 @@
 // clip.json: what a rendered clip is and what made it (format "visemelab.clip.v1",
-// docs/formats/render.md). Written last into a clip folder, so its presence marks a complete
+// docs/formats.md). Written last into a clip folder, so its presence marks a complete
 // clip; the stimulus generator reads it back to decide whether a clip must be re-rendered.
 //
 //   vl::render::ClipMetadata m = vl::render::read_clip_metadata("out/bin/clip.json");

@@ -6,7 +6,7 @@
 // through bounded queues. Reuse one ClipRenderer for many clips (the stimulus set generator
 // renders hundreds): the GL context, head and encoder set-up are made once.
 //
-// Output folder (docs/formats/render.md):
+// Output folder (docs/formats.md):
 //   DIR/frames/00000.png ...   every video frame, as drawn (frame k shows time k / fps)
 //   DIR/speech.wav             the audio whose timing produced the segments
 //   DIR/clip.mp4               H.264 (yuv420p, no B-frames) + AAC, exactly the PNG frames

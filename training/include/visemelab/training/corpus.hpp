@@ -1,6 +1,6 @@
 // Training corpus: utterances with their segments (phoneme timing) and measured tracks.
 //
-// CORPUS.csv (pinned; docs/formats/training.md): header "utterance,segments,tracks", one row
+// CORPUS.csv (pinned; docs/formats.md): header "utterance,segments,tracks", one row
 // per utterance, paths relative to the corpus file. Each segments file is the pinned segments
 // CSV (or a TextGrid), each tracks file the pinned tracks CSV with time_s and any subset of the
 // parameter set's parameters, at any frame rate, frames not necessarily evenly spaced.

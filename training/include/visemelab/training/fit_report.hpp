@@ -6,7 +6,7 @@
 // RMS_p / (max_p - min_p). The overall figure is the mean of normalised RMS_p over the
 // parameters (each parameter counts once, whatever its number of frames).
 //
-// The training report (docs/formats/training.md, "visemelab.training-report.v1") gives it for the
+// The training report (docs/formats.md, "visemelab.training-report.v1") gives it for the
 // initial and the trained set, on training and held-out utterances, overall and per parameter.
 //
 //   auto rms = vl::training::normalised_rms(set, corpus, split.held_out, {"jaw_rotation"});

@@ -1,5 +1,5 @@
 // Stage-1 inputs: measured marker positions (MARKERS.csv) and where each marker sits on the
-// canonical head (POINTS.json). Formats pinned in docs/formats/training.md.
+// canonical head (POINTS.json). Formats pinned in docs/formats.md.
 //
 // MARKERS.csv: header "time_s,marker,x_mm,y_mm,z_mm", one row per marker per frame; the rows of
 // a frame share its time_s and frames come in increasing time. A marker may be missing from a

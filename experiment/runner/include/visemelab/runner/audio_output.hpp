@@ -4,7 +4,7 @@
 // psychtoolbox audio, Psychtoolbox's PsychPortAudio), it reports per-buffer DAC times
 // (PaStreamCallbackTimeInfo::outputBufferDacTime) which is what sample-accurate scheduling
 // needs, and on Linux its ALSA host API reaches every ALSA device, including the `jack` PCM
-// used headless (docs/formats/runner.md). SDL2 reports no DAC time; OpenAL only through the
+// used headless (docs/formats.md). SDL2 reports no DAC time; OpenAL only through the
 // OpenAL-Soft latency extension.
 //
 // The stream runs for the whole session, playing silence when idle, so that starting a

@@ -1,6 +1,6 @@
 // The runner's event stream: every event goes into the trial store's event log (durably) and
 // is printed as one JSON line to the --events sink (stdout with "-", or a file appended to),
-// so that scripts and tests can follow a session as it runs (format: docs/formats/runner.md).
+// so that scripts and tests can follow a session as it runs (format: docs/formats.md).
 //
 // Before a session exists in the store (preflight, refusals) events are printed only, with the
 // same keys minus "seq" and "session_id".

@@ -1,7 +1,7 @@
 // espeak-ng (voice en-us) phoneme mnemonics -> ARPAbet.
 //
 // The whole mapping is ONE table (src/espeak_phonemes.cpp, one row per mnemonic; docs in
-// docs/formats/speech.md). A mnemonic maps to zero, one or two ARPAbet phonemes:
+// docs/formats.md). A mnemonic maps to zero, one or two ARPAbet phonemes:
 //   "u:" -> uw, "tS" -> ch, "0" -> aa (en-us LOT vowel), "A@" -> aa r (r-coloured vowel),
 //   "@L" -> ah l (syllabic l), ";" -> nothing (palatalisation marker), "_:" -> nothing (pause).
 // The table follows CMUdict conventions (r-coloured vowels split into vowel + r except the
