@@ -32,7 +32,7 @@ step "plan: 12 participants"
   --talkers baseline,revised --participants 12 --seed 7 -o "$out/plan"
 
 step "simulated participants"
-"$vl" simulate --plan "$out/plan" --all --observer data/observers/demo_synthetic.json \
+"$vl" simulate --plan "$out/plan" --all --observer data/observers/example.json \
   --stimuli "$out/stimuli/baseline,$out/stimuli/revised" -o "$out/trials.csv"
 
 step "analysis"
