@@ -40,8 +40,10 @@ PARAMETERS = [  # name, min, max, neutral, unit
     ("tongue_body_advance", -8.0, 8.0, 0.0, "mm"),
 ]
 
-# /p b m/ take 2 deg (teeth just apart): with the head's lower_lip_raise of 3 mm the lips then
-# meet within 0.5 mm without passing through each other (synthesis/head head_lips tests).
+# /p b m/ take 2 deg (teeth just apart): their lower_lip_raise of 4 mm overshoots the 3 mm at
+# which the lips just meet, into a press (the head's lip contact constraint keeps the lips from
+# passing through each other), so that the coarticulated value in running speech (about 90 %
+# of the target at the /b/ of "bin") still closes the mouth (synthesis/head head_lips tests).
 JAW = {  # degrees of jaw rotation per phoneme
     "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
@@ -66,7 +68,7 @@ TARGETS = {
                        "z": 0.4, "y": 0.6},
     "upper_lip_raise": {"f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
                         "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
-    "lower_lip_raise": {"p": 3.0, "b": 3.0, "m": 3.0, "f": 1.5, "v": 1.5, "aa": 1.5, "ae": 1.5,
+    "lower_lip_raise": {"p": 4.0, "b": 4.0, "m": 4.0, "f": 1.5, "v": 1.5, "aa": 1.5, "ae": 1.5,
                         "ao": 1.5},
     "lower_lip_tuck": {"f": 0.9, "v": 0.9},
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},

@@ -1,5 +1,5 @@
 # vl_head: the canonical talking head (procedural mesh built with OpenMesh, parameter fields,
-# per-frame deformation). See docs/formats/head.md.
+# per-frame deformation). See docs/formats.md.
 add_library(vl_head
   src/sculpt.cpp
   src/skin.cpp
@@ -12,7 +12,7 @@ target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE Ope
 # Debug tool: dumps the mesh at a phoneme target as OBJ and a shaded preview PNG.
 add_executable(vl_head_dump tools/head_dump.cpp)
 target_include_directories(vl_head_dump PRIVATE src)
-target_link_libraries(vl_head_dump PRIVATE vl_head OpenImageIO::OpenImageIO)
+target_link_libraries(vl_head_dump PRIVATE vl_head)
 
 vl_add_test(NAME head_test
   SOURCES src/head_test.cpp

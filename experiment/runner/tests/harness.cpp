@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -230,22 +231,38 @@ std::vector<nlohmann::json> EventFollower::of_type(const std::string& type) cons
   return out;
 }
 
-Typist::Typist(std::string display, const std::string& window_name) : display_(std::move(display)) {
-  RunResult r = run_program({"xdotool", "search", "--sync", "--name", window_name}, {{"DISPLAY", display_}}, 30);
+Typist::Typist(std::string display, const std::string& window_name)
+    : display_(std::move(display)), name_(window_name) {
+  find_window();
+}
+
+void Typist::find_window() {
+  RunResult r = run_program({"xdotool", "search", "--sync", "--onlyvisible", "--name", name_}, {{"DISPLAY", display_}}, 30);
   if (r.exit_code != 0 || r.output.empty()) throw std::runtime_error("xdotool found no window: " + r.output);
-  wid_ = r.output.substr(0, r.output.find('\n'));
+  // Newest window last: X ids grow, and a killed runner's window may linger briefly.
+  std::string out = r.output;
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  wid_ = out.substr(out.rfind('\n') == std::string::npos ? 0 : out.rfind('\n') + 1);
   run_program({"xdotool", "windowfocus", "--sync", wid_}, {{"DISPLAY", display_}}, 30);
 }
 
-void Typist::type(const std::string& text) {
-  RunResult r = run_program({"xdotool", "type", "--window", wid_, "--delay", "20", text}, {{"DISPLAY", display_}}, 30);
-  if (r.exit_code != 0) throw std::runtime_error("xdotool type failed: " + r.output);
+void Typist::send(const std::vector<std::string>& before, const std::vector<std::string>& after, const char* what) {
+  for (int attempt = 0;; ++attempt) {
+    std::vector<std::string> cmd = before;
+    cmd.push_back(wid_);
+    cmd.insert(cmd.end(), after.begin(), after.end());
+    RunResult r = run_program(cmd, {{"DISPLAY", display_}}, 30);
+    if (r.exit_code == 0) return;
+    if (attempt >= 5 || r.output.find("BadWindow") == std::string::npos)
+      throw std::runtime_error(std::string("xdotool ") + what + " failed: " + r.output);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    find_window();
+  }
 }
 
-void Typist::key(const std::string& keysym) {
-  RunResult r = run_program({"xdotool", "key", "--window", wid_, keysym}, {{"DISPLAY", display_}}, 30);
-  if (r.exit_code != 0) throw std::runtime_error("xdotool key failed: " + r.output);
-}
+void Typist::type(const std::string& text) { send({"xdotool", "type", "--window"}, {"--delay", "20", text}, "type"); }
+
+void Typist::key(const std::string& keysym) { send({"xdotool", "key", "--window"}, {keysym}, "key"); }
 
 void screenshot(const std::string& display, const std::string& window, const std::filesystem::path& png) {
   RunResult r = run_program({"import", "-display", display, "-window", window, png.string()}, {{"DISPLAY", display}}, 60);

@@ -93,6 +93,9 @@ class EventFollower {
 };
 
 /// xdotool typing into the window named like `name` on `display`, as a participant would.
+// After a runner is killed, the X server may list its dead window for a moment, so a search
+// can return a stale id: Typist takes the newest visible match and, if the server answers
+// BadWindow, searches again and resends.
 class Typist {
  public:
   Typist(std::string display, const std::string& window_name);
@@ -100,7 +103,10 @@ class Typist {
   void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape"
   const std::string& window_id() const { return wid_; }
  private:
-  std::string display_, wid_;
+  void find_window();
+  void send(const std::vector<std::string>& command_before_window, const std::vector<std::string>& after,
+            const char* what);
+  std::string display_, name_, wid_;
 };
 
 /// Screenshot of one window (an xdotool id; "root" for the whole display) as PNG, with

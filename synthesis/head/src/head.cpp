@@ -1,7 +1,9 @@
 // vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes) with OpenMesh, computes the
-// parameter fields once, and deforms per frame in one linear pass over the vertices.
+// parameter fields once, and deforms per frame in one linear pass over the vertices followed
+// by the lip contact clamp (over the ~800 lip vertices near the midline) and the normals.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -71,7 +73,63 @@ void Head::Impl::deform_params(const std::array<double, kParamCount>& v, HeadMes
     }
     dst[i] = p;
   }
+  apply_lip_contact(out);
   compute_normals(out);
+}
+
+void Head::Impl::build_lip_contact() {
+  const SkinLayout& L = skin;
+  // From 5 inner-lip rings behind the edge (where the lips can meet when pressed) out to the
+  // vermilion border.
+  const int first = L.contact_ring - 5, last = L.border_ring + 1;
+  lip_contact_stride = static_cast<std::uint32_t>(last - first);
+  lip_contact_lower.clear();
+  lip_contact_upper.clear();
+  lip_contact_weight.clear();
+  // Lower-lip columns are N/2+1 .. N-1 (sin phi < 0); column N-j is the upper column at the
+  // same rest x (the rings are symmetric in phi -> -phi). The corner columns 0 and N/2 belong
+  // to both lips and are left alone; towards the corners (where the two lips are one fold of
+  // flesh) the constraint fades out between |x| = 16 and 22 mm so the lens of the mouth keeps
+  // its pointed corners.
+  for (int j = L.columns / 2 + 1; j < L.columns; ++j) {
+    const int mirror = L.columns - j;
+    const float x = std::abs(base.positions_mm[L.ring_vertex(L.contact_ring, j)].x);
+    const float t = std::clamp((x - 16.0f) / 6.0f, 0.0f, 1.0f);
+    const float w = 1.0f - t * t * (3.0f - 2.0f * t);
+    if (w <= 0.0f) continue;
+    lip_contact_weight.push_back(w);
+    for (int r = first; r < last; ++r) {
+      lip_contact_lower.push_back(L.ring_vertex(r, j));
+      lip_contact_upper.push_back(L.ring_vertex(r, mirror));
+    }
+  }
+}
+
+void Head::Impl::apply_lip_contact(HeadMesh& out) const {
+  glm::vec3* pos = out.positions_mm.data();
+  const std::size_t stride = lip_contact_stride;
+  for (std::size_t col = 0; col < lip_contact_weight.size(); ++col) {
+    const std::uint32_t* up = &lip_contact_upper[col * stride];
+    const std::uint32_t* lo = &lip_contact_lower[col * stride];
+    for (std::size_t i = 0; i < stride; ++i) {
+      glm::vec3& p = pos[lo[i]];
+      // The contact surface at p.z: the upper lip's lower envelope (its (y, z) polyline
+      // interpolated at p.z), and in front of any upper-lip point no higher than that point:
+      // a lower lip pushed up and forward presses flat under the upper lip instead of riding
+      // up its front (the running minimum over the upper points behind p).
+      float limit = std::numeric_limits<float>::max();
+      for (std::size_t k = 0; k < stride; ++k) {
+        const glm::vec3 a = pos[up[k]];
+        if (a.z <= p.z) limit = std::min(limit, a.y);
+        if (k + 1 == stride) break;
+        const glm::vec3 b = pos[up[k + 1]];
+        const float z0 = std::min(a.z, b.z), z1 = std::max(a.z, b.z);
+        if (p.z < z0 || p.z > z1 || z1 - z0 < 1e-6f) continue;
+        limit = std::min(limit, a.y + (b.y - a.y) * (p.z - a.z) / (b.z - a.z));
+      }
+      if (p.y > limit) p.y -= lip_contact_weight[col] * (p.y - limit);
+    }
+  }
 }
 
 namespace {
@@ -141,6 +199,7 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
     im.part_triangles[part] = Range{first, tri};
   }
   build_fields(im);
+  im.build_lip_contact();
   im.deform_params(im.to_params(im.neutral_values), im.neutral);
   measure_landmarks(im);
 }

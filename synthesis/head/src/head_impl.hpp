@@ -17,7 +17,7 @@
 
 namespace vl::head {
 
-/// The parameters the head knows, in this order (docs/formats/head.md).
+/// The parameters the head knows, in this order (docs/formats.md).
 enum class Param : std::uint8_t {
   JawRotation, JawThrust, MouthWidth, LipProtrusion, LipRounding, LipRetraction, UpperLipRaise,
   LowerLipRaise, LowerLipTuck, LowerLipRoll, CheekHollow, PhiltrumIndent, TongueTipHeight,
@@ -86,12 +86,26 @@ struct Head::Impl {
   std::vector<std::uint32_t> row_start;   ///< size vertices+1
   std::vector<FieldEntry> entries;
   std::vector<float> jaw_weight;          ///< 0..1 per vertex
+  // Lip contact constraint (seed section 4.3: parts must not interpenetrate), set up once by
+  // build_lip_contact(): each lower-lip column paired with the upper-lip column at the same x
+  // (its mirror image across the mouth), for the columns within 22 mm of the midline. Both are stored as the vertex indices of the rings
+  // lip_contact_rings.first .. second-1 (inner lip near the edge, contact, vermilion, border),
+  // column after column with lip_contact_stride vertices each.
+  std::vector<std::uint32_t> lip_contact_lower, lip_contact_upper;
+  std::vector<float> lip_contact_weight;   ///< per column: 1 near the midline, fading to the corners
+  std::uint32_t lip_contact_stride = 0;
+
   std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
   std::vector<double> neutral_values;     ///< set order
 
   /// Deforms with values indexed by Param (not set order).
   void deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const;
   std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
+  /// Pairs the lip columns for apply_lip_contact (after the skin is built).
+  void build_lip_contact();
+  /// Moves every lower-lip vertex that rose above the upper lip's lower surface (in its
+  /// column, at its z) down onto that surface: the lips press instead of passing through.
+  void apply_lip_contact(HeadMesh& out) const;
 };
 
 /// The signed distance of the sculpted head surface (negative inside), sculpt.cpp.

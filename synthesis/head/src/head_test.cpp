@@ -1,8 +1,9 @@
 // Geometric tests of the canonical head on the mesh itself (not pictures), with the bundled
-// baseline parameter set. Definitions used here are documented in docs/formats/head.md.
+// baseline parameter set. Definitions used here are documented in docs/formats.md.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "head_impl.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/coarticulation.hpp"
 
 namespace vl::head {
 namespace {
@@ -211,10 +213,44 @@ float point_triangle_distance(const glm::vec3& p, const glm::vec3& a, const glm:
   return glm::distance(p, a + ab * (vb * denom) + ac * (vc * denom));
 }
 
+/// Interpenetration of the lips (mm): the largest height by which a lower-lip front vertex lies
+/// above an upper-lip front vertex at the same (x, z) (within 0.75 mm); negative when apart.
+struct LipOverlap { float worst_mm = -1e9f; glm::vec3 upper{0.0f}, lower{0.0f}; };
+LipOverlap lip_overlap(const HeadMesh& m) {
+  const auto up = lip_points(m, true, 12.0f, true), lo = lip_points(m, false, 12.0f, true);
+  LipOverlap r;
+  for (const auto& b : lo)
+    for (const auto& a : up)
+      if (std::abs(a.x - b.x) < 0.75f && std::abs(a.z - b.z) < 0.75f && b.y - a.y > r.worst_mm) {
+        r.worst_mm = b.y - a.y;
+        r.upper = a;
+        r.lower = b;
+      }
+  return r;
+}
+/// The widest opening between the lips along the midline region (mm): for each lower-lip column
+/// with |x| <= 10 mm, the closest any of its front vertices comes to the upper lip's surface;
+/// the maximum over the columns. 0 when every column touches.
+float max_midline_gap_mm(const HeadMesh& m) {
+  const SkinLayout& L = head().impl().skin;
+  const auto up_tris = lip_triangles(m, true, 13.0f);
+  float worst = 0.0f;
+  for (int j = L.columns / 2 + 1; j < L.columns; ++j) {
+    if (std::abs(m.positions_mm[L.ring_vertex(L.contact_ring, j)].x) > 10.0f) continue;
+    float best = 1e9f;
+    for (int r = L.contact_ring; r < L.border_ring; ++r) {
+      const glm::vec3 b = m.positions_mm[L.ring_vertex(r, j)];
+      for (const auto& t : up_tris) best = std::min(best, point_triangle_distance(b, t[0], t[1], t[2]));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
 TEST(head_lips, bilabials_close_without_passing_through) {
   for (Phoneme ph : {Phoneme::P, Phoneme::B, Phoneme::M}) {
     const HeadMesh m = deformed(targets(ph));
-    const auto up = lip_points(m, true, 12.0f, true), lo = lip_points(m, false, 12.0f, true);
+    const auto lo = lip_points(m, false, 12.0f, true);
     // Closed: in every 2 mm slice across the midline region (|x| <= 10 mm) some lower-lip
     // vermilion vertex lies within 0.5 mm of the upper lip's surface.
     const auto up_tris = lip_triangles(m, true, 13.0f);
@@ -228,17 +264,48 @@ TEST(head_lips, bilabials_close_without_passing_through) {
     }
     // Not passing through: no lower-lip front vertex lies more than 0.5 mm above the upper
     // lip's underside at the same (x, z) (within 0.75 mm).
-    float worst = -1e9f;
-    glm::vec3 wa(0.0f), wb(0.0f);
-    for (const auto& b : lo)
-      for (const auto& a : up)
-        if (std::abs(a.x - b.x) < 0.75f && std::abs(a.z - b.z) < 0.75f && b.y - a.y > worst) {
-          worst = b.y - a.y;
-          wa = a; wb = b;
-        }
-    EXPECT_LE(worst, 0.5f) << arpabet(ph) << " upper (" << wa.x << ", " << wa.y << ", " << wa.z << ") below lower ("
-                           << wb.x << ", " << wb.y << ", " << wb.z << ")";
+    const LipOverlap o = lip_overlap(m);
+    EXPECT_LE(o.worst_mm, 0.5f) << arpabet(ph) << " upper (" << o.upper.x << ", " << o.upper.y << ", " << o.upper.z
+                                << ") below lower (" << o.lower.x << ", " << o.lower.y << ", " << o.lower.z << ")";
   }
+}
+
+// Running speech: coarticulation leaves /b/ of "bin" short of its target, yet the lips must
+// close (the lip contact constraint lets the target overshoot into a press).
+TEST(head_lips, bin_closes_at_the_b_peak_and_pressing_does_not_pass_through) {
+  const Segments segs = {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::B, 0.15, 0.23}, {Phoneme::IH, 0.23, 0.35},
+                         {Phoneme::N, 0.35, 0.43}, {Phoneme::SIL, 0.43, 0.58}};
+  const double t_b = segs[1].centre_s();
+  const Tracks tr = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), segs, std::vector<double>{t_b});
+  ASSERT_EQ(tr.columns(), baseline().parameter_count());
+  std::vector<double> v;
+  for (std::size_t k = 0; k < tr.columns(); ++k) v.push_back(tr.value(0, k));
+  const HeadMesh m = deformed(v);
+  const float gap = max_midline_gap_mm(m);
+  const LipOverlap o = lip_overlap(m);
+  EXPECT_LE(gap, 0.3f) << "lower_lip_raise " << v[baseline().index_of("lower_lip_raise").value()];
+  EXPECT_LE(o.worst_mm, 0.5f);
+  std::printf("bin /b/ peak: lower_lip_raise %.3f mm, max midline gap %.3f mm, overlap %.3f mm\n",
+              v[baseline().index_of("lower_lip_raise").value()], gap, o.worst_mm);
+
+  // Pressing overshoot: lower_lip_raise at its maximum with the jaw at the /b/ target.
+  std::vector<double> press = targets(Phoneme::B);
+  const std::size_t llr = baseline().index_of("lower_lip_raise").value();
+  press[llr] = baseline().parameters()[llr].max;
+  const HeadMesh mp = deformed(press);
+  const LipOverlap op = lip_overlap(mp);
+  EXPECT_LE(op.worst_mm, 0.5f) << "upper (" << op.upper.x << ", " << op.upper.y << ", " << op.upper.z
+                               << ") below lower (" << op.lower.x << ", " << op.lower.y << ", " << op.lower.z << ")";
+  std::printf("press (lower_lip_raise %.1f): overlap %.3f mm\n", press[llr], op.worst_mm);
+}
+
+// At rest the lips touch or part by 0-3 mm (DESIGN), reported for the record.
+TEST(head_lips, neutral_lips_touch_or_part_by_at_most_3mm) {
+  const HeadMesh& m = head().neutral();
+  const float gap = max_midline_gap_mm(m);
+  EXPECT_LE(gap, 3.0f);
+  EXPECT_LE(lip_overlap(m).worst_mm, 0.5f);
+  std::printf("neutral: max midline gap %.3f mm\n", gap);
 }
 
 /// Vertical distance between the upper central incisors' lowest point and the lower centrals' highest.

@@ -9,7 +9,9 @@
 // with smooth falloff (lip raising, jaw thrust, mouth width), or per-vertex coefficient vectors
 // scaled by the value (patch morph: rounding, retraction, protrusion, tuck, roll, cheek hollow,
 // philtrum indent). Weights and vectors are computed once in the constructor; deform() is one
-// linear pass over the vertices.
+// linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
+// interpenetrate) moves any lower-lip vertex that rose above the upper lip down onto it, so
+// /p b m/ targets may overshoot into a press and still close without passing through.
 //
 //   vl::ParameterSet set = vl::ParameterSet::load(...);
 //   vl::head::Head head(set);
