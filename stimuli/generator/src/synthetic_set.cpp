@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -111,10 +110,9 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
-  // llvmpipe starts one rasteriser thread per core for every context; with one context per
-  // core that oversubscribes the machine. One rasteriser thread per worker, unless the user
-  // chose otherwise.
-  if (options.workers > 1) ::setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  // llvmpipe's rasteriser threads belong to its screen, which every context of the process
+  // shares: forcing LP_NUM_THREADS=1 "per worker" serialised both workers on one thread
+  // (measured: 119% CPU, 12.9 s for 18 words, against 182% and 8.4 s with the default).
   auto worker = [&] {
     try {
       render::ClipRenderer renderer(set, settings);
