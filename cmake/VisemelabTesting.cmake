@@ -1,5 +1,7 @@
-# vl_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib...): one GoogleTest executable, its cases
-# registered with CTest individually. Tests live beside the code they test.
+# vl_add_test(NAME name SOURCES a.cpp b.cpp LIBS lib... [TIMEOUT s] [RESOURCE_LOCK name]): one
+# GoogleTest executable, its cases registered with CTest individually. Tests live beside the code
+# they test. RESOURCE_LOCK keeps tests sharing a resource from running at the same time under
+# ctest -j (the X server and JACK tests: in parallel they interfered, ~1 run in 3).
 if(VISEMELAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -10,7 +12,7 @@ function(vl_add_test)
   if(NOT VISEMELAB_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
@@ -20,6 +22,10 @@ function(vl_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  set(extra "")
+  if(T_RESOURCE_LOCK)
+    set(extra RESOURCE_LOCK ${T_RESOURCE_LOCK})
+  endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_NAME}."
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ${extra})
 endfunction()

@@ -51,6 +51,6 @@ if(TARGET vl_head AND TARGET vl_speech)
 endif()
 
 # The window half of the drawing path (GLFW); starts its own Xvfb when there is no DISPLAY.
-vl_add_test(NAME render_window_test
+vl_add_test(NAME render_window_test RESOURCE_LOCK x11_and_jack
   SOURCES src/render_window_test.cpp src/test_meshes.cpp
   LIBS vl_render)

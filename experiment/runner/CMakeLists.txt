@@ -31,10 +31,10 @@ vl_add_test(NAME runner_unit_test
 
 # The rest need the helper programs the tests drive (ffmpeg, Xvfb, xdotool, jackd, import).
 set(VL_RUNNER_HARNESS tests/harness.cpp)
-vl_add_test(NAME runner_media_test
+vl_add_test(NAME runner_media_test RESOURCE_LOCK x11_and_jack
   SOURCES src/decoded_clip_test.cpp src/audio_output_test.cpp ${VL_RUNNER_HARNESS}
   LIBS vl_runner)
-vl_add_test(NAME runner_window_test TIMEOUT 600
+vl_add_test(NAME runner_window_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
   SOURCES tests/runner_window_test.cpp ${VL_RUNNER_HARNESS}
   LIBS vl_runner vl_experiment vl_stimuli)
 foreach(t runner_media_test runner_window_test)

@@ -24,24 +24,33 @@ extern char** environ;
 namespace vl::render {
 namespace {
 
+// Starts Xvfb unless DISPLAY is set. Xvfb picks a free display number itself and prints it on
+// the pipe once it accepts connections (-displayfd), so tests starting in parallel never share
+// or race for a number.
 class Xvfb {
  public:
   Xvfb() {
     if (std::getenv("DISPLAY") != nullptr) return;
     const char* exe = "/usr/bin/Xvfb";
     if (!std::filesystem::exists(exe)) return;
-    int number = 90 + ::getpid() % 500;
-    while (std::filesystem::exists("/tmp/.X11-unix/X" + std::to_string(number))) ++number;  // a free one
-    const std::string display = ":" + std::to_string(number);
-    char* argv[] = {const_cast<char*>(exe), const_cast<char*>(display.c_str()), const_cast<char*>("-screen"),
-                    const_cast<char*>("0"), const_cast<char*>("640x480x24"), const_cast<char*>("-nolisten"),
-                    const_cast<char*>("tcp"), nullptr};
-    if (posix_spawn(&pid_, exe, nullptr, nullptr, argv, environ) != 0) return;
-    const std::string socket = "/tmp/.X11-unix/X" + display.substr(1);
-    for (int i = 0; i < 100 && !std::filesystem::exists(socket); ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ::setenv("DISPLAY", display.c_str(), 1);
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 3);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    char* argv[] = {const_cast<char*>(exe), const_cast<char*>("-displayfd"), const_cast<char*>("3"),
+                    const_cast<char*>("-screen"), const_cast<char*>("0"), const_cast<char*>("640x480x24"),
+                    const_cast<char*>("-nolisten"), const_cast<char*>("tcp"), nullptr};
+    const int rc = posix_spawn(&pid_, exe, &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    std::string number;
+    char ch = 0;
+    while (rc == 0 && ::read(fds[0], &ch, 1) == 1 && ch != '\n') number += ch;
+    ::close(fds[0]);
+    if (rc != 0 || number.empty()) return;
+    ::setenv("DISPLAY", (":" + number).c_str(), 1);
   }
   ~Xvfb() {
     if (pid_ > 0) {

@@ -141,21 +141,19 @@ RunResult run_program(const std::vector<std::string>& argv, const Env& extra_env
 }
 
 VirtualDisplay::VirtualDisplay() {
-  for (int n = 90 + getpid() % 50; n < 400; ++n) {
-    const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
-    const std::string sock = "/tmp/.X11-unix/X" + std::to_string(n);
-    if (std::filesystem::exists(lock) || std::filesystem::exists(sock)) continue;
-    name_ = ":" + std::to_string(n);
-    server_ = std::make_unique<Process>(
-        std::vector<std::string>{"Xvfb", name_, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"});
-    for (int i = 0; i < 500; ++i) {
-      if (std::filesystem::exists(sock)) return;
-      if (!server_->running()) break;  // lost a race for this number: try the next
-      sleep_s(0.01);
-    }
+  // Xvfb picks a free display number itself and prints it once it accepts connections
+  // (-displayfd). Choosing a number here by looking for lock files raced with window tests
+  // starting in parallel (ctest -j2): two tests ended up on one server.
+  server_ = std::make_unique<Process>(
+      std::vector<std::string>{"Xvfb", "-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"},
+      Env{}, /*capture_stdout=*/true);
+  std::optional<std::string> number = server_->read_line(30);
+  while (number && !number->empty() && (number->back() == '\n' || number->back() == '\r')) number->pop_back();
+  if (!number || number->empty() || number->find_first_not_of("0123456789") != std::string::npos) {
     server_.reset();
+    throw std::runtime_error("Xvfb did not report its display number");
   }
-  throw std::runtime_error("could not start Xvfb on any display number");
+  name_ = ":" + *number;
 }
 
 VirtualDisplay::~VirtualDisplay() {
@@ -237,7 +235,7 @@ Typist::Typist(std::string display, const std::string& window_name)
 }
 
 void Typist::find_window() {
-  RunResult r = run_program({"xdotool", "search", "--sync", "--onlyvisible", "--name", name_}, {{"DISPLAY", display_}}, 30);
+  RunResult r = run_program({"xdotool", "search", "--sync", "--name", name_}, {{"DISPLAY", display_}}, 60);
   if (r.exit_code != 0 || r.output.empty()) throw std::runtime_error("xdotool found no window: " + r.output);
   // Newest window last: X ids grow, and a killed runner's window may linger briefly.
   std::string out = r.output;

@@ -94,7 +94,7 @@ class EventFollower {
 
 /// xdotool typing into the window named like `name` on `display`, as a participant would.
 // After a runner is killed, the X server may list its dead window for a moment, so a search
-// can return a stale id: Typist takes the newest visible match and, if the server answers
+// can return a stale id: Typist takes the newest match (highest id) and, if the server answers
 // BadWindow, searches again and resends.
 class Typist {
  public:
