@@ -1,7 +1,5 @@
 #include "command_registry.hpp"
 
-#include <unistd.h>
-
 #include <regex>
 #include <sstream>
 
@@ -17,8 +15,6 @@ std::vector<Command>& commands() {
 Registration::Registration(std::string name, std::string description, Setup setup) {
   commands().push_back(Command{std::move(name), std::move(description), std::move(setup)});
 }
-
-bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;

@@ -38,9 +38,6 @@ struct Registration {
   Registration(std::string name, std::string description, Setup setup);
 };
 
-/// True when stderr is a terminal (progress bars there, plain lines otherwise).
-bool stderr_is_terminal();
-
 /// "a,b,,c" -> {"a", "b", "c"}: the comma-separated option values of several commands.
 std::vector<std::string> split_list(const std::string& text);
 

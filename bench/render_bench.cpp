@@ -79,8 +79,6 @@ std::filesystem::path out_dir() {
   return dir;
 }
 
-double g_pipeline_fps = 0, g_draw_fps = 0, g_encode_fps = 0;
-double g_pipeline_cpu_ms = 0, g_draw_cpu_ms = 0, g_encode_cpu_ms = 0;  // per frame, all threads
 
 // CPU time of the whole process (every thread: llvmpipe's rasterisers, the encoder, ...). The
 // machine may be shared, so CPU ms per frame is the figure that survives a loaded run.
@@ -88,6 +86,21 @@ double process_cpu_s() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Frames per second and CPU ms per frame of one measured run, kept for the ratio summary and
+// reported as counters (the three benchmarks report the same way).
+struct Rate {
+  double fps = 0, cpu_ms = 0;
+};
+Rate g_pipeline, g_draw, g_encode;
+
+void report_rate(benchmark::State& state, std::size_t frames, double wall_s, double cpu_s, Rate& into) {
+  into.fps = double(frames) / wall_s;
+  into.cpu_ms = 1e3 * cpu_s / double(frames);
+  state.counters["frames"] = double(frames);
+  state.counters["cpu_ms_per_frame"] = into.cpu_ms;
+  state.counters["frames_per_s"] = into.fps;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -106,12 +119,8 @@ void BM_ClipPipeline(benchmark::State& state) {
     cpu = process_cpu_s() - cpu0;
     state.SetIterationTime(wall);
   }
-  g_pipeline_fps = double(c.frames) / wall;
-  g_pipeline_cpu_ms = 1e3 * cpu / double(c.frames);
+  report_rate(state, c.frames, wall, cpu, g_pipeline);
   state.counters["words"] = double(c.requests.size());
-  state.counters["frames"] = double(c.frames);
-  state.counters["cpu_ms_per_frame"] = 1e3 * cpu / double(c.frames);
-  state.counters["frames_per_s"] = g_pipeline_fps;
   state.counters["clip_s_per_wall_s"] = c.duration_s / wall;  // > 1: faster than the clips last
 }
 
@@ -142,11 +151,7 @@ void BM_DrawReadbackNeutral(benchmark::State& state) {
     cpu = process_cpu_s() - cpu0;
     state.SetIterationTime(wall);
   }
-  g_draw_fps = double(c.frames) / wall;
-  g_draw_cpu_ms = 1e3 * cpu / double(c.frames);
-  state.counters["frames"] = double(c.frames);
-  state.counters["cpu_ms_per_frame"] = 1e3 * cpu / double(c.frames);
-  state.counters["frames_per_s"] = g_draw_fps;
+  report_rate(state, c.frames, wall, cpu, g_draw);
   state.counters["triangles"] = double(head.neutral().triangle_count());
 }
 
@@ -182,11 +187,7 @@ void BM_EncodeConstant(benchmark::State& state) {
     cpu = process_cpu_s() - cpu0;
     state.SetIterationTime(wall);
   }
-  g_encode_fps = double(c.frames) / wall;
-  g_encode_cpu_ms = 1e3 * cpu / double(c.frames);
-  state.counters["frames"] = double(c.frames);
-  state.counters["cpu_ms_per_frame"] = 1e3 * cpu / double(c.frames);
-  state.counters["frames_per_s"] = g_encode_fps;
+  report_rate(state, c.frames, wall, cpu, g_encode);
 }
 
 BENCHMARK(BM_ClipPipeline)->UseManualTime()->Iterations(1)->Unit(benchmark::kSecond);
@@ -202,15 +203,15 @@ int main(int argc, char** argv) {
   std::cerr << "render_bench: " << c.requests.size() << " words, " << c.frames << " frames, " << c.duration_s
             << " s of speech\n";
   benchmark::RunSpecifiedBenchmarks();
-  if (g_pipeline_fps > 0 && g_draw_fps > 0 && g_encode_fps > 0) {
-    std::cout << "\nframes/s: pipeline " << g_pipeline_fps << ", (a) draw+readback " << g_draw_fps << ", (b) encode "
-              << g_encode_fps << "\nratios: pipeline/(a) = " << g_pipeline_fps / g_draw_fps
-              << ", pipeline/(b) = " << g_pipeline_fps / g_encode_fps << ", (a)/(b) = " << g_draw_fps / g_encode_fps
-              << "\nwall time of the pipeline vs the clips' duration: " << double(c.frames) / g_pipeline_fps << " s vs "
+  if (g_pipeline.fps > 0 && g_draw.fps > 0 && g_encode.fps > 0) {
+    std::cout << "\nframes/s: pipeline " << g_pipeline.fps << ", (a) draw+readback " << g_draw.fps << ", (b) encode "
+              << g_encode.fps << "\nratios: pipeline/(a) = " << g_pipeline.fps / g_draw.fps
+              << ", pipeline/(b) = " << g_pipeline.fps / g_encode.fps << ", (a)/(b) = " << g_draw.fps / g_encode.fps
+              << "\nwall time of the pipeline vs the clips' duration: " << double(c.frames) / g_pipeline.fps << " s vs "
               << c.duration_s << " s\n"
-              << "CPU ms per frame (all threads): pipeline " << g_pipeline_cpu_ms << ", (a) " << g_draw_cpu_ms
-              << ", (b) " << g_encode_cpu_ms << "; on 2 idle cores the pipeline could reach about "
-              << 2e3 / g_pipeline_cpu_ms << " frames/s\n";
+              << "CPU ms per frame (all threads): pipeline " << g_pipeline.cpu_ms << ", (a) " << g_draw.cpu_ms
+              << ", (b) " << g_encode.cpu_ms << "; on 2 idle cores the pipeline could reach about "
+              << 2e3 / g_pipeline.cpu_ms << " frames/s\n";
   }
   std::filesystem::remove_all(out_dir());
   benchmark::Shutdown();
