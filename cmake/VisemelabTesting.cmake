@@ -22,10 +22,16 @@ function(vl_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # Properties are passed as a flat key/value list, so an empty value would shift every pair
+  # after it (an empty LABELS once swallowed RESOURCE_LOCK as a label and the lock never
+  # applied): add each optional property only when it has a value.
   set(extra "")
+  if(T_LABELS)
+    list(APPEND extra LABELS "${T_LABELS}")
+  endif()
   if(T_RESOURCE_LOCK)
-    set(extra RESOURCE_LOCK ${T_RESOURCE_LOCK})
+    list(APPEND extra RESOURCE_LOCK ${T_RESOURCE_LOCK})
   endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_NAME}."
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ${extra})
+    PROPERTIES TIMEOUT ${T_TIMEOUT} ${extra})
 endfunction()

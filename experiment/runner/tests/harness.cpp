@@ -229,19 +229,36 @@ std::vector<nlohmann::json> EventFollower::of_type(const std::string& type) cons
   return out;
 }
 
-Typist::Typist(std::string display, const std::string& window_name)
-    : display_(std::move(display)), name_(window_name) {
-  find_window();
+Typist::Typist(std::string display, const std::string& window_name, std::function<std::string()> explain)
+    : display_(std::move(display)), name_(window_name), explain_(std::move(explain)) {
+  if (!find_window(30.0)) {
+    const RunResult tree = run_program({"xwininfo", "-root", "-tree"}, {{"DISPLAY", display_}}, 10);
+    fail("xdotool found no window named '" + name_ + "' on " + display_ + " within 30 s; the display holds:\n" +
+         tree.output);
+  }
 }
 
-void Typist::find_window() {
-  RunResult r = run_program({"xdotool", "search", "--sync", "--name", name_}, {{"DISPLAY", display_}}, 60);
-  if (r.exit_code != 0 || r.output.empty()) throw std::runtime_error("xdotool found no window: " + r.output);
-  // Newest window last: X ids grow, and a killed runner's window may linger briefly.
+void Typist::fail(const std::string& what) const {
+  throw std::runtime_error(what + (explain_ ? "\n" + explain_() : std::string()));
+}
+
+bool Typist::find_window(double timeout_s) {
+  // Polled here rather than with `xdotool search --sync`, which has no timeout of its own: a
+  // window that never appears must fail the test in seconds and say what the display holds.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  RunResult r;
+  while (true) {
+    r = run_program({"xdotool", "search", "--name", name_}, {{"DISPLAY", display_}}, 10);
+    if (r.exit_code == 0 && !r.output.empty()) break;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    sleep_s(0.2);
+  }
+  // Newest window last: a killed runner's window may linger briefly.
   std::string out = r.output;
   while (!out.empty() && out.back() == '\n') out.pop_back();
   wid_ = out.substr(out.rfind('\n') == std::string::npos ? 0 : out.rfind('\n') + 1);
   run_program({"xdotool", "windowfocus", "--sync", wid_}, {{"DISPLAY", display_}}, 30);
+  return true;
 }
 
 void Typist::send(const std::vector<std::string>& before, const std::vector<std::string>& after, const char* what) {
@@ -252,9 +269,15 @@ void Typist::send(const std::vector<std::string>& before, const std::vector<std:
     RunResult r = run_program(cmd, {{"DISPLAY", display_}}, 30);
     if (r.exit_code == 0) return;
     if (attempt >= 5 || r.output.find("BadWindow") == std::string::npos)
-      throw std::runtime_error(std::string("xdotool ") + what + " failed: " + r.output);
+      fail(std::string("xdotool ") + what + " failed: " + r.output);
+    // BadWindow: the window went away while xdotool was using it. Either the key ended the
+    // program (the runner closes its window on the press of the closing screen's key, before
+    // xdotool sends the release) and there is no window to retry on, or the id was a killed
+    // runner's lingering window and the live one is found again. Whether a final key did its
+    // work is for the test to check (the runner's events and exit status), not for a retry,
+    // which could type twice.
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    find_window();
+    if (!find_window(2.0)) return;
   }
 }
 

@@ -50,7 +50,7 @@ struct RunResult {
 };
 RunResult run_program(const std::vector<std::string>& argv, const Env& extra_env = {}, double timeout_s = 120);
 
-/// An Xvfb server on a free display number (:90 and up), 1280x1024x24.
+/// An Xvfb server on a display number it picks itself (-displayfd), 1280x1024x24.
 class VirtualDisplay {
  public:
   VirtualDisplay();
@@ -98,15 +98,20 @@ class EventFollower {
 // BadWindow, searches again and resends.
 class Typist {
  public:
-  Typist(std::string display, const std::string& window_name);
+  /// `explain`, if given, is called when typing fails and its text is added to the error
+  /// (the test passes the program's exit status, events and stderr).
+  Typist(std::string display, const std::string& window_name, std::function<std::string()> explain = {});
   void type(const std::string& text);
   void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape"
   const std::string& window_id() const { return wid_; }
  private:
-  void find_window();
+  /// Finds the newest window named like `name_` within `timeout_s`; false if there is none.
+  bool find_window(double timeout_s);
   void send(const std::vector<std::string>& command_before_window, const std::vector<std::string>& after,
             const char* what);
+  [[noreturn]] void fail(const std::string& what) const;
   std::string display_, name_, wid_;
+  std::function<std::string()> explain_;
 };
 
 /// Screenshot of one window (an xdotool id; "root" for the whole display) as PNG, with
