@@ -34,11 +34,18 @@ if(NOT git_rc EQUAL 0 OR NOT VISEMELAB_GIT_COMMIT)
 endif()
 
 # VISEMELAB_PARTS limits the build to some folders (e.g. "common;wordlists;synthesis") while
-# others are being written; the default builds everything.
-set(VISEMELAB_ALL_PARTS common wordlists synthesis render stimuli experiment analysis training app tests)
+# others are being written; the default builds everything. media (FFmpeg decode and encode)
+# comes with any part that reads or writes clips.
+set(VISEMELAB_ALL_PARTS common wordlists synthesis media render stimuli experiment analysis training app tests)
 set(VISEMELAB_PARTS "${VISEMELAB_ALL_PARTS}" CACHE STRING "Folders to build")
+set(vl_parts ${VISEMELAB_PARTS})
+foreach(part render stimuli experiment)
+  if(part IN_LIST vl_parts AND NOT "media" IN_LIST vl_parts)
+    list(APPEND vl_parts media)
+  endif()
+endforeach()
 foreach(part ${VISEMELAB_ALL_PARTS})
-  if(part IN_LIST VISEMELAB_PARTS)
+  if(part IN_LIST vl_parts)
     add_subdirectory(${part})
   endif()
 endforeach()

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "command_registry.hpp"
+#include "parameter_set_option.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/training/marker_fit.hpp"
 
@@ -38,8 +39,7 @@ vl::cli::Action setup(CLI::App& cmd) {
       "  visemelab fit-markers --markers take1.csv --points points.json --reference-markers h1,h2,h3,h4 -o take1.tracks.csv");
   return [o] {
     namespace tr = vl::training;
-    const vl::ParameterSet set = vl::ParameterSet::load(o->params.empty() ? vl::ParameterSet::bundled_path("baseline")
-                                                                          : std::filesystem::path(o->params));
+    const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params);
     const tr::MarkerRecording rec = tr::read_markers_csv(o->markers);
     const tr::MarkerPoints points = tr::read_marker_points(o->points);
     const vl::head::Head head(set);

@@ -5,16 +5,15 @@
 #include <memory>
 
 #include "command_registry.hpp"
-#include "visemelab/common/error.hpp"
+#include "parameter_set_option.hpp"
+#include "utterance_options.hpp"
 #include "visemelab/render/clip_renderer.hpp"
-#include "visemelab/speech/speech.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
 namespace {
 
 struct Options {
-  std::string text;
-  std::string segments_path;
+  vl::cli::UtteranceOptions utterance;
   std::string params_path;
   std::string model = "cohen-massaro";
   double fps = 30.0;
@@ -27,10 +26,8 @@ struct Options {
 
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
-  auto* text = cmd.add_option("--text", o->text, "A word: espeak-ng speech (its timing gives the segments, its audio the sound track)");
-  auto* segs = cmd.add_option("--segments", o->segments_path,
-                              "Segments file (.csv phoneme,start_s,end_s or .TextGrid) from 0 s; the sound track is silence");
-  text->excludes(segs);
+  o->utterance.add_to(cmd, "A word: espeak-ng speech (its timing gives the segments, its audio the sound track)",
+                      "Segments file (.csv phoneme,start_s,end_s or .TextGrid) from 0 s; the sound track is silence");
   cmd.add_option("--params", o->params_path, "Parameter set JSON (default: bundled baseline)");
   cmd.add_option("--model", o->model, "Coarticulation model")
       ->capture_default_str()
@@ -51,7 +48,7 @@ vl::cli::Action setup(CLI::App& cmd) {
       "  visemelab render --text father --still aa --view three-quarter --size 1280x960 -o out/father\n"
       "  visemelab render --segments stew.csv --params revised.json --fps 60 -o out/stew");
   return [o] {
-    if (o->text.empty() && o->segments_path.empty()) throw vl::InputError("render", "give --text WORD or --segments FILE");
+    const vl::cli::Utterance utterance = o->utterance.load("render");
     vl::render::ClipSettings settings;
     const auto size = vl::cli::parse_frame_size(o->size);
     settings.width_px = size.width_px;
@@ -60,21 +57,13 @@ vl::cli::Action setup(CLI::App& cmd) {
     settings.view = vl::render::view_from_name(o->view);
     settings.model = o->model;
     settings.write_frames = !o->no_frames;
-    const vl::ParameterSet set = vl::ParameterSet::load(
-        o->params_path.empty() ? vl::ParameterSet::bundled_path("baseline") : std::filesystem::path(o->params_path));
+    const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
 
     vl::render::ClipRequest request;
-    if (!o->text.empty()) {
-      request.word = o->text;
-      request.speech = vl::synthesize_word(o->text, &vl::Lexicon::bundled());
-      request.segments = vl::to_segments(request.speech);
-      request.audio_source = "espeak-ng";
-    } else {
-      request.segments = vl::read_segments(o->segments_path);
-      request.word = std::filesystem::path(o->segments_path).stem().string();
-      request.speech = vl::render::silent_speech(request.word, request.segments);
-      request.audio_source = "silence";
-    }
+    request.word = utterance.word;
+    request.segments = utterance.segments;
+    request.speech = utterance.speech ? *utterance.speech : vl::render::silent_speech(request.word, request.segments);
+    request.audio_source = utterance.speech ? "espeak-ng" : "silence";
     // Check the stills' phonemes before spending time on the clip.
     std::vector<std::pair<std::string, double>> stills;  // name, time (negative: neutral)
     for (const std::string& name : o->stills) {

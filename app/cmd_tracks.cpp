@@ -5,15 +5,14 @@
 #include <memory>
 
 #include "command_registry.hpp"
-#include "visemelab/common/error.hpp"
-#include "visemelab/speech/speech.hpp"
+#include "parameter_set_option.hpp"
+#include "utterance_options.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
 namespace {
 
 struct Options {
-  std::string text;
-  std::string segments_path;
+  vl::cli::UtteranceOptions utterance;
   std::string params_path;
   std::string model = "cohen-massaro";
   double rate = 1.0;
@@ -23,9 +22,8 @@ struct Options {
 
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
-  auto* text = cmd.add_option("--text", o->text, "A word; segments from espeak-ng durations with 0.15 s of sil before and after");
-  auto* segs = cmd.add_option("--segments", o->segments_path, "Segments file (.csv phoneme,start_s,end_s or Praat .TextGrid)");
-  text->excludes(segs);
+  o->utterance.add_to(cmd, "A word; segments from espeak-ng durations with 0.15 s of sil before and after",
+                      "Segments file (.csv phoneme,start_s,end_s or Praat .TextGrid)");
   cmd.add_option("--params", o->params_path, "Parameter set JSON (default: bundled baseline)");
   cmd.add_option("--model", o->model, "Coarticulation model")->check(CLI::IsMember(vl::coarticulation_model_names()));
   cmd.add_option("--rate", o->rate, "Speaking-rate factor: every duration is divided by R (2 = twice as fast)");
@@ -36,11 +34,9 @@ vl::cli::Action setup(CLI::App& cmd) {
       "  visemelab tracks --text stew -o stew.csv\n"
       "  visemelab tracks --segments stew.TextGrid --model ogival --rate 2 -o stew_fast.csv");
   return [o] {
-    if (o->text.empty() && o->segments_path.empty()) throw vl::InputError("tracks", "give --text WORD or --segments FILE");
-    vl::ParameterSet set = vl::ParameterSet::load(o->params_path.empty() ? vl::ParameterSet::bundled_path("baseline")
-                                                                         : std::filesystem::path(o->params_path));
-    vl::Segments segments = o->text.empty() ? vl::read_segments(o->segments_path) : vl::to_segments(vl::synthesize_word(o->text, &vl::Lexicon::bundled()));
-    segments = vl::scale_rate(segments, o->rate);
+    const vl::cli::Utterance utterance = o->utterance.load("tracks");
+    const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
+    const vl::Segments segments = vl::scale_rate(utterance.segments, o->rate);
     auto model = vl::make_coarticulation_model(o->model);
     auto times = vl::frame_times(segments.back().end_s, o->fps);
     vl::write_tracks_csv(o->output, model->evaluate(set, segments, times));

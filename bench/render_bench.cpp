@@ -22,7 +22,7 @@
 #include "visemelab/render/frame_target.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/render/head_renderer.hpp"
-#include "visemelab/render/video_writer.hpp"
+#include "visemelab/media/video_writer.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
 #include "visemelab/wordlists/word_list.hpp"
@@ -160,7 +160,7 @@ void BM_DrawReadbackNeutral(benchmark::State& state) {
 void BM_EncodeConstant(benchmark::State& state) {
   const Corpus& c = corpus();
   const vl::render::ClipSettings cs = clip_settings();
-  vl::render::VideoSettings vs;
+  vl::media::VideoSettings vs;
   vs.width_px = kWidth;
   vs.height_px = kHeight;
   vs.fps = kFps;
@@ -178,9 +178,9 @@ void BM_EncodeConstant(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = process_cpu_s();
     for (const auto& r : c.requests) {
-      vl::render::VideoWriter out(out_dir() / "constant.mp4", vs, r.speech.samples, r.speech.sample_rate_hz);
+      vl::media::VideoWriter out(out_dir() / "constant.mp4", vs, r.speech.samples, r.speech.sample_rate_hz);
       const std::size_t n = vl::frame_times(r.segments.back().end_s, kFps).size();
-      for (std::size_t k = 0; k < n; ++k) out.add_frame(picture);
+      for (std::size_t k = 0; k < n; ++k) out.add_frame(picture.view());
       out.finish();
     }
     wall = seconds_since(t0);

@@ -1,6 +1,6 @@
 # vl_render: OpenGL 3.3 core rendering of the canonical head (offscreen through EGL surfaceless
 # on Mesa, or in a GLFW window: one drawing path), PNG frames (OpenImageIO), H.264+AAC MP4
-# clips (FFmpeg's libraries) and ClipRenderer, the whole tracks -> deform -> draw -> readback ->
+# clips (through vl_media) and ClipRenderer, the whole tracks -> deform -> draw -> readback ->
 # encode pipeline with the stages overlapped across threads. See docs/formats.md.
 set(VL_RENDER_SOURCES
   src/gl_functions.cpp
@@ -10,11 +10,10 @@ set(VL_RENDER_SOURCES
   src/appearance.cpp
   src/head_renderer.cpp
   src/frame_target.cpp
-  src/image.cpp
-  src/video_writer.cpp)
+  src/image.cpp)
 set(VL_RENDER_LINK
-  PUBLIC vl_common vl_synthesis glm::glm
-  PRIVATE OpenGL::EGL glfw OpenImageIO::OpenImageIO PkgConfig::FFMPEG Threads::Threads)
+  PUBLIC vl_common vl_synthesis vl_media glm::glm
+  PRIVATE OpenGL::EGL glfw OpenImageIO::OpenImageIO Threads::Threads)
 
 # The clip pipeline needs the head (vl_head) and the speech audio (vl_speech); both are built by
 # other parts of synthesis/, so it joins the library only when they exist.

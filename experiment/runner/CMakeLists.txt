@@ -1,5 +1,5 @@
 # vl_runner: the session runner (issue 4 §2): a GLFW window with OpenGL 3.3 core, text by Dear
-# ImGui in DejaVu Sans, clips pre-decoded with FFmpeg, feedback audio through PortAudio, and
+# ImGui in DejaVu Sans, clips pre-decoded (vl_media), feedback audio through PortAudio, and
 # the flow (instructions, trials, feedback, closing) writing to the vl_experiment trial store.
 if(NOT IMGUI_FOUND)
   message(WARNING "imgui (pkg-config) not found: vl_runner and `visemelab run` are not built")
@@ -9,7 +9,6 @@ endif()
 add_library(vl_runner
   src/clock.cpp
   src/glfw_window.cpp
-  src/decoded_clip.cpp
   src/audio_output.cpp
   src/frame_pacer.cpp
   src/clip_presenter.cpp
@@ -20,8 +19,8 @@ add_library(vl_runner
   src/session.cpp)
 target_include_directories(vl_runner PUBLIC include)
 target_link_libraries(vl_runner
-  PUBLIC vl_experiment vl_stimuli vl_wordlists vl_common nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::IMGUI glfw OpenGL::GL Freetype::Freetype PkgConfig::FFMPEG PkgConfig::PORTAUDIO
+  PUBLIC vl_experiment vl_stimuli vl_wordlists vl_media vl_common nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::IMGUI glfw OpenGL::GL Freetype::Freetype PkgConfig::PORTAUDIO
           Threads::Threads)
 
 # Pure logic: no display, no audio device.
@@ -32,7 +31,7 @@ vl_add_test(NAME runner_unit_test
 # The rest need the helper programs the tests drive (ffmpeg, Xvfb, xdotool, jackd, import).
 set(VL_RUNNER_HARNESS tests/harness.cpp)
 vl_add_test(NAME runner_media_test RESOURCE_LOCK x11_and_jack
-  SOURCES src/decoded_clip_test.cpp src/audio_output_test.cpp ${VL_RUNNER_HARNESS}
+  SOURCES src/audio_output_test.cpp ${VL_RUNNER_HARNESS}
   LIBS vl_runner)
 vl_add_test(NAME runner_window_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
   SOURCES tests/runner_window_test.cpp ${VL_RUNNER_HARNESS}

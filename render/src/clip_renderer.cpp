@@ -156,15 +156,15 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   using Frame = std::shared_ptr<const Image>;
   FrameQueue<Frame> to_encoder(kQueueFrames), to_png(kQueueFrames);
   FirstError error;
-  std::unique_ptr<VideoWriter> video;
+  std::unique_ptr<media::VideoWriter> video;
   if (m.settings.write_video) {
-    VideoSettings vs;
+    media::VideoSettings vs;
     vs.width_px = m.settings.width_px;
     vs.height_px = m.settings.height_px;
     vs.fps = m.settings.fps;
     vs.x264_preset = m.settings.x264_preset;
     vs.crf = m.settings.crf;
-    video = std::make_unique<VideoWriter>(folder / "clip.mp4", vs, request.speech.samples,
+    video = std::make_unique<media::VideoWriter>(folder / "clip.mp4", vs, request.speech.samples,
                                           request.speech.sample_rate_hz);
   }
   // The writers run beside the drawing; a failing writer closes both queues, which stops the
@@ -176,7 +176,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   std::thread encoder([&] {
     try {
       while (auto frame = to_encoder.pop()) {
-        if (video) video->add_frame(**frame);
+        if (video) video->add_frame((*frame)->view());
       }
       if (video) video->finish();
     } catch (...) {

@@ -1,5 +1,6 @@
-// VideoWriter: the MP4 has exactly the frames given, at 1/fps each, within codec loss, with an
-// AAC audio stream as long as the audio given; an unfinished writer leaves no file.
+// media::VideoWriter fed the renderer's images: the MP4 has exactly the frames given, at 1/fps
+// each, within codec loss, with an AAC audio stream as long as the audio given; an unfinished
+// writer leaves no file.
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -7,10 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "video_reader_for_tests.hpp"
-#include "visemelab/render/video_writer.hpp"
+#include "visemelab/media/video_writer.hpp"
 
 namespace vl::render {
 namespace {
+
+using media::VideoSettings;
+using media::VideoWriter;
 
 // A moving gradient with a bright square so frames differ from each other.
 Image pattern(int w, int h, int k) {
@@ -49,7 +53,7 @@ TEST(RenderVideo, FramesComeBackExactlyInOrderWithAudio) {
     VideoWriter out(dir / "clip.mp4", settings, audio, rate);
     for (int k = 0; k < n; ++k) {
       frames.push_back(pattern(160, 120, k));
-      out.add_frame(frames.back());
+      out.add_frame(frames.back().view());
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "clip.mp4"));  // not before finish()
     out.finish();
@@ -82,7 +86,7 @@ TEST(RenderVideo, UnfinishedWriterLeavesNothing) {
     settings.width_px = 64;
     settings.height_px = 48;
     VideoWriter out(dir / "clip.mp4", settings, {}, 0);
-    out.add_frame(pattern(64, 48, 0));
+    out.add_frame(pattern(64, 48, 0).view());
   }  // destroyed without finish(), as when rendering throws
   EXPECT_TRUE(std::filesystem::is_empty(dir));
   std::filesystem::remove_all(dir);
@@ -94,7 +98,7 @@ TEST(RenderVideo, WrongFrameSizeIsRejected) {
   settings.width_px = 64;
   settings.height_px = 48;
   VideoWriter out(dir / "clip.mp4", settings, {}, 0);
-  EXPECT_THROW(out.add_frame(pattern(32, 48, 0)), std::invalid_argument);
+  EXPECT_THROW(out.add_frame(pattern(32, 48, 0).view()), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 

@@ -7,7 +7,7 @@ add_library(vl_stimuli_generator
   src/synthetic_set.cpp)
 target_include_directories(vl_stimuli_generator PUBLIC include)
 target_link_libraries(vl_stimuli_generator PUBLIC vl_stimuli vl_common
-  PRIVATE vl_render vl_speech vl_synthesis vl_wordlists vl_runner Threads::Threads)
+  PRIVATE vl_render vl_media vl_speech vl_synthesis vl_wordlists Threads::Threads)
 
 vl_add_test(NAME stimuli_generator_test SOURCES src/video_set_test.cpp src/synthetic_set_test.cpp
   LIBS vl_stimuli_generator vl_synthesis)

@@ -124,7 +124,7 @@ class PortAudioOutput final : public AudioOutput {
     }
   }
 
-  AudioFormat format() const override { return format_; }
+  media::AudioFormat format() const override { return format_; }
   std::string device_description() const override { return description_; }
   double output_latency_s() const override { return latency_s_; }
 
@@ -222,7 +222,7 @@ class PortAudioOutput final : public AudioOutput {
 
   PortAudioLibrary library_;
   PaStream* stream_ = nullptr;
-  AudioFormat format_;
+  media::AudioFormat format_;
   double latency_s_ = 0;
   std::string description_;
   std::atomic<State> state_{State::idle};

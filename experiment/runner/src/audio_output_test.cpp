@@ -41,8 +41,8 @@ TEST(RunnerAudioOutput, JackDummyDeliversEverySampleInRealTime) {
   ASSERT_NE(out, nullptr);
   EXPECT_NE(out->device_description().find("ALSA"), std::string::npos) << out->device_description();
   EXPECT_EQ(out->format().sample_rate_hz, kJackRate);
-  const AudioFormat fmt = out->format();
-  const DecodedClip clip = decode_clip(dir / "tone.mp4", &fmt);
+  const media::AudioFormat fmt = out->format();
+  const media::DecodedClip clip = media::decode_clip(dir / "tone.mp4", &fmt);
   const double expected_s = static_cast<double>(clip.audio_frames()) / fmt.sample_rate_hz;
   ASSERT_GT(expected_s, 1.4);
 

@@ -2,7 +2,7 @@
 
 namespace vl::runner {
 
-PresentationReport present_clip(Window& window, const DisplayPacing& pacing, const DecodedClip& clip,
+PresentationReport present_clip(Window& window, const DisplayPacing& pacing, const media::DecodedClip& clip,
                                 const PresentationRequest& req) {
   const int n = static_cast<int>(clip.frames.size());
   auto draw = [&](int k) {

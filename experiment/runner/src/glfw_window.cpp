@@ -185,7 +185,7 @@ class GlfwWindow final : public Window {
            static_cast<float>(fb_w_);
   }
 
-  void draw_video_frame(const RgbFrameView& f, ScreenPoint centre, float max_w, float max_h) override {
+  void draw_video_frame(const media::RgbFrameView& f, ScreenPoint centre, float max_w, float max_h) override {
     glBindTexture(GL_TEXTURE_2D, texture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (f.width != tex_w_ || f.height != tex_h_) {

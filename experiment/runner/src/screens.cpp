@@ -46,7 +46,7 @@ void response_prompt(Window& w, const Progress& p, const std::string& typed, con
               Align::centre, TextTone::dim);
 }
 
-void feedback_word(Window& w, const std::string& word, const DecodedClip& clip) {
+void feedback_word(Window& w, const std::string& word, const media::DecodedClip& clip) {
   // Mirror the clip's fitted width (Window::draw_video_frame) to find the left margin's centre.
   const float scale = std::min(kClipMaxWidth * w.width_px() / clip.width, kClipMaxHeight * w.height_px() / clip.height);
   const float clip_w = clip.width * scale / w.width_px();

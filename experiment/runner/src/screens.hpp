@@ -4,7 +4,7 @@
 #pragma once
 #include <string>
 
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/runner/window.hpp"
 
 namespace vl::runner::screens {
@@ -25,7 +25,7 @@ void ready_cue(Window& w, const Progress& p);
 /// The response screen: prompt, the typed text with a caret, and the refusal message if any.
 void response_prompt(Window& w, const Progress& p, const std::string& typed, const std::string& message);
 /// Drawn over every feedback frame: the written word on the left of the clip.
-void feedback_word(Window& w, const std::string& word, const DecodedClip& clip);
+void feedback_word(Window& w, const std::string& word, const media::DecodedClip& clip);
 void blank(Window& w);
 /// Escape pressed: asks for y/n over a dimmed hint of where the session is.
 void confirm_end(Window& w, const Progress& p);

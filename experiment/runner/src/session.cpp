@@ -11,7 +11,7 @@
 #include "visemelab/experiment/trial_store.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/clip_presenter.hpp"
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/runner/event_log.hpp"
 #include "visemelab/runner/frame_pacer.hpp"
 #include "visemelab/runner/preflight.hpp"
@@ -162,10 +162,10 @@ class SessionRun {
     auto stim = find_stimulus(sets_, trial.word, trial.talker);
     if (!stim) throw InputError(trial.word, "no clip for talker " + trial.talker + " (preflight should have caught this)");
     const TimePoint decode_start = now();
-    AudioFormat fmt = audio_ ? audio_->format() : AudioFormat{};
-    DecodedClip clip = decode_clip(stim->clip, audio_ && stim->audio.empty() ? &fmt : nullptr);
+    media::AudioFormat fmt = audio_ ? audio_->format() : media::AudioFormat{};
+    media::DecodedClip clip = media::decode_clip(stim->clip, audio_ && stim->audio.empty() ? &fmt : nullptr);
     if (audio_ && !stim->audio.empty()) {
-      clip.audio = decode_audio(stim->audio, fmt);
+      clip.audio = media::decode_audio(stim->audio, fmt);
       clip.audio_format = fmt;
     }
     log_.emit("trial_start", {{"trial_index", trial.trial_index}, {"practice", trial.practice},

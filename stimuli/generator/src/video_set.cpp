@@ -6,7 +6,7 @@
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/version.hpp"
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/stimuli/progress.hpp"
 
 namespace vl {
@@ -57,8 +57,8 @@ VideoSetReport build_video_set(const std::vector<std::string>& words, const Talk
     try {
       // Decoding every frame and the audio is the only sound check of a recording: a container
       // can open and still be truncated mid-stream.
-      runner::AudioFormat mono{22050, 1};
-      runner::DecodedClip clip = runner::decode_clip(file, &mono);
+      media::AudioFormat mono{22050, 1};
+      media::DecodedClip clip = media::decode_clip(file, &mono);
       if (clip.frames.empty()) throw InputError(file.string(), "no video frames decoded");
       if (clip.audio.empty()) throw InputError(file.string(), "no audio samples decoded");
       ManifestEntry e;

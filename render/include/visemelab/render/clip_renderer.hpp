@@ -28,7 +28,7 @@
 #include "visemelab/head/head.hpp"
 #include "visemelab/render/camera.hpp"
 #include "visemelab/render/image.hpp"
-#include "visemelab/render/video_writer.hpp"
+#include "visemelab/media/video_writer.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/synthesis/parameter_set.hpp"
 #include "visemelab/synthesis/segments.hpp"

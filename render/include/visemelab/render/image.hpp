@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "visemelab/media/rgb_frame.hpp"
+
 namespace vl::render {
 
 struct Image {
@@ -19,6 +21,8 @@ struct Image {
   Image(int width, int height) : width_px(width), height_px(height), rgb(static_cast<std::size_t>(width) * height * 3, 0) {}
   const std::uint8_t* pixel(int x, int y) const { return rgb.data() + (static_cast<std::size_t>(y) * width_px + x) * 3; }
   std::uint8_t* pixel(int x, int y) { return rgb.data() + (static_cast<std::size_t>(y) * width_px + x) * 3; }
+  /// The picture as the media code takes it (the video writer); valid while the image lives.
+  media::RgbFrameView view() const { return {rgb.data(), width_px, height_px}; }
 };
 
 /// PNG compression level 0..9; frames use a fast level (1) because PNG writing runs once per

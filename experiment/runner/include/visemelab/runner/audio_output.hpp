@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "visemelab/runner/clock.hpp"
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 
 namespace vl::runner {
 
@@ -58,7 +58,7 @@ class AudioOutput {
   static std::vector<std::string> list_output_devices();
 
   virtual ~AudioOutput() = default;
-  virtual AudioFormat format() const = 0;
+  virtual media::AudioFormat format() const = 0;
   virtual std::string device_description() const = 0;
   virtual double output_latency_s() const = 0;
   /// Schedules interleaved PCM (format()) to start at `start`. The previous playback must be

@@ -1,7 +1,7 @@
 // Shows a decoded clip at its native frame rate, optionally with its audio started in step
 // with the frame that carries time zero, and reports what actually happened.
 //
-// The clip is already in memory (decoded_clip.hpp). Frame 0 is drawn first (the first upload
+// The clip is already in memory (visemelab/media/decoded_clip.hpp). Frame 0 is drawn first (the first upload
 // of a clip's texture can take a while); then the start T0 = now + lead_s is fixed, the audio
 // (if any) armed to reach the DAC at T0, and frame k is due at T0 + k / fps: drawn ahead,
 // swapped at its due time (frame_pacer.hpp). A frame whose whole period has passed before it
@@ -16,7 +16,7 @@
 #include <optional>
 
 #include "visemelab/runner/audio_output.hpp"
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/runner/frame_pacer.hpp"
 #include "visemelab/runner/window.hpp"
 
@@ -48,7 +48,7 @@ struct PresentationReport {
 
 /// Presents the clip and returns after its last frame's period has begun (the caller swaps
 /// the next screen at report.end) and, with audio, after every sample was delivered.
-PresentationReport present_clip(Window& window, const DisplayPacing& pacing, const DecodedClip& clip,
+PresentationReport present_clip(Window& window, const DisplayPacing& pacing, const media::DecodedClip& clip,
                                 const PresentationRequest& request);
 
 }  // namespace vl::runner

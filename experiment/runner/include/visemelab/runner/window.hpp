@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "visemelab/media/rgb_frame.hpp"
 #include "visemelab/runner/clock.hpp"
 
 namespace vl::runner {
@@ -50,13 +51,6 @@ struct ScreenPoint {
   float y = 0.5f;
 };
 
-/// A video frame in memory: tightly packed RGB, 8 bits per channel, top row first.
-struct RgbFrameView {
-  const std::uint8_t* pixels = nullptr;
-  int width = 0;
-  int height = 0;
-};
-
 class Window {
  public:
   virtual ~Window() = default;
@@ -87,7 +81,7 @@ class Window {
   virtual float text_width(std::string_view utf8, TextSize size) const = 0;
   /// Uploads a video frame (replacing the previous one) and draws it centred at `centre`,
   /// scaled uniformly so that it fits `max_width` x `max_height` (fractions of the window).
-  virtual void draw_video_frame(const RgbFrameView& frame, ScreenPoint centre, float max_width,
+  virtual void draw_video_frame(const media::RgbFrameView& frame, ScreenPoint centre, float max_width,
                                 float max_height) = 0;
   /// Renders the frame into the back buffer and waits until that is done, so that a later
   /// present() costs only the swap: draw early, flip at the deadline. Optional (present()

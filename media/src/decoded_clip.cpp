@@ -1,4 +1,4 @@
-#include "visemelab/runner/decoded_clip.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -12,16 +12,11 @@ extern "C" {
 #include <memory>
 #include <string>
 
+#include "ffmpeg_error.hpp"
 #include "visemelab/common/error.hpp"
 
-namespace vl::runner {
+namespace vl::media {
 namespace {
-
-std::string av_message(int err) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(err, buf, sizeof buf);
-  return buf;
-}
 
 struct FormatCloser { void operator()(AVFormatContext* c) const { avformat_close_input(&c); } };
 struct CodecCloser { void operator()(AVCodecContext* c) const { avcodec_free_context(&c); } };
@@ -39,7 +34,7 @@ CodecPtr open_decoder(const std::filesystem::path& path, AVStream* stream) {
   avcodec_parameters_to_context(ctx.get(), stream->codecpar);
   ctx->pkt_timebase = stream->time_base;
   if (int e = avcodec_open2(ctx.get(), codec, nullptr); e < 0) {
-    throw InputError(path.string(), "cannot open decoder: " + av_message(e));
+    throw InputError(path.string(), "cannot open decoder: " + av_error_text(e));
   }
   return ctx;
 }
@@ -52,11 +47,11 @@ class Decoder {
   DecodedClip run() {
     AVFormatContext* raw = nullptr;
     if (int e = avformat_open_input(&raw, path_.c_str(), nullptr, nullptr); e < 0) {
-      throw InputError(path_.string(), "cannot open clip: " + av_message(e));
+      throw InputError(path_.string(), "cannot open clip: " + av_error_text(e));
     }
     fmt_.reset(raw);
     if (int e = avformat_find_stream_info(raw, nullptr); e < 0) {
-      throw InputError(path_.string(), "cannot read stream info: " + av_message(e));
+      throw InputError(path_.string(), "cannot read stream info: " + av_error_text(e));
     }
     clip_.path = path_;
     if (want_video_) open_video(raw);
@@ -83,7 +78,7 @@ class Decoder {
     while (true) {
       int e = av_read_frame(raw, pkt.get());
       if (e == AVERROR_EOF) break;
-      if (e < 0) throw InputError(path_.string(), "read error: " + av_message(e));
+      if (e < 0) throw InputError(path_.string(), "read error: " + av_error_text(e));
       if (video_ && pkt->stream_index == vindex_) send(video_.get(), pkt.get(), true);
       else if (audio_ && pkt->stream_index == aindex_) send(audio_.get(), pkt.get(), false);
       av_packet_unref(pkt.get());
@@ -113,12 +108,12 @@ class Decoder {
   void send(AVCodecContext* ctx, AVPacket* pkt, bool is_video) {
     if (int e = avcodec_send_packet(ctx, pkt); e < 0 && e != AVERROR_EOF) {
       throw InputError(path_.string(), std::string("decode error (") + (is_video ? "video" : "audio") +
-                                           "): " + av_message(e));
+                                           "): " + av_error_text(e));
     }
     while (true) {
       int e = avcodec_receive_frame(ctx, frame_.get());
       if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) return;
-      if (e < 0) throw InputError(path_.string(), "decode error: " + av_message(e));
+      if (e < 0) throw InputError(path_.string(), "decode error: " + av_error_text(e));
       if (is_video) take_video(*frame_);
       else take_audio(*frame_);
       av_frame_unref(frame_.get());
@@ -179,4 +174,4 @@ std::vector<float> decode_audio(const std::filesystem::path& path, const AudioFo
   return Decoder(path, &audio_out, /*want_video=*/false).run().audio;
 }
 
-}  // namespace vl::runner
+}  // namespace vl::media

@@ -6,9 +6,9 @@
 // interleaved with the video by time. The file is written to a temporary beside the target and
 // renamed by finish() (vl::commit_file): a crash never leaves a half clip.
 //
-//   vl::render::VideoSettings vs;  vs.width_px = 640; vs.height_px = 480; vs.fps = 30;
-//   vl::render::VideoWriter out("clip.mp4", vs, speech.samples, speech.sample_rate_hz);
-//   for (const Image& f : frames) out.add_frame(f);
+//   vl::media::VideoSettings vs;  vs.width_px = 640; vs.height_px = 480; vs.fps = 30;
+//   vl::media::VideoWriter out("clip.mp4", vs, speech.samples, speech.sample_rate_hz);
+//   for (const vl::media::RgbFrameView& f : frames) out.add_frame(f);
 //   out.finish();                                          // without it, no file
 #pragma once
 #include <cstdint>
@@ -17,9 +17,9 @@
 #include <span>
 #include <string>
 
-#include "visemelab/render/image.hpp"
+#include "visemelab/media/rgb_frame.hpp"
 
-namespace vl::render {
+namespace vl::media {
 
 struct VideoSettings {
   int width_px = 640;
@@ -42,7 +42,7 @@ class VideoWriter {
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   /// Encodes the next frame (shown for 1/fps); the size must be the settings'.
-  void add_frame(const Image& frame);
+  void add_frame(const RgbFrameView& frame);
   /// Encodes the rest of the audio, flushes, writes the trailer and commits the file.
   void finish();
   std::int64_t frames_written() const;
@@ -53,4 +53,4 @@ class VideoWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace vl::render
+}  // namespace vl::media

@@ -1,14 +1,39 @@
-#include "visemelab/runner/decoded_clip.hpp"
+// Decodes clips made by the ffmpeg program (an encoder independent of video_writer.cpp):
+// testsrc video and sine tones, so frames and pitch can be checked.
+#include "visemelab/media/decoded_clip.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
-#include "harness.hpp"
 #include "visemelab/common/error.hpp"
 
-namespace vl::runner {
+namespace vl::media {
 namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::path(VISEMELAB_BINARY_DIR) / "media-test" / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// Runs the ffmpeg program quietly with `args`; true on success.
+bool ffmpeg(const std::string& args) {
+  return std::system(("ffmpeg -y -loglevel error " + args).c_str()) == 0;
+}
+
+/// testsrc video + a sine tone at 22050 Hz, H.264 without B-frames + AAC in MP4.
+void make_clip(const std::filesystem::path& out, double seconds, int fps, int width, int height, int tone_hz) {
+  const std::string d = std::to_string(seconds);
+  ASSERT_TRUE(ffmpeg("-f lavfi -i testsrc=size=" + std::to_string(width) + "x" + std::to_string(height) +
+                     ":rate=" + std::to_string(fps) + ":duration=" + d + " -f lavfi -i sine=frequency=" +
+                     std::to_string(tone_hz) + ":sample_rate=22050:duration=" + d +
+                     " -c:v libx264 -preset ultrafast -bf 0 -pix_fmt yuv420p -c:a aac -b:a 64k -shortest '" +
+                     out.string() + "'"));
+}
 
 // Zero crossings per second of channel `ch` = 2 x the tone frequency.
 double tone_hz(const DecodedClip& c, int ch) {
@@ -23,9 +48,9 @@ double tone_hz(const DecodedClip& c, int ch) {
   return crossings / 2.0 / (static_cast<double>(frames - 2 * skip) / c.audio_format.sample_rate_hz);
 }
 
-TEST(RunnerDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
-  const auto dir = test::fresh_dir("decode");
-  test::make_clip(dir / "tone.mp4", 1.0, 30, 320, 240, 440);
+TEST(MediaDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
+  const auto dir = fresh_dir("decode");
+  make_clip(dir / "tone.mp4", 1.0, 30, 320, 240, 440);
 
   const DecodedClip silent = decode_clip(dir / "tone.mp4", nullptr);
   EXPECT_EQ(silent.frames.size(), 30u);
@@ -53,14 +78,11 @@ TEST(RunnerDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
   EXPECT_EQ(only.size(), a.audio.size());
 }
 
-TEST(RunnerDecodedClip, DecodesASeparateAudioFile) {
+TEST(MediaDecodedClip, DecodesASeparateAudioFile) {
   // A manifest row may name a separate `audio` file (e.g. a WAV): feedback then plays that.
-  const auto dir = test::fresh_dir("decode_wav");
-  ASSERT_EQ(test::run_program({"ffmpeg", "-y", "-loglevel", "error", "-f", "lavfi", "-i",
-                               "sine=frequency=500:sample_rate=44100:duration=0.8", "-ac", "2",
-                               (dir / "word.wav").string()})
-                .exit_code,
-            0);
+  const auto dir = fresh_dir("decode_wav");
+  ASSERT_TRUE(ffmpeg("-f lavfi -i sine=frequency=500:sample_rate=44100:duration=0.8 -ac 2 '" +
+                     (dir / "word.wav").string() + "'"));
   const AudioFormat mono{22050, 1};
   const std::vector<float> pcm = decode_audio(dir / "word.wav", mono);
   EXPECT_NEAR(static_cast<double>(pcm.size()), 0.8 * 22050, 2.0);
@@ -70,8 +92,8 @@ TEST(RunnerDecodedClip, DecodesASeparateAudioFile) {
   EXPECT_NEAR(tone_hz(c, 0), 500.0, 3.0);
 }
 
-TEST(RunnerDecodedClip, NamesTheFileWhenItCannotDecode) {
-  const auto dir = test::fresh_dir("decode_bad");
+TEST(MediaDecodedClip, NamesTheFileWhenItCannotDecode) {
+  const auto dir = fresh_dir("decode_bad");
   try {
     decode_clip(dir / "absent.mp4", nullptr);
     FAIL() << "expected InputError";
@@ -79,15 +101,12 @@ TEST(RunnerDecodedClip, NamesTheFileWhenItCannotDecode) {
     EXPECT_NE(std::string(e.what()).find("absent.mp4"), std::string::npos);
   }
   // Video without audio: fine silently, refused when feedback audio is needed.
-  ASSERT_EQ(test::run_program({"ffmpeg", "-y", "-loglevel", "error", "-f", "lavfi", "-i",
-                               "testsrc=size=160x120:rate=25:duration=0.4", "-c:v", "libx264", "-bf", "0",
-                               (dir / "mute.mp4").string()})
-                .exit_code,
-            0);
+  ASSERT_TRUE(ffmpeg("-f lavfi -i testsrc=size=160x120:rate=25:duration=0.4 -c:v libx264 -bf 0 '" +
+                     (dir / "mute.mp4").string() + "'"));
   EXPECT_EQ(decode_clip(dir / "mute.mp4", nullptr).frames.size(), 10u);
   const AudioFormat mono{22050, 1};
   EXPECT_THROW(decode_clip(dir / "mute.mp4", &mono), InputError);
 }
 
 }  // namespace
-}  // namespace vl::runner
+}  // namespace vl::media

@@ -1,4 +1,4 @@
-#include "visemelab/render/video_writer.hpp"
+#include "visemelab/media/video_writer.hpp"
 
 #include <unistd.h>
 
@@ -19,19 +19,14 @@ extern "C" {
 
 #include <mutex>
 
+#include "ffmpeg_error.hpp"
 #include "visemelab/common/atomic_file.hpp"
 
-namespace vl::render {
+namespace vl::media {
 namespace {
 
-std::string av_error(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
 void check(int code, const std::string& what) {
-  if (code < 0) throw std::runtime_error("FFmpeg: " + what + ": " + av_error(code));
+  if (code < 0) throw std::runtime_error("FFmpeg: " + what + ": " + av_error_text(code));
 }
 
 }  // namespace
@@ -199,16 +194,16 @@ VideoWriter::~VideoWriter() = default;
 
 std::int64_t VideoWriter::frames_written() const { return impl_->frames; }
 
-void VideoWriter::add_frame(const Image& frame) {
+void VideoWriter::add_frame(const RgbFrameView& frame) {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("VideoWriter::add_frame after finish()");
-  if (frame.width_px != m.settings.width_px || frame.height_px != m.settings.height_px) {
+  if (frame.width != m.settings.width_px || frame.height != m.settings.height_px) {
     throw std::invalid_argument("VideoWriter::add_frame: frame size differs from the clip's");
   }
   check(av_frame_make_writable(m.yuv), "video frame writable");
-  const std::uint8_t* src[1] = {frame.rgb.data()};
-  const int stride[1] = {frame.width_px * 3};
-  sws_scale(m.sws, src, stride, 0, frame.height_px, m.yuv->data, m.yuv->linesize);
+  const std::uint8_t* src[1] = {frame.pixels};
+  const int stride[1] = {frame.width * 3};
+  sws_scale(m.sws, src, stride, 0, frame.height, m.yuv->data, m.yuv->linesize);
   m.yuv->pts = m.frames;
   m.drain(m.video, m.video_stream, m.yuv, true);
   ++m.frames;
@@ -233,4 +228,4 @@ void VideoWriter::finish() {
   m.finished = true;
 }
 
-}  // namespace vl::render
+}  // namespace vl::media

@@ -1,20 +1,21 @@
-// A stimulus clip decoded completely into memory before it is shown, so that decoding can
-// never make a presentation drop frames.
+// A clip decoded completely into memory: the runner decodes every clip before it is shown, so
+// that decoding can never make a presentation drop frames; the stimulus generator decodes the
+// natural talker's recordings to verify them.
 //
 // Video becomes tightly packed RGB24 frames at the clip's native rate (from the stream's
 // average frame rate); audio, when asked for, becomes interleaved float PCM resampled by
 // libswresample to the rate and channel count of the audio output.
-//   vl::runner::AudioFormat fmt{22050, 1};
-//   vl::runner::DecodedClip c = vl::runner::decode_clip("stimuli/bin/synth.mp4", &fmt);
+//   vl::media::AudioFormat fmt{22050, 1};
+//   vl::media::DecodedClip c = vl::media::decode_clip("stimuli/bin/synth.mp4", &fmt);
 //   c.frames.size();  c.fps;  c.audio.size() / fmt.channels;   // samples per channel
 #pragma once
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
-#include "visemelab/runner/window.hpp"
+#include "visemelab/media/rgb_frame.hpp"
 
-namespace vl::runner {
+namespace vl::media {
 
 struct AudioFormat {
   int sample_rate_hz = 0;
@@ -47,4 +48,4 @@ DecodedClip decode_clip(const std::filesystem::path& path, const AudioFormat* au
 /// `audio` file), converted to `audio_out`. Throws InputError naming the file.
 std::vector<float> decode_audio(const std::filesystem::path& path, const AudioFormat& audio_out);
 
-}  // namespace vl::runner
+}  // namespace vl::media
