@@ -28,7 +28,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--markers", o->markers, "MARKERS.csv: time_s,marker,x_mm,y_mm,z_mm (one row per marker per frame)")->required();
   cmd.add_option("--points", o->points, "POINTS.json: each marker's head vertex or triangle point, normal offset, reference flag")->required();
   cmd.add_option("--reference-markers", o->reference, "Markers that remove head motion, comma-separated (default: POINTS.json's \"reference\")");
-  cmd.add_option("--params", o->params, "Parameter set (parameters, ranges, neutral; default: bundled baseline)");
+  vl::cli::add_parameter_set_option(cmd, o->params, "Parameter set JSON (its parameters, ranges and neutral)");
   cmd.add_option("--parameters", o->parameters, "Parameters to fit (default: every parameter that moves a fitted marker)");
   cmd.add_option("--max-iterations", o->max_iterations, "Ceres iterations per frame");
   cmd.add_option("-o,--output", o->output, "Tracks CSV to write; per-frame residuals go to <name>.residuals.csv")->required();

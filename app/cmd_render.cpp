@@ -28,7 +28,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
   o->utterance.add_to(cmd, "A word: espeak-ng speech (its timing gives the segments, its audio the sound track)",
                       "Segments file (.csv phoneme,start_s,end_s or .TextGrid) from 0 s; the sound track is silence");
-  cmd.add_option("--params", o->params_path, "Parameter set JSON (default: bundled baseline)");
+  vl::cli::add_parameter_set_option(cmd, o->params_path);
   cmd.add_option("--model", o->model, "Coarticulation model")
       ->capture_default_str()
       ->check(CLI::IsMember(vl::coarticulation_model_names()));

@@ -24,7 +24,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
   o->utterance.add_to(cmd, "A word; segments from espeak-ng durations with 0.15 s of sil before and after",
                       "Segments file (.csv phoneme,start_s,end_s or Praat .TextGrid)");
-  cmd.add_option("--params", o->params_path, "Parameter set JSON (default: bundled baseline)");
+  vl::cli::add_parameter_set_option(cmd, o->params_path);
   cmd.add_option("--model", o->model, "Coarticulation model")->check(CLI::IsMember(vl::coarticulation_model_names()));
   cmd.add_option("--rate", o->rate, "Speaking-rate factor: every duration is divided by R (2 = twice as fast)");
   cmd.add_option("--fps", o->fps, "Output frames per second");
