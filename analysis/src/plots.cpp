@@ -201,6 +201,18 @@ void legend(cairo_t* cr, double x, double y, const std::vector<std::string>& nam
   }
 }
 
+/// What every chart panel opens with: its title, a legend of its series, its y axis.
+template <class Series>
+void panel_header(cairo_t* cr, const Axes& a, const std::string& title, const std::vector<Series>& series,
+                  const std::string& y_label) {
+  plot::set_colour(cr, kInk);
+  plot::text(cr, a.x, 18, title, 12, Align::Left, false, 0, true);
+  std::vector<std::string> names;
+  for (const auto& s : series) names.push_back(s.name);
+  legend(cr, a.x, 36, names);
+  draw_y_axis(cr, a, y_label);
+}
+
 }  // namespace
 
 void write_bar_chart(const std::filesystem::path& base, const BarChart& chart) {
@@ -212,12 +224,7 @@ void write_bar_chart(const std::filesystem::path& base, const BarChart& chart) {
   const double width = std::max({a.x + a.w + 20, a.x + plot::text_width(m.cr, chart.title, 12, true) + 20, 360.0});
   const double height = a.y + a.h + label_h + 16;
   plot::write_figure(base, {width, height}, [&](cairo_t* cr) {
-    plot::set_colour(cr, kInk);
-    plot::text(cr, a.x, 18, chart.title, 12, Align::Left, false, 0, true);
-    std::vector<std::string> names;
-    for (const auto& s : chart.series) names.push_back(s.name);
-    legend(cr, a.x, 36, names);
-    draw_y_axis(cr, a, chart.y_label);
+    panel_header(cr, a, chart.title, chart.series, chart.y_label);
     const double bar_w = (group_w - 16) / static_cast<double>(n_series);
     for (std::size_t g = 0; g < n_groups; ++g) {
       const double gx = a.x + group_w * static_cast<double>(g) + 8;
@@ -249,12 +256,7 @@ void write_line_panels(const std::filesystem::path& base, const std::vector<std:
     for (std::size_t p = 0; p < panels.size(); ++p) {
       const LinePanel& panel = panels[p];
       Axes a{60 + static_cast<double>(p) * (panel_w + gap), 50, panel_w, panel_h, panel.y_min, panel.y_max};
-      plot::set_colour(cr, kInk);
-      plot::text(cr, a.x, 18, panel.title, 12, Align::Left, false, 0, true);
-      std::vector<std::string> names;
-      for (const auto& s : panel.series) names.push_back(s.name);
-      legend(cr, a.x, 36, names);
-      draw_y_axis(cr, a, panel.y_label);
+      panel_header(cr, a, panel.title, panel.series, panel.y_label);
       if (panel.guide) {
         cairo_save(cr);
         const double dash[] = {4, 3};
