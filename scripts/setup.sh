@@ -18,7 +18,14 @@ if [ -n "${missing// /}" ]; then
 fi
 
 jobs=$(nproc)
-cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# ccache (when present) makes a rebuild of unchanged sources, or of a second checkout under the same
+# parent folder, nearly free; CCACHE_BASEDIR makes its keys independent of where the checkout lives.
+launcher=""
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
+  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
+fi
+cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
   -DVISEMELAB_WERROR="${VISEMELAB_WERROR:-OFF}" >/dev/null
 cmake --build "$here/build" -j"$jobs"
 echo "setup: built $here/build/app/visemelab" >&2
