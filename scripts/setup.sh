@@ -23,6 +23,7 @@ jobs=$(nproc)
 launcher=""
 if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
+  export CCACHE_NOHASHDIR=true   # -g would otherwise key every object on the build folder
   launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
 fi
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo $launcher \
