@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "run_command.hpp"
+#include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/synthesis/tracks.hpp"
 
@@ -92,6 +93,41 @@ TEST(Cli, BadSegmentsGiveFileLineExit2AndNoOutput) {
   auto r = run_command(kCli + " tracks --segments " + dir + "/ok.csv --params " + dir + "/bad.json -o " + dir + "/out.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.json: parameters: must list at least one parameter"), std::string::npos) << r.err;
+}
+
+// Praat's short text form (what "Save as short text file" writes), read by `tracks`; broken
+// copies are refused naming the file and line, exit 2, nothing written.
+TEST(Cli, TextGridsAreReadAndBadOnesNamed) {
+  auto dir = test::fresh_dir("tracks_textgrid");
+  const std::string good =
+      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n0.7\n<exists>\n1\n\"IntervalTier\"\n\"phones\"\n"
+      "0\n0.7\n3\n0\n0.15\n\"\"\n0.15\n0.55\n\"UW1\"\n0.55\n0.7\n\"\"\n";
+  write(dir + "/stew.TextGrid", good);
+  auto r = run_command(kCli + " tracks --segments " + dir + "/stew.TextGrid -o " + dir + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_tracks_csv(dir + "/t.csv").frames(), 71u);
+  std::filesystem::remove(dir + "/t.csv");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {std::string(good).replace(good.find("0.55\n\"UW1"), 4, "0.55s"), ":17: xmax of interval 2 of tier 1 'phones': '0.55s' is not a finite number"},
+      {std::string(good).replace(good.find("\"UW1\""), 5, "\"QQ\""), ":16: unknown phoneme label 'QQ' in tier 'phones'"},
+      {good.substr(0, good.find("0.55\n0.7")), ":18: the file ends where xmin of interval 3 of tier 1 'phones' (a number) was expected"},
+      {"phoneme,start_s,end_s\n", ":1: not a Praat TextGrid text file"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write(dir + "/bad.TextGrid", text);
+    r = run_command(kCli + " tracks --segments " + dir + "/bad.TextGrid -o " + dir + "/out.csv");
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_NE(r.err.find(dir + "/bad.TextGrid" + expected), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out.csv"));
+  }
+  // A parameter set in the wrong unit for the head is refused naming the field.
+  std::string set = read_file(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/baseline.json");
+  set.replace(set.find("\"deg\""), 5, "\"rad\"");
+  write(dir + "/rad.json", set);
+  r = run_command(kCli + " tracks --segments " + dir + "/stew.TextGrid --params " + dir + "/rad.json -o " + dir + "/out.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rad.json: parameters.jaw_rotation.unit: \"rad\" but the head expects \"deg\""), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.csv"));
 }
 
 }  // namespace

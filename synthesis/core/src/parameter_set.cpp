@@ -8,6 +8,7 @@
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/paths.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 
 namespace vl {
 namespace {
@@ -86,6 +87,17 @@ void check_target(const Validator& v, const ParameterSpec& spec, double target, 
                                  ", " + std::to_string(spec.max) + "] of " + spec.name);
 }
 
+// The head reads each of its parameters in one unit (head_parameters.hpp); a set declaring
+// another (rad where the head reads deg) would be drawn wrong by a constant factor, so it is
+// refused. Parameters the head does not know (tracks-only sets) keep `unit` as documentation.
+void check_unit(const Validator& v, const json& p, const ParameterSpec& spec, const std::string& path) {
+  const HeadParameter* head = find_head_parameter(spec.name);
+  if (head == nullptr) return;
+  const std::string expected = "\"" + std::string(head->unit) + "\"";
+  if (!p.contains("unit")) v.fail(path + ".unit", "missing (the head expects " + expected + ")");
+  if (spec.unit != head->unit) v.fail(path + ".unit", "\"" + spec.unit + "\" but the head expects " + expected);
+}
+
 }  // namespace
 
 std::filesystem::path ParameterSet::bundled_path(const std::string& name) {
@@ -136,6 +148,7 @@ ParameterSet ParameterSet::from_json(const json& doc, const std::string& source)
     spec.max = v.number(p.at("max"), path + ".max");
     spec.neutral = v.number(p.at("neutral"), path + ".neutral");
     spec.unit = v.string(p, "unit", path + ".unit", false);
+    check_unit(v, p, spec, path);
     for (auto f = p.begin(); f != p.end(); ++f)
       if (f.key() != "min" && f.key() != "max" && f.key() != "neutral" && f.key() != "unit")
         v.fail(path + "." + f.key(), "unknown field");

@@ -6,6 +6,7 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 
 namespace vl {
 namespace {
@@ -71,6 +72,31 @@ TEST(ParameterSet, MessagesNameTheJsonPath) {
   EXPECT_NE(error_of(d).find("format: must be"), std::string::npos);
 }
 
+TEST(ParameterSet, UnitsMustBeTheOnesTheHeadReads) {
+  json d = minimal();
+  d["parameters"]["jaw_rotation"]["unit"] = "rad";
+  EXPECT_EQ(error_of(d), "p.json: parameters.jaw_rotation.unit: \"rad\" but the head expects \"deg\"");
+  d = minimal();
+  d["parameters"]["lip_protrusion"]["unit"] = "cm";
+  EXPECT_EQ(error_of(d), "p.json: parameters.lip_protrusion.unit: \"cm\" but the head expects \"mm\"");
+  d = minimal();
+  d["parameters"]["lip_protrusion"].erase("unit");
+  EXPECT_EQ(error_of(d), "p.json: parameters.lip_protrusion.unit: missing (the head expects \"mm\")");
+  // Every head parameter in the bundled sets carries the head's unit, and a parameter the head
+  // does not know keeps its unit as documentation (tracks-only sets).
+  for (const char* name : {"baseline", "revised"}) {
+    ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
+    for (const ParameterSpec& spec : set.parameters()) {
+      const HeadParameter* head = find_head_parameter(spec.name);
+      ASSERT_NE(head, nullptr) << spec.name;
+      EXPECT_EQ(spec.unit, head->unit) << name << " " << spec.name;
+    }
+  }
+  d = minimal();
+  d["parameters"]["brow_raise"] = json{{"min", 0}, {"max", 1}, {"neutral", 0}, {"unit", "rad"}};
+  EXPECT_EQ(error_of(d), "");
+}
+
 TEST(ParameterSet, NonFiniteAndMalformedFilesAreRefused) {
   auto p = std::filesystem::temp_directory_path() / "vl_bad_set.json";
   { std::ofstream(p) << "{ \"format\": "; }
@@ -106,13 +132,10 @@ TEST(ParameterSet, ContextSectionRoundTrips) {
 }
 
 TEST(ParameterSet, BundledSetsDefineEveryPhonemeForTheRequiredParameters) {
-  const std::vector<std::string> required = {
-      "jaw_rotation", "jaw_thrust", "mouth_width", "lip_protrusion", "lip_rounding", "lip_retraction",
-      "upper_lip_raise", "lower_lip_raise", "lower_lip_tuck", "lower_lip_roll", "cheek_hollow",
-      "philtrum_indent", "tongue_tip_height", "tongue_tip_advance", "tongue_body_height", "tongue_body_advance"};
   for (const char* name : {"baseline", "revised"}) {
     ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
-    for (const auto& r : required) {
+    for (const HeadParameter& head : kHeadParameters) {
+      const std::string r(head.name);
       auto k = set.index_of(r);
       ASSERT_TRUE(k) << name << " lacks " << r;
       for (Phoneme p : all_phonemes()) EXPECT_TRUE(set.is_listed(p, *k)) << name << " " << arpabet(p) << " " << r;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
 
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/textgrid.hpp"
 
 namespace vl {
 namespace {
@@ -64,94 +64,23 @@ Segments parse_segments_csv(const std::string& text, const std::string& source) 
   return segs;
 }
 
-// Praat TextGrid, long ("ooTextFile") format, as forced aligners write it. We read the interval
-// tiers' xmin/xmax/text triples; the tier named "phones" wins, else the first interval tier.
-Segments parse_textgrid(const std::string& text, const std::string& source) {
-  struct Tier {
-    std::string name;
-    bool interval = false;
-    std::vector<std::string> labels;
-    std::vector<double> starts, ends;
-    std::vector<int> lines;
-  };
-  std::vector<Tier> tiers;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  double xmin = 0, xmax = 0;
-  bool have_min = false, have_max = false, in_interval = false;
-  auto value_of = [](const std::string& l) {
-    auto eq = l.find('=');
-    std::string v = l.substr(eq + 1);
-    v.erase(0, v.find_first_not_of(" \t"));
-    while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == '\t')) v.pop_back();
-    return v;
-  };
-  auto unquote = [](std::string v) {
-    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-    std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      out += v[i];
-      if (v[i] == '"' && i + 1 < v.size() && v[i + 1] == '"') ++i;
-    }
-    return out;
-  };
-  bool saw_header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    std::string trimmed = line;
-    trimmed.erase(0, trimmed.find_first_not_of(" \t"));
-    if (trimmed.rfind("File type", 0) == 0 && trimmed.find("ooTextFile") != std::string::npos) saw_header = true;
-    if (trimmed.rfind("class", 0) == 0) {
-      Tier t;
-      t.interval = value_of(trimmed).find("IntervalTier") != std::string::npos;
-      tiers.push_back(t);
-    } else if (trimmed.rfind("name", 0) == 0 && !tiers.empty()) {
-      tiers.back().name = unquote(value_of(trimmed));
-    } else if (trimmed.rfind("intervals [", 0) == 0 && !tiers.empty()) {
-      in_interval = true;
-      have_min = have_max = false;
-    } else if (in_interval && trimmed.rfind("xmin", 0) == 0) {
-      try {
-        xmin = std::stod(value_of(trimmed));
-      } catch (...) {
-        throw InputError(SourceLocation{source, line_no}, "xmin is not a number");
-      }
-      have_min = true;
-    } else if (in_interval && trimmed.rfind("xmax", 0) == 0) {
-      try {
-        xmax = std::stod(value_of(trimmed));
-      } catch (...) {
-        throw InputError(SourceLocation{source, line_no}, "xmax is not a number");
-      }
-      have_max = true;
-    } else if (in_interval && trimmed.rfind("text", 0) == 0) {
-      if (!have_min || !have_max) throw InputError(SourceLocation{source, line_no}, "interval without xmin/xmax");
-      tiers.back().labels.push_back(unquote(value_of(trimmed)));
-      tiers.back().starts.push_back(xmin);
-      tiers.back().ends.push_back(xmax);
-      tiers.back().lines.push_back(line_no);
-      in_interval = false;
-    }
-  }
-  if (!saw_header) throw InputError(source, "not a Praat TextGrid (missing 'File type = \"ooTextFile\"')");
-  const Tier* chosen = nullptr;
-  for (const auto& t : tiers)
-    if (t.interval && t.name == "phones") chosen = &t;
-  if (!chosen)
-    for (const auto& t : tiers)
-      if (t.interval) {
-        chosen = &t;
-        break;
-      }
-  if (!chosen || chosen->labels.empty()) throw InputError(source, "no interval tier with intervals");
+// The phones of a Praat TextGrid (textgrid.hpp reads every form Praat writes): the interval
+// tier named "phones" (as forced aligners name it), else the first interval tier.
+Segments parse_textgrid(std::string_view bytes, const std::string& source) {
+  const TextGrid tg = TextGrid::parse(bytes, source);
+  const TextGridTier* chosen = tg.find("phones", TierKind::Interval);
+  for (const TextGridTier& t : tg.tiers)
+    if (!chosen && t.kind == TierKind::Interval) chosen = &t;
+  if (!chosen) throw InputError(source, "no interval tier (a phones tier of intervals is needed; point tiers have no durations)");
+  if (chosen->intervals.empty())
+    throw InputError(SourceLocation{source, chosen->line}, "tier '" + chosen->name + "' has no intervals");
   Segments segs;
-  for (std::size_t i = 0; i < chosen->labels.size(); ++i) {
-    auto ph = phoneme_from_arpabet(chosen->labels[i], true);
-    if (!ph) throw InputError(SourceLocation{source, chosen->lines[i]}, "unknown phoneme label '" + chosen->labels[i] + "'");
-    segs.push_back({*ph, chosen->starts[i], chosen->ends[i]});
+  for (const TextGridInterval& iv : chosen->intervals) {
+    auto ph = phoneme_from_arpabet(iv.text, true);
+    if (!ph) throw InputError(SourceLocation{source, iv.line}, "unknown phoneme label '" + iv.text + "' in tier '" + chosen->name + "'");
+    segs.push_back({*ph, iv.xmin_s, iv.xmax_s});
   }
-  check_segments(segs, source, [chosen](std::size_t i) { return chosen->lines[i]; });
+  check_segments(segs, source, [chosen](std::size_t i) { return chosen->intervals[i].line; });
   return segs;
 }
 

@@ -13,16 +13,13 @@
 #include <glm/common.hpp>
 
 #include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 
 namespace vl::head {
 
-const char* param_name(Param p) {
-  static const char* const names[kParamCount] = {
-      "jaw_rotation",   "jaw_thrust",    "mouth_width",       "lip_protrusion",     "lip_rounding",       "lip_retraction",
-      "upper_lip_raise", "lower_lip_raise", "lower_lip_tuck",  "lower_lip_roll",     "cheek_hollow",       "philtrum_indent",
-      "tongue_tip_height", "tongue_tip_advance", "tongue_body_height", "tongue_body_advance"};
-  return names[static_cast<std::size_t>(p)];
-}
+static_assert(kParamCount == kHeadParameters.size(), "Param lists the head's parameters of head_parameters.hpp");
+
+std::string_view param_name(Param p) { return kHeadParameters[static_cast<std::size_t>(p)].name; }
 
 void compute_normals(HeadMesh& mesh) {
   const auto& pos = mesh.positions_mm;
@@ -173,10 +170,9 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
       if (spec.name == param_name(static_cast<Param>(k))) found = static_cast<int>(k);
     if (found < 0) {
       const std::string src = set.source_path().empty() ? set.name() : set.source_path().string();
-      throw InputError(src, "parameters." + spec.name + ": the head has no such parameter (known: jaw_rotation, "
-                            "jaw_thrust, mouth_width, lip_protrusion, lip_rounding, lip_retraction, upper_lip_raise, "
-                            "lower_lip_raise, lower_lip_tuck, lower_lip_roll, cheek_hollow, philtrum_indent, "
-                            "tongue_tip_height, tongue_tip_advance, tongue_body_height, tongue_body_advance)");
+      std::string known;
+      for (const HeadParameter& hp : kHeadParameters) known += (known.empty() ? "" : ", ") + std::string(hp.name);
+      throw InputError(src, "parameters." + spec.name + ": the head has no such parameter (known: " + known + ")");
     }
     im.set_to_param.push_back(found);
     im.neutral_values.push_back(spec.neutral);

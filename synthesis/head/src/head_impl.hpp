@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <span>
 #include <vector>
 
@@ -17,14 +18,14 @@
 
 namespace vl::head {
 
-/// The parameters the head knows, in this order (docs/formats.md).
+/// The parameters the head knows, in the order of kHeadParameters (head_parameters.hpp).
 enum class Param : std::uint8_t {
   JawRotation, JawThrust, MouthWidth, LipProtrusion, LipRounding, LipRetraction, UpperLipRaise,
   LowerLipRaise, LowerLipTuck, LowerLipRoll, CheekHollow, PhiltrumIndent, TongueTipHeight,
   TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, Count
 };
 inline constexpr std::size_t kParamCount = static_cast<std::size_t>(Param::Count);
-const char* param_name(Param p);
+std::string_view param_name(Param p);
 
 /// Parts in build order (the mesh holds them as consecutive vertex and triangle ranges).
 enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Count };

@@ -2,8 +2,9 @@
 //
 // Segments CSV (pinned): header "phoneme,start_s,end_s", one row per segment, contiguous
 // (each start equals the previous end), in order, every segment longer than zero. Praat
-// TextGrid files are read too: the interval tier named "phones" (else the first interval tier),
-// ARPAbet labels with or without stress digits, empty labels (and "sp") as sil.
+// TextGrid files are read too (every text form and encoding Praat writes, textgrid.hpp): the
+// interval tier named "phones" (else the first interval tier), ARPAbet labels with or without
+// stress digits, empty labels (and "sp", "sil", "pau") as sil.
 //
 //   vl::Segments segs = vl::read_segments("stew.csv");      // or "stew.TextGrid"
 //   vl::Segments fast = vl::scale_rate(segs, 2.0);          // twice as fast
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "visemelab/common/phoneme.hpp"
@@ -30,7 +32,8 @@ using Segments = std::vector<Segment>;
 /// Reads .csv or .TextGrid (by extension, case-insensitive) and validates.
 Segments read_segments(const std::filesystem::path& path);
 Segments parse_segments_csv(const std::string& text, const std::string& source);
-Segments parse_textgrid(const std::string& text, const std::string& source);
+/// The phones of a TextGrid file's bytes (any form and encoding textgrid.hpp reads).
+Segments parse_textgrid(std::string_view bytes, const std::string& source);
 
 /// Throws InputError(source, line of the offending row when known) unless segments are
 /// non-empty, finite, of positive length, sorted and contiguous (1 µs tolerance).
