@@ -50,7 +50,7 @@ TEST(TextDecoding, MalformedTextNamesTheLine) {
   EXPECT_EQ(error_of([] { decode_text("ok\nok\n\xC3(", "f"); }).find("f:3: not valid UTF-8"), 0u);
   EXPECT_NE(error_of([] { decode_text("\xC0\xAF", "f"); }).find("not valid UTF-8"), std::string::npos);   // overlong '/'
   EXPECT_NE(error_of([] { decode_text("\xED\xA0\x80", "f"); }).find("not valid UTF-8"), std::string::npos);  // surrogate
-  EXPECT_NE(error_of([] { decode_text("\xFE\xFF\x00", "f"); }).find("odd number of bytes"), std::string::npos);
+  EXPECT_NE(error_of([] { decode_text(std::string("\xFE\xFF\x00", 3), "f"); }).find("odd number of bytes"), std::string::npos);
   EXPECT_EQ(error_of([] { decode_text(utf16(u"a\nb\n\xD800z", true), "f"); }),
             "f:3: UTF-16 high surrogate without its low surrogate");
   EXPECT_NE(error_of([] { decode_text(std::string("\0F\0i", 4), "f"); }).find("f:1: NUL byte"), std::string::npos);
