@@ -34,63 +34,8 @@ TEST(Segments, BadInputNamesTheLine) {
   EXPECT_EQ(error_of("phoneme,start_s,end_s\nsil,0,abc\n"), "s.csv:2: column 'end_s': 'abc' is not a finite number");
 }
 
-TEST(Segments, ReadsTextGridPhonesTier) {
-  const std::string tg = R"(File type = "ooTextFile"
-Object class = "TextGrid"
-
-xmin = 0
-xmax = 0.5
-tiers? <exists>
-size = 2
-item []:
-    item [1]:
-        class = "IntervalTier"
-        name = "words"
-        xmin = 0
-        xmax = 0.5
-        intervals: size = 1
-        intervals [1]:
-            xmin = 0
-            xmax = 0.5
-            text = "stew"
-    item [2]:
-        class = "IntervalTier"
-        name = "phones"
-        xmin = 0
-        xmax = 0.5
-        intervals: size = 4
-        intervals [1]:
-            xmin = 0
-            xmax = 0.1
-            text = ""
-        intervals [2]:
-            xmin = 0.1
-            xmax = 0.2
-            text = "S"
-        intervals [3]:
-            xmin = 0.2
-            xmax = 0.3
-            text = "T"
-        intervals [4]:
-            xmin = 0.3
-            xmax = 0.5
-            text = "UW1"
-)";
-  Segments s = parse_textgrid(tg, "x.TextGrid");
-  ASSERT_EQ(s.size(), 4u);
-  EXPECT_EQ(s[0].phoneme, Phoneme::SIL);
-  EXPECT_EQ(s[3].phoneme, Phoneme::UW);
-  EXPECT_DOUBLE_EQ(s[3].end_s, 0.5);
-  std::string bad = tg;
-  bad.replace(bad.find("\"T\""), 3, "\"Q\"");
-  try {
-    parse_textgrid(bad, "x.TextGrid");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("x.TextGrid:"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("unknown phoneme label 'Q'"), std::string::npos);
-  }
-}
+// TextGrids: textgrid_test.cpp (hand-made input, errors) and textgrid_praat_test.cpp (files
+// Praat writes; the "phones" tier chosen over a first "words" tier).
 
 TEST(Segments, RateScalesDurationsOnly) {
   Segments s = parse_segments_csv("phoneme,start_s,end_s\nsil,0,0.1\ns,0.1,0.3\n", "s.csv");
