@@ -1,5 +1,5 @@
 # visemelab: animated visible-speech synthesis and its perceptual evaluation.
-# One library per pipeline stage (see ../shared/DESIGN.md); the `visemelab` CLI in app/ is thin glue.
+# One library per pipeline stage (see docs/architecture.md); the `visemelab` CLI in app/ is thin glue.
 cmake_minimum_required(VERSION 3.25)
 project(visemelab VERSION 0.1.0 LANGUAGES C CXX)
 

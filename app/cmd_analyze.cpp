@@ -1,5 +1,5 @@
 // visemelab-requires: vl_analysis
-// `visemelab analyze`: score trials CSVs and write the viseme-confusion REPORT (issue 5).
+// `visemelab analyze`: score trials CSVs and write the viseme-confusion REPORT (docs/formats.md §8).
 // Thin glue over vl::run_analysis (analysis/include/visemelab/analysis/analysis_report.hpp).
 #include <iostream>
 #include <memory>

@@ -1,5 +1,5 @@
 // visemelab-requires: vl_analysis
-// `visemelab compare`: successive analyze reports side by side (issue 5 §4).
+// `visemelab compare`: successive analyze reports side by side (docs/formats.md §8, COMPARISON/).
 // Thin glue over vl::run_comparison (analysis/include/visemelab/analysis/comparison.hpp).
 #include <iostream>
 #include <memory>

@@ -1,6 +1,6 @@
 // visemelab-requires: vl_render vl_head vl_speech vl_synthesis
 // `visemelab render`: one word (or a segments file) rendered as PNG frames, speech WAV, H.264+AAC
-// MP4 and clip.json (issue 3 §2). Thin glue over vl::render::ClipRenderer.
+// MP4 and clip.json (docs/formats.md §5). Thin glue over vl::render::ClipRenderer.
 #include <iostream>
 #include <memory>
 

@@ -1,5 +1,5 @@
 // visemelab-requires: vl_runner
-// `visemelab run`: one participant's session in a window (issue 4 §2). Glue over vl_runner.
+// `visemelab run`: one participant's session in a window (seed section 2; docs/formats.md §7). Glue over vl_runner.
 #include <memory>
 #include <regex>
 

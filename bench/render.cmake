@@ -1,4 +1,4 @@
-# Stimulus rendering benchmark (issue 3 §4): render + deform + encode words at 640x480, 30 fps,
+# Stimulus rendering benchmark (bench/README.md): render + deform + encode words at 640x480, 30 fps,
 # against (a) drawing and reading back the neutral head and (b) encoding a constant picture,
 # measured in the same run. VL_BENCH_WORDS=all for the 264-word test list (default: 12 words).
 if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech AND TARGET vl_wordlists)

@@ -1,4 +1,4 @@
-// Training benchmark (issue "training" §4). A generated corpus of 100 utterances (~2.5 s each,
+// Training benchmark (bench/README.md). A generated corpus of 100 utterances (~2.5 s each,
 // 30 fps, the 12 face parameters, random strings over the 39 phonemes, 1% noise) from the
 // bundled baseline set, fitted from a perturbed copy:
 //   - Baseline: the synthesis engine evaluates the pinned model once over the whole corpus.

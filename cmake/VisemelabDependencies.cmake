@@ -1,5 +1,5 @@
 # Every third-party library comes from Debian's packages (scripts/debian-packages.txt).
-# Target names as measured in ../shared/TOOLCHAIN.md.
+# Target names as Debian 12 ships them (docs/architecture.md, Pitfalls).
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -14,7 +14,7 @@ find_package(SQLite3 REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(OpenImageIO REQUIRED)
 # OpenImageIO's imported target names /usr/include/opencv4, which Debian does not ship
-# without OpenCV; configure would stop on the missing directory (TOOLCHAIN.md).
+# without OpenCV; configure would stop on the missing directory (docs/architecture.md, Pitfalls).
 foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
   if(dirs)

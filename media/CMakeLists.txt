@@ -2,7 +2,7 @@
 # frames and the speech into H.264 + AAC MP4 (render/); decode_clip reads a clip completely
 # into memory as RGB frames and resampled PCM (the runner before it shows a clip, the stimulus
 # generator when it verifies the natural talker's recordings). One library, so the FFmpeg
-# conventions (BT.601 tagging, no B-frames, packet durations; TOOLCHAIN.md) live in one place.
+# conventions (BT.601 tagging, no B-frames, packet durations; docs/architecture.md) live in one place.
 add_library(vl_media
   src/decoded_clip.cpp
   src/video_writer.cpp)

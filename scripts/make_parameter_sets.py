@@ -2,10 +2,10 @@
 """Writes the two bundled parameter sets, data/parameter_sets/{baseline,revised}.json.
 
 The numbers are hand-set phonetic targets, not measurements. Where they come from:
-- Ranges follow typical adult dimensions (../shared/DESIGN.md, "Typical adult dimensions"):
+- Ranges follow typical adult dimensions (docs/architecture.md, "Typical adult dimensions"):
   jaw opening up to ~25 deg (40-50 mm between incisors), lip protrusion 5-10 mm and mouth width
   -10..-20 mm for /uw w/, +5 mm spreading for /iy/.
-- Targets encode the textbook articulations the foundation issue lists: bilabials close the
+- Targets encode the textbook articulations (docs/formats.md §2): bilabials close the
   lips (lower lip raised against the upper, jaw nearly closed), /f v/ tuck the lower lip under
   the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~14 deg,
   about 15 mm between the incisal edges, dominant alpha 2.5; the upper lip rises 3 mm), /th dh/ put

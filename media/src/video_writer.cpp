@@ -76,7 +76,7 @@ struct VideoWriter::Impl {
     const AVRational rate = av_d2q(settings.fps, 100000);
     video->time_base = av_inv_q(rate);
     video->framerate = rate;
-    video->max_b_frames = 0;      // frames must come back exactly in order (TOOLCHAIN.md)
+    video->max_b_frames = 0;      // frames must come back exactly in order (docs/architecture.md, Pitfalls)
     video->gop_size = static_cast<int>(std::lround(settings.fps));
     video->thread_count = settings.threads;
     video->color_range = AVCOL_RANGE_MPEG;
@@ -132,7 +132,7 @@ struct VideoWriter::Impl {
       const int rc = avcodec_receive_packet(codec, packet);
       if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
       check(rc, "receive packet");
-      // Without a duration on every packet readers infer a wrong frame rate (TOOLCHAIN.md).
+      // Without a duration on every packet readers infer a wrong frame rate (docs/architecture.md, Pitfalls).
       if (is_video) packet->duration = 1;
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;

@@ -32,7 +32,7 @@ std::string GlContext::description() const {
 
 OffscreenContext::OffscreenContext() {
   // Plain eglGetDisplay(EGL_DEFAULT_DISPLAY) fails without EGL_PLATFORM=surfaceless
-  // (TOOLCHAIN.md); ask for the surfaceless platform explicitly.
+  // (docs/architecture.md, Pitfalls); ask for the surfaceless platform explicitly.
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display == nullptr) fail("eglGetProcAddress(eglGetPlatformDisplayEXT)");
@@ -42,7 +42,7 @@ OffscreenContext::OffscreenContext() {
   if (!eglInitialize(display, &major, &minor)) fail("eglInitialize");
   display_ = display;
   if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-  // Without EGL_PBUFFER_BIT eglChooseConfig returns nothing on this platform (TOOLCHAIN.md).
+  // Without EGL_PBUFFER_BIT eglChooseConfig returns nothing on this platform (docs/architecture.md, Pitfalls).
   const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                    EGL_RED_SIZE,     8,               EGL_GREEN_SIZE,      8,
                                    EGL_BLUE_SIZE,    8,               EGL_NONE};

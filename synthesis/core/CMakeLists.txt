@@ -1,4 +1,4 @@
-# vl_synthesis: parameter sets, segments, coarticulation models and tracks (issue: foundation).
+# vl_synthesis: parameter sets, segments, coarticulation models and tracks (docs/formats.md §2).
 add_library(vl_synthesis
   src/parameter_set.cpp
   src/segments.cpp

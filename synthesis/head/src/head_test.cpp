@@ -325,7 +325,7 @@ TEST(head_jaw, full_rotation_separates_incisors_by_10mm) {
 }
 
 TEST(head_jaw, aa_opens_the_incisors_about_15_to_20mm) {
-  // DESIGN.md, speech extremes: inter-incisor distance about 15-20 mm for /aa/, measured edge
+  // docs/architecture.md, speech extremes: inter-incisor distance about 15-20 mm for /aa/, measured edge
   // to edge (the lowest point of the upper centrals to the highest of the lower centrals).
   const HeadMesh m = deformed(targets(Phoneme::AA));
   glm::vec3 upper(0, 1e9f, 0), lower(0, -1e9f, 0);
@@ -513,7 +513,7 @@ TEST(head_api, landmarks_frame_the_face) {
   EXPECT_NEAR(l.x - r.x, 64.0f, 6.0f);
   EXPECT_GT(r.y - mouth.y, 50.0f);
   EXPECT_LT(std::abs(mouth.y), 3.0f);
-  // Typical adult proportions (DESIGN.md): chin to brow ~120 mm, chin to top ~230 mm.
+  // Typical adult proportions (docs/architecture.md): chin to brow ~120 mm, chin to top ~230 mm.
   const glm::vec3 chin = head().chin_mm(), brow = head().brow_mm(), nose = head().nose_tip_mm();
   EXPECT_NEAR(brow.y - chin.y, 120.0f, 15.0f);
   EXPECT_NEAR(head().bounds_max_mm().y - chin.y, 230.0f, 20.0f);

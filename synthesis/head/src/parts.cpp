@@ -1,7 +1,7 @@
 // Teeth, tongue and eyes: separate closed meshes inside the mouth pocket and the eye openings,
 // plus the Builder's OpenMesh plumbing.
 //
-// Teeth (typical adult dimensions, ../shared/DESIGN.md): 7 per quadrant placed by arc length
+// Teeth (typical adult dimensions, docs/architecture.md): 7 per quadrant placed by arc length
 // along parabolic arches; upper central incisors 10 mm tall and 8.5 mm wide, the upper incisal
 // edge 2.5 mm below the lower (overbite) and in front of it (overjet), arch about 54 mm wide
 // across the molars. Each tooth is a rounded box (superellipsoid) tapered to a thin incisal

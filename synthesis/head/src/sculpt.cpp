@@ -1,7 +1,7 @@
 // The sculpted outer surface of the head as a signed distance function (negative inside).
 //
 // The shape is a smooth union of ellipsoids and tapered capsules placed at typical adult
-// dimensions (../shared/DESIGN.md, "Typical adult dimensions"): chin to brow ~120 mm, chin to
+// dimensions (docs/architecture.md, "Typical adult dimensions"): chin to brow ~120 mm, chin to
 // top of head ~230 mm, breadth ~150 mm, mouth ~50 mm wide with corners below the pupils. The
 // eye openings are carved out so that the eyeballs (parts.cpp) show through; the lips are not
 // part of this function: skin.cpp builds them explicitly and joins this surface at the

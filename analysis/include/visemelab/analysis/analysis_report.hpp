@@ -1,4 +1,4 @@
-// `visemelab analyze`: trials CSVs -> the REPORT directory (issue 5 §1-§3, §5).
+// `visemelab analyze`: trials CSVs -> the REPORT directory (docs/formats.md §8).
 //
 // Everything is computed before anything is written, and every file is written atomically, so
 // bad input leaves no partial report. Files (docs/formats.md): summary.json,

@@ -1,5 +1,5 @@
 // `visemelab compare`: successive experiments (e.g. baseline parameter set, then revised sets)
-// side by side (issue 5 §4): each one's reference and candidate accuracy, difference (the
+// side by side (docs/formats.md §8): each one's reference and candidate accuracy, difference (the
 // seed's .22 -> .18 -> .10), ratio and r with their intervals, and the per-viseme change of
 // every talker role between consecutive experiments.
 //

@@ -1,7 +1,7 @@
 // Scoring word-initial consonants (seed section 2): stimulus and response are transcribed
 // through the lexicon, their first phonemes mapped to viseme classes.
 //
-// Rules (issue 5 §1): practice trials are left out. A response that is not in the lexicon or
+// Rules (seed section 2; docs/formats.md §8): practice trials are left out. A response that is not in the lexicon or
 // begins with a vowel is scored `none` (an error at every level). A test trial that cannot be
 // scored at all (no response typed, stimulus not in the lexicon, stimulus beginning with a
 // vowel) is kept in `unscorable` with the reason, never dropped silently.

@@ -1,4 +1,4 @@
-// The pinned statistics of issue 5 §2 (checked from outside; keep the formulas exact).
+// The pinned statistics of docs/formats.md §8 (checked from outside; keep the formulas exact).
 //
 //   p_viseme_correct = viseme-correct trials / scored test trials (per talker; likewise for the
 //                      initial phoneme and the whole word)

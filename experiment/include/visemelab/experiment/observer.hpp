@@ -1,4 +1,4 @@
-// Observer models: how a simulated participant confuses viseme classes (issue 4 §4).
+// Observer models: how a simulated participant confuses viseme classes (docs/formats.md §6.5).
 //
 // An observer file gives, for each talker, the probability of each RESPONSE class given the
 // STIMULUS class, the classes being those of a viseme map (the scoring unit of seed section 2:

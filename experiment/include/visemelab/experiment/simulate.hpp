@@ -1,5 +1,5 @@
 // Simulated participants: responses without a person, to check the pipeline end to end
-// (issue 4 §4). For each trial of the plan the stimulus word's initial-consonant class (through
+// (docs/formats.md §6.5). For each trial of the plan the stimulus word's initial-consonant class (through
 // the lexicon's primary pronunciation and the observer's viseme map; "vowel" for a vowel onset)
 // selects a row of the observer's matrix for the trial's talker; a response class is drawn from
 // it and the response is a lexicon word, drawn uniformly, whose pronunciation starts with a

@@ -1,4 +1,4 @@
-// The tidy trials CSV (issue 4 §3): one row per trial, what `visemelab export` and
+// The tidy trials CSV (docs/formats.md §6.4): one row per trial, what `visemelab export` and
 // `visemelab simulate` write and the analysis reads. Columns exactly, in this order:
 //   participant,group,session,trial_index,practice,word,talker,response,refused_entries,
 //   rt_first_key_s,rt_enter_s,presented_at_utc,stimulus_sha256,parameter_set_sha256,

@@ -2,7 +2,7 @@
 //
 // Video: libx264, yuv420p (BT.601, limited range, tagged so), no B-frames and every packet's
 // duration set, so that readers see exactly the frames given at exactly 1/fps each
-// (TOOLCHAIN.md). Audio: 16-bit mono PCM encoded to AAC (MP4 takes no PCM from this muxer),
+// (docs/architecture.md, Pitfalls). Audio: 16-bit mono PCM encoded to AAC (MP4 takes no PCM from this muxer),
 // interleaved with the video by time. The file is written to a temporary beside the target and
 // renamed by finish() (vl::commit_file): a crash never leaves a half clip.
 //
@@ -25,7 +25,7 @@ struct VideoSettings {
   int width_px = 640;
   int height_px = 480;
   double fps = 30.0;
-  std::string x264_preset = "veryfast";  ///< ~380 frames/s at 640x480 on 2 cores (TOOLCHAIN.md)
+  std::string x264_preset = "veryfast";  ///< ~380 frames/s at 640x480 on 2 cores (docs/architecture.md, Pitfalls)
   int crf = 18;                          ///< visually lossless: decoded frames within ~2/255 of the PNGs
   int audio_bitrate = 64000;             ///< AAC, bits/s
   int threads = 1;                       ///< x264 threads; the clip pipeline keeps the other core drawing

@@ -2,8 +2,8 @@
 //
 // A stimulus set is a folder of clips (one per word and talker) and this index of them. The
 // runner looks clips up by (word, talker) and, before the first trial, verifies that every clip
-// a session needs exists and still has the SHA-256 the manifest recorded (issue 4 §2 preflight).
-// Columns, exactly and in this order (issue 3 §3):
+// a session needs exists and still has the SHA-256 the manifest recorded (the runner's preflight, docs/formats.md §7).
+// Columns, exactly and in this order (docs/formats.md §6.1):
 //   word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version
 // `clip` and `audio` are relative to the manifest's folder (`audio` may be empty when the
 // clip's own audio stream is the feedback sound); `sha256` is that of the clip file.

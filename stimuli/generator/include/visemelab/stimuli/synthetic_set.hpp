@@ -1,5 +1,5 @@
 // The synthetic talker's stimulus set: every word rendered by the head with one parameter set
-// (issue 3 §3), one subfolder per word (render/clip_renderer.hpp's clip folder), indexed in
+// (docs/formats.md §5, §6.1), one subfolder per word (render/clip_renderer.hpp's clip folder), indexed in
 // DIR/manifest.csv.
 //
 // Incremental and resumable: a word whose DIR/<word>/clip.json records the same inputs (word,

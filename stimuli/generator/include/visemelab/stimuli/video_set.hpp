@@ -1,5 +1,5 @@
 // The natural talker's stimulus set: the lab's own recordings, one file per word, indexed and
-// verified into a manifest (issue 3 §3).
+// verified into a manifest (docs/formats.md §6.1).
 //
 // For each word of the list, FOLDER/<word>.<ext> (any container FFmpeg reads: .mp4, .mov, .mkv,
 // .avi, .webm…) is opened and decoded completely with FFmpeg's libraries. A file without a video
