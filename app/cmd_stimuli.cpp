@@ -6,7 +6,7 @@
 
 #include "command_registry.hpp"
 #include "visemelab/common/error.hpp"
-#include "visemelab/stimuli/progress.hpp"
+#include "visemelab/common/progress.hpp"
 #include "visemelab/stimuli/synthetic_set.hpp"
 #include "visemelab/stimuli/video_set.hpp"
 #include "visemelab/wordlists/word_list.hpp"

@@ -1,9 +1,7 @@
 # vl_experiment: counterbalanced plans, the crash-safe trial store, the tidy trials CSV and
 # simulated observers (issue 4 §1, §3, §4). The session runner (GLFW) lives in runner/.
 add_library(vl_experiment
-  src/clock.cpp
   src/plan.cpp
-  src/seeded_random.cpp
   src/trial_store.cpp
   src/trials_csv.cpp
   src/observer.cpp

@@ -5,18 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
-namespace vl {
+#include "visemelab/common/random.hpp"
 
-std::size_t draw_index(std::mt19937_64& rng, std::size_t n) {
-  if (n == 0) throw std::invalid_argument("draw_index: empty range");
-  const std::uint64_t range = n;
-  // Largest multiple of n that fits: draws at or above it are rejected so every index is equally likely.
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
-  std::uint64_t x;
-  do x = rng();
-  while (x >= limit);
-  return static_cast<std::size_t>(x % range);
-}
+namespace vl {
 
 BootstrapResult bootstrap(const ScoredSet& set, const VisemeMap& map, std::size_t reference,
                           const BootstrapOptions& options) {
@@ -28,10 +19,10 @@ BootstrapResult bootstrap(const ScoredSet& set, const VisemeMap& map, std::size_
   result.replicates.reserve(static_cast<std::size_t>(options.replicates));
   for (int b = 0; b < options.replicates; ++b) {
     std::fill(participant_weight.begin(), participant_weight.end(), 0.0);
-    for (std::size_t i = 0; i < set.participants.size(); ++i) participant_weight[draw_index(rng, set.participants.size())] += 1;
+    for (std::size_t i = 0; i < set.participants.size(); ++i) participant_weight[draw_below(rng, set.participants.size())] += 1;
     if (options.resample_items) {
       word_weight.assign(set.words.size(), 0.0);
-      for (std::size_t i = 0; i < set.words.size(); ++i) word_weight[draw_index(rng, set.words.size())] += 1;
+      for (std::size_t i = 0; i < set.words.size(); ++i) word_weight[draw_below(rng, set.words.size())] += 1;
     }
     result.replicates.push_back(estimate(tabulate(set, map, participant_weight, word_weight), reference));
   }

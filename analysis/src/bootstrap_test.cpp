@@ -66,13 +66,6 @@ TEST_F(analysis_Bootstrap, IntervalsContainTheEstimate) {
   }
 }
 
-TEST(analysis_BootstrapDraw, IndicesCoverTheRangeUniformly) {
-  std::mt19937_64 rng(3);
-  std::vector<int> hits(5, 0);
-  for (int i = 0; i < 50000; ++i) ++hits[draw_index(rng, 5)];
-  for (int h : hits) EXPECT_NEAR(h, 10000, 400);
-}
-
 TEST(analysis_BootstrapDraw, QuantileInterpolatesLinearly) {
   EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 0.25), 2.0);

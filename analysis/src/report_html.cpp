@@ -1,6 +1,7 @@
 #include "visemelab/analysis/report_html.hpp"
 
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/base64.hpp"
 
 namespace vl::html {
 
@@ -19,32 +20,8 @@ std::string escape(std::string_view text) {
   return out;
 }
 
-std::string base64(std::string_view bytes) {
-  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += alphabet[(v >> 18) & 63];
-    out += alphabet[(v >> 12) & 63];
-    out += alphabet[(v >> 6) & 63];
-    out += alphabet[v & 63];
-  }
-  if (const std::size_t rest = bytes.size() - i; rest > 0) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (rest == 2) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += alphabet[(v >> 18) & 63];
-    out += alphabet[(v >> 12) & 63];
-    out += rest == 2 ? alphabet[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
 std::string image(const std::filesystem::path& png, const std::string& alt) {
-  return "<img alt=\"" + escape(alt) + "\" src=\"data:image/png;base64," + base64(read_file(png)) + "\">";
+  return "<img alt=\"" + escape(alt) + "\" src=\"data:image/png;base64," + base64_encode(read_file(png)) + "\">";
 }
 
 void Table::row(const std::vector<std::string>& cells) { rows_.push_back(cells); }

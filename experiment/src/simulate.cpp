@@ -1,7 +1,7 @@
 #include "visemelab/experiment/simulate.hpp"
 
-#include "seeded_random.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/random.hpp"
 #include "visemelab/common/version.hpp"
 
 namespace vl {
@@ -33,7 +33,7 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
   const std::string version = software_version();
   std::vector<StoredTrial> out;
   for (const auto& id : participants) {
-    detail::SeededRandom rng(detail::derive_seed(options.seed, id));
+    SeededRandom rng(derive_seed(options.seed, id));
     for (const PlanTrial& trial : plan.trials(id)) {
       const std::vector<double>& row = observer.row(trial.talker, initial_class(trial.word, lexicon, observer));
       // Inverse-CDF draw of the response class; the last class with p > 0 takes rounding slack.

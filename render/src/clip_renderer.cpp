@@ -3,19 +3,18 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <thread>
 
 #include "frame_queue.hpp"
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/version.hpp"
+#include "visemelab/common/worker_pool.hpp"
 #include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/render/frame_target.hpp"
 #include "visemelab/render/gl_context.hpp"
@@ -41,22 +40,6 @@ std::string frame_name(std::size_t k) {
   std::snprintf(name, sizeof name, "%05zu.png", k);
   return name;
 }
-
-// Collects the first exception of any thread; later ones are consequences of the first.
-class FirstError {
- public:
-  void capture() {
-    const std::lock_guard lock(mutex_);
-    if (!error_) error_ = std::current_exception();
-  }
-  void rethrow() {
-    if (error_) std::rethrow_exception(error_);
-  }
-
- private:
-  std::mutex mutex_;
-  std::exception_ptr error_;
-};
 
 }  // namespace
 
@@ -125,7 +108,7 @@ Image ClipRenderer::draw_at(const Segments& segments, double t_s) {
 }
 
 ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesystem::path& folder) {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   Impl& m = *impl_;
   const std::string source = request.word.empty() ? std::string("segments") : request.word;
   validate_segments(request.segments, source);
@@ -209,7 +192,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   to_png.close();
   encoder.join();
   png_writer.join();
-  error.rethrow();
+  error.rethrow_if_any();
 
   if (m.settings.write_frames) {
     std::filesystem::remove_all(folder / "frames");
@@ -247,7 +230,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   result.frames = frames;
   result.duration_s = duration_s;
   result.folder = folder;
-  result.render_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.render_wall_s = watch.elapsed_s();
   return result;
 }
 

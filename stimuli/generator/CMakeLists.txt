@@ -2,7 +2,6 @@
 # verify the lab's recordings) into a folder with manifest.csv.
 add_library(vl_stimuli_generator
   src/talker.cpp
-  src/progress.cpp
   src/video_set.cpp
   src/synthetic_set.cpp)
 target_include_directories(vl_stimuli_generator PUBLIC include)

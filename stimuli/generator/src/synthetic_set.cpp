@@ -1,19 +1,17 @@
 #include "visemelab/stimuli/synthetic_set.hpp"
 
-#include <atomic>
-#include <chrono>
-#include <exception>
 #include <mutex>
-#include <thread>
 
+#include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/progress.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/version.hpp"
+#include "visemelab/common/worker_pool.hpp"
 #include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/render/clip_renderer.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/stimuli/manifest.hpp"
-#include "visemelab/stimuli/progress.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
 
 namespace vl {
@@ -78,7 +76,7 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
                                        const SyntheticSetOptions& options, const fs::path& out_dir) {
   validate(options);
   if (talker.kind != TalkerKind::Synthetic) throw InputError("--talker", "'" + talker.name + "' is not synthetic");
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const ParameterSet set = ParameterSet::load(talker.source);
   const render::ClipSettings settings = clip_settings(options);
   const Lexicon& lexicon = Lexicon::bundled();
@@ -106,18 +104,17 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
   fs::create_directories(out_dir);
   current.save();
 
-  Progress progress("stimuli " + talker.name, todo.size(), options.quiet);
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  // llvmpipe's rasteriser threads belong to its screen, which every context of the process
-  // shares: forcing LP_NUM_THREADS=1 "per worker" serialised both workers on one thread
-  // (measured: 119% CPU, 12.9 s for 18 words, against 182% and 8.4 s with the default).
-  auto worker = [&] {
-    try {
+  StderrProgress progress("stimuli " + talker.name, todo.size(), options.quiet);
+  // One renderer per worker, made and destroyed on the worker's thread (its OpenGL context is
+  // current there only). llvmpipe's rasteriser threads belong to its screen, which every
+  // context of the process shares: forcing LP_NUM_THREADS=1 "per worker" serialised both
+  // workers on one thread (measured: 119% CPU, 12.9 s for 18 words, against 182% and 8.4 s
+  // with the default).
+  if (!todo.empty()) {
+    run_workers(options.workers, todo.size(), [&](const NextItem& next) {
       render::ClipRenderer renderer(set, settings);
-      for (std::size_t i = next++; i < todo.size() && !failed; i = next++) {
-        const std::string& word = todo[i];
+      while (const auto i = next()) {
+        const std::string& word = todo[*i];
         Speech speech = synthesize_word(word, &lexicon);
         render::ClipRequest req{word, to_segments(speech), speech, "espeak-ng"};
         render::ClipResult r = renderer.render(req, out_dir / word);
@@ -132,19 +129,10 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
         }
         progress.step(word);
       }
-    } catch (...) {
-      std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-    }
-  };
-  std::vector<std::thread> threads;
-  const int n = std::min<int>(options.workers, static_cast<int>(std::max<std::size_t>(todo.size(), 1)));
-  for (int t = 0; t < n; ++t) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+    });
+  }
   progress.finish();
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.wall_s = watch.elapsed_s();
   return report;
 }
 

@@ -4,10 +4,10 @@
 #include <map>
 
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/progress.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/version.hpp"
 #include "visemelab/media/decoded_clip.hpp"
-#include "visemelab/stimuli/progress.hpp"
 
 namespace vl {
 namespace {
@@ -46,7 +46,7 @@ VideoSetReport build_video_set(const std::vector<std::string>& words, const Talk
   std::vector<std::string> problems;
   std::vector<ManifestEntry> entries;
   std::map<std::string, std::filesystem::path> sources;
-  Progress progress("stimuli " + talker.name, words.size(), options.quiet);
+  StderrProgress progress("stimuli " + talker.name, words.size(), options.quiet);
   for (const auto& word : words) {
     const auto file = find_recording(talker.source, word);
     if (file.empty()) {

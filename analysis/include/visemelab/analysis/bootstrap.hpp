@@ -5,8 +5,8 @@
 // their trials, once per draw); with `resample_items` it also draws as many stimulus words as
 // there are, and a trial then counts (draws of its participant) x (draws of its word) times.
 // Draws come from std::mt19937_64 seeded with `seed`, turned into an index in [0, n) by
-// rejection (portable, no std::uniform_int_distribution), participants first, then words, in
-// replicate order. The interval is the percentile interval (2.5% and 97.5% quantiles,
+// vl::draw_below (visemelab/common/random.hpp: rejection, the same on every standard library),
+// participants first, then words, in replicate order. The interval is the percentile interval (2.5% and 97.5% quantiles,
 // linear interpolation between order statistics) of the replicates where the statistic is
 // defined (a replicate can lose a talker or a class entirely).
 //
@@ -15,7 +15,6 @@
 #pragma once
 #include <cstdint>
 #include <functional>
-#include <random>
 #include <vector>
 
 #include "visemelab/analysis/statistics.hpp"
@@ -37,9 +36,6 @@ struct Interval {
   double low = 0, high = 0;
   std::size_t replicates_used = 0;  ///< replicates where the statistic was defined (not NaN)
 };
-
-/// An index in [0, n) from one or more draws of `rng` (rejection sampling, unbiased).
-std::size_t draw_index(std::mt19937_64& rng, std::size_t n);
 
 BootstrapResult bootstrap(const ScoredSet& set, const VisemeMap& map, std::size_t reference,
                           const BootstrapOptions& options);

@@ -13,8 +13,7 @@
 namespace vl::html {
 
 std::string escape(std::string_view text);
-std::string base64(std::string_view bytes);
-/// <img> with the PNG file's bytes inline (data:image/png;base64,...).
+/// <img> with the PNG file's bytes inline (data:image/png;base64,..., vl::base64_encode).
 std::string image(const std::filesystem::path& png, const std::string& alt);
 
 class Table {

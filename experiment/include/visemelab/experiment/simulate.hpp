@@ -4,8 +4,9 @@
 // selects a row of the observer's matrix for the trial's talker; a response class is drawn from
 // it and the response is a lexicon word, drawn uniformly, whose pronunciation starts with a
 // consonant of that class (a vowel for "vowel"). Rows are marked simulated = 1.
-// The draws use std::mt19937_64 seeded per participant from (seed, participant id), so one
-// participant simulated alone gives the same rows as in --all.
+// The draws use vl::SeededRandom (common/random.hpp) seeded per participant from (seed,
+// participant id), so one participant simulated alone gives the same rows as when all are
+// simulated together.
 //
 //   auto rows = vl::simulate_trials(plan, {"P01", "P02"}, observer, vl::Lexicon::bundled(), {.seed = 1});
 //   vl::write_trials_csv("trials.csv", rows);

@@ -1,7 +1,8 @@
-#include "visemelab/stimuli/progress.hpp"
+#include "visemelab/common/progress.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -15,15 +16,14 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-Progress::Progress(std::string label, std::size_t total, bool quiet)
-    : label_(std::move(label)), total_(total), terminal_(::isatty(STDERR_FILENO) != 0), quiet_(quiet),
-      start_(std::chrono::steady_clock::now()) {}
+StderrProgress::StderrProgress(std::string label, std::size_t total, bool quiet)
+    : label_(std::move(label)), total_(total), terminal_(::isatty(STDERR_FILENO) != 0), quiet_(quiet) {}
 
-void Progress::step(const std::string& item) {
+void StderrProgress::step(const std::string& item) {
   std::lock_guard lock(mutex_);
   ++done_;
   if (quiet_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = watch_.elapsed_s();
   const double eta = done_ ? elapsed / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0.0;
   if (terminal_) {
     const int width = 30;
@@ -38,10 +38,18 @@ void Progress::step(const std::string& item) {
   std::fflush(stderr);
 }
 
-void Progress::finish() {
+void StderrProgress::note(const std::string& line) {
   std::lock_guard lock(mutex_);
   if (quiet_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // On a terminal the bar is on the current line: end it first so the note stands alone.
+  std::fprintf(stderr, "%s%s: %s\n", terminal_ && done_ ? "\n" : "", label_.c_str(), line.c_str());
+  std::fflush(stderr);
+}
+
+void StderrProgress::finish() {
+  std::lock_guard lock(mutex_);
+  if (quiet_) return;
+  const double elapsed = watch_.elapsed_s();
   std::fprintf(stderr, "%s%s: %zu/%zu done in %s\n", terminal_ ? "\n" : "", label_.c_str(), done_, total_,
                format_duration(elapsed).c_str());
 }

@@ -1,4 +1,4 @@
-#include "visemelab/experiment/clock.hpp"
+#include "visemelab/common/clock.hpp"
 
 #include <time.h>
 

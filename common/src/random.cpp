@@ -1,0 +1,31 @@
+#include "visemelab/common/random.hpp"
+
+#include <stdexcept>
+
+namespace vl {
+
+std::uint64_t draw_below(std::mt19937_64& engine, std::uint64_t n) {
+  if (n == 0) throw std::invalid_argument("draw_below: empty range [0, 0)");
+  // 2^64 mod n, computed without 2^64: (2^64 - 1) mod n + 1, reduced mod n.
+  const std::uint64_t rest = (UINT64_MAX % n + 1) % n;
+  // Accept only draws below 2^64 - rest, a multiple of n, so every residue is equally likely.
+  const std::uint64_t limit = UINT64_MAX - rest;
+  std::uint64_t x = engine();
+  while (x > limit) x = engine();
+  return x % n;
+}
+
+std::uint64_t derive_seed(std::uint64_t base, std::string_view name) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a offset basis
+  for (unsigned char c : name) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  std::uint64_t z = base ^ h;  // splitmix64 finaliser
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace vl
