@@ -1,5 +1,6 @@
 #include "visemelab/common/csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -147,12 +148,21 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
 }
 
 std::string format_number(double value) {
+  // std::to_chars without a precision gives the shortest digits that read back as `value`
+  // (and, unlike printf, ignores the locale). That digit count, at least 9, is then used as a
+  // %g precision so the text keeps the style the formats have always shown ("100000", not
+  // "1e+05"). Near a power of two the nearest k-digit number can miss the narrower side of
+  // the rounding interval that the shortest form hit, hence the read-back check.
   char buf[64];
-  for (int precision = 9; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
+  const auto shortest = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific);
+  int digits = 0;
+  for (const char* c = buf; c != shortest.ptr && *c != 'e'; ++c) digits += (*c >= '0' && *c <= '9');
+  for (int precision = std::max(digits, 9);; ++precision) {
+    const auto end = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, precision).ptr;
+    double back = 0;
+    std::from_chars(buf, end, back);
+    if (back == value || precision >= 17 || !std::isfinite(value)) return std::string(buf, end);
   }
-  return buf;
 }
 
 }  // namespace vl

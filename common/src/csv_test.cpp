@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <sstream>
 
 #include "visemelab/common/error.hpp"
@@ -43,6 +44,22 @@ TEST(Csv, FormatNumberRoundTrips) {
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(std::stod(format_number(1.0 / 3.0)), 1.0 / 3.0);
   EXPECT_GE(format_number(1.0 / 3.0).size(), 11u);
+}
+
+TEST(Csv, FormatNumberKeepsItsStyleAndIsExact) {
+  // %g style with at least 9 significant digits: no exponent below 1e9, none for 0.0001.
+  EXPECT_EQ(format_number(100000.0), "100000");
+  EXPECT_EQ(format_number(123456789.0), "123456789");
+  EXPECT_EQ(format_number(1e10), "1e+10");
+  EXPECT_EQ(format_number(0.0001), "0.0001");
+  EXPECT_EQ(format_number(-2.5), "-2.5");
+  EXPECT_EQ(format_number(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(format_number(0.0), "0");
+  // Every double reads back exactly, powers of two (asymmetric rounding intervals) included.
+  for (double v : {5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 0x1p-20, 0x1p60, 9007199254740993.0,
+                   0.6931471805599453, 1.0 / 7.0})
+    EXPECT_EQ(std::strtod(format_number(v).c_str(), nullptr), v) << format_number(v);  // stod refuses subnormals
+  for (double v = 1.0; v < 1e300; v *= 2.0) ASSERT_EQ(std::stod(format_number(v)), v) << format_number(v);
 }
 
 }  // namespace vl

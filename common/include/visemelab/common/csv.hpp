@@ -52,7 +52,8 @@ class CsvWriter {
   std::ostream& out_;
 };
 
-/// Shortest text that reads back as the same double (%.17g trimmed); at least 9 significant digits.
+/// Shortest text that reads back as the same double, in %g style with at least 9 significant
+/// digits (0.1 -> "0.1", 100000 -> "100000", 1.0/3 -> "0.3333333333333333"). Locale-independent.
 std::string format_number(double value);
 
 }  // namespace vl
