@@ -107,9 +107,15 @@ Image ClipRenderer::draw_at(const Segments& segments, double t_s) {
   return draw(t.values);
 }
 
-ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesystem::path& folder) {
-  const Stopwatch watch;
-  Impl& m = *impl_;
+namespace {
+
+// The steps of ClipRenderer::render, in order. Only encode_frames and publish_clip write, and
+// both write to temporaries first: the video to VideoWriter's temporary (renamed by finish()),
+// the frames to a hidden folder; clip.json, the mark of a complete clip, is written last.
+
+/// The request's source name for messages; throws InputError for segments or audio that cannot
+/// make a clip. Writes nothing.
+std::string check_request(const ClipRequest& request) {
   const std::string source = request.word.empty() ? std::string("segments") : request.word;
   validate_segments(request.segments, source);
   if (std::abs(request.segments.front().start_s) > 1e-6) {
@@ -118,24 +124,24 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   if (request.speech.samples.empty() || request.speech.sample_rate_hz <= 0) {
     throw InputError(source, "no audio to go with the segments");
   }
-  const double duration_s = request.segments.back().end_s;
-  const Tracks tracks = this->tracks(request.segments);
-  const std::size_t frames = tracks.frames();
+  return source;
+}
 
-  std::filesystem::create_directories(folder);
-  // A stale clip.json would vouch for files about to be replaced: remove it first.
-  std::filesystem::remove(folder / "clip.json");
-  const std::filesystem::path frames_temp = folder / (".frames.partial-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(frames_temp);
-  if (m.settings.write_frames) std::filesystem::create_directories(frames_temp);
-  struct RemoveOnFailure {
-    std::filesystem::path path;
-    ~RemoveOnFailure() {
-      std::error_code ignored;
-      if (!path.empty()) std::filesystem::remove_all(path, ignored);
-    }
-  } cleanup{frames_temp};
+/// Removes a folder on scope exit unless it has been renamed away (the hidden frames folder).
+struct RemoveOnExit {
+  std::filesystem::path path;
+  ~RemoveOnExit() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+  }
+};
 
+/// Draws every frame of `tracks` and hands it to the video encoder (folder/clip.mp4, committed
+/// when complete) and the PNG writer (into `frames_temp`), each on its own thread through a
+/// bounded queue. A failing writer closes both queues, which stops the drawing at its next push;
+/// the first error of any thread is rethrown after all have stopped.
+void encode_frames(ClipRenderer::Impl& m, const Tracks& tracks, const Speech& speech,
+                   const std::filesystem::path& folder, const std::filesystem::path& frames_temp) {
   using Frame = std::shared_ptr<const Image>;
   FrameQueue<Frame> to_encoder(kQueueFrames), to_png(kQueueFrames);
   FirstError error;
@@ -147,11 +153,8 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
     vs.fps = m.settings.fps;
     vs.x264_preset = m.settings.x264_preset;
     vs.crf = m.settings.crf;
-    video = std::make_unique<media::VideoWriter>(folder / "clip.mp4", vs, request.speech.samples,
-                                          request.speech.sample_rate_hz);
+    video = std::make_unique<media::VideoWriter>(folder / "clip.mp4", vs, speech.samples, speech.sample_rate_hz);
   }
-  // The writers run beside the drawing; a failing writer closes both queues, which stops the
-  // drawing loop at its next push.
   auto stop_all = [&] {
     to_encoder.close();
     to_png.close();
@@ -161,7 +164,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
       while (auto frame = to_encoder.pop()) {
         if (video) video->add_frame((*frame)->view());
       }
-      if (video) video->finish();
+      if (video && !error.any()) video->finish();
     } catch (...) {
       error.capture();
       stop_all();
@@ -177,7 +180,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
     }
   });
   try {
-    for (std::size_t k = 0; k < frames; ++k) {
+    for (std::size_t k = 0; k < tracks.frames(); ++k) {
       auto image = std::make_shared<Image>();
       m.draw_into(std::span<const double>(tracks.values).subspan(k * tracks.columns(), tracks.columns()), *image);
       const Frame frame = std::move(image);
@@ -188,19 +191,15 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
     error.capture();
   }
   // Closing a queue lets its consumer drain what is queued and stop.
-  to_encoder.close();
-  to_png.close();
+  stop_all();
   encoder.join();
   png_writer.join();
   error.rethrow_if_any();
+}
 
-  if (m.settings.write_frames) {
-    std::filesystem::remove_all(folder / "frames");
-    std::filesystem::rename(frames_temp, folder / "frames");
-  }
-  write_wav(folder / "speech.wav", request.speech);
-  write_tracks_csv(folder / "tracks.csv", tracks);
-
+/// clip.json's content for a clip whose media files are in `folder` (their hashes are read).
+ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& request, std::size_t frames,
+                           const std::filesystem::path& folder) {
   ClipMetadata meta;
   meta.word = request.word;
   meta.segments = request.segments;
@@ -210,7 +209,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   meta.coarticulation_model = m.model->name();
   meta.fps = m.settings.fps;
   meta.frames = frames;
-  meta.duration_s = duration_s;
+  meta.duration_s = request.segments.back().end_s;
   meta.width_px = m.settings.width_px;
   meta.height_px = m.settings.height_px;
   meta.view = view_name(m.settings.view);
@@ -224,11 +223,38 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   meta.frames_written = m.settings.write_frames;
   meta.renderer = m.context.description();
   meta.software_version = software_version();
-  write_file_atomically(folder / "clip.json", to_json(meta).dump(2) + "\n");
+  return meta;
+}
+
+}  // namespace
+
+ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesystem::path& folder) {
+  const Stopwatch watch;
+  Impl& m = *impl_;
+  check_request(request);
+  const Tracks tracks = this->tracks(request.segments);  // everything the frames show, computed first
+
+  std::filesystem::create_directories(folder);
+  // A stale clip.json would vouch for files about to be replaced: remove it first.
+  std::filesystem::remove(folder / "clip.json");
+  const std::filesystem::path frames_temp = folder / (".frames.partial-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(frames_temp);
+  if (m.settings.write_frames) std::filesystem::create_directories(frames_temp);
+  const RemoveOnExit cleanup{frames_temp};
+  encode_frames(m, tracks, request.speech, folder, frames_temp);
+
+  // Publish: the frames folder, the audio and tracks, and clip.json last.
+  if (m.settings.write_frames) {
+    std::filesystem::remove_all(folder / "frames");
+    std::filesystem::rename(frames_temp, folder / "frames");
+  }
+  write_wav(folder / "speech.wav", request.speech);
+  write_tracks_csv(folder / "tracks.csv", tracks);
+  write_file_atomically(folder / "clip.json", to_json(describe_clip(m, request, tracks.frames(), folder)).dump(2) + "\n");
 
   ClipResult result;
-  result.frames = frames;
-  result.duration_s = duration_s;
+  result.frames = tracks.frames();
+  result.duration_s = request.segments.back().end_s;
   result.folder = folder;
   result.render_wall_s = watch.elapsed_s();
   return result;
