@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "option_flags.hpp"
 #include "visemelab/analysis/analysis_report.hpp"
 #include "visemelab/common/error.hpp"
 
@@ -59,7 +60,10 @@ vl::cli::Action setup(CLI::App& cmd) {
     a.allow_mixed = o->allow_mixed;
     a.cluster_criterion = o->cluster_criterion;
     a.output = o->output;
-    const vl::AnalysisResult r = vl::run_analysis(a);
+    const vl::AnalysisResult r = vl::cli::with_flags(
+        {{"trials", "TRIALS"}, {"reference", "--reference"}, {"bootstrap.replicates", "--bootstrap"},
+         {"allow_mixed", "--allow-mixed"}, {"cluster_criterion", "--cluster-criterion"}, {"output", "--output"}},
+        [&] { return vl::run_analysis(a); });
     std::cerr << "analyze: " << r.n_scored << " trials scored, " << r.n_unscorable << " unscorable; reference "
               << r.reference << (r.candidate ? ", candidate " + *r.candidate : std::string{}) << "\n";
     std::cout << r.report_html.string() << "\n";

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "option_flags.hpp"
 #include "visemelab/analysis/comparison.hpp"
 
 namespace {
@@ -29,7 +30,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     vl::ComparisonOptions c;
     for (const auto& r : o->reports) c.reports.emplace_back(r);
     c.output = o->output;
-    const vl::ComparisonResult r = vl::run_comparison(c);
+    const vl::ComparisonResult r =
+        vl::cli::with_flags({{"reports", "REPORT"}, {"output", "--output"}}, [&] { return vl::run_comparison(c); });
     std::cout << r.html.string() << "\n";
     return 0;
   };

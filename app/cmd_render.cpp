@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "utterance_options.hpp"
 #include "visemelab/render/clip_renderer.hpp"
@@ -54,7 +55,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     settings.width_px = size.width_px;
     settings.height_px = size.height_px;
     settings.fps = o->fps;
-    settings.view = vl::render::view_from_name(o->view);
+    settings.view = vl::cli::with_flags({{"view", "--view"}}, [&] { return vl::render::view_from_name(o->view); });
     settings.model = o->model;
     settings.write_frames = !o->no_frames;
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
@@ -65,31 +66,19 @@ vl::cli::Action setup(CLI::App& cmd) {
     request.speech = utterance.speech ? *utterance.speech : vl::render::silent_speech(request.word, request.segments);
     request.audio_source = utterance.speech ? "espeak-ng" : "silence";
     // Check the stills' phonemes before spending time on the clip.
-    std::vector<std::pair<std::string, double>> stills;  // name, time (negative: neutral)
-    for (const std::string& name : o->stills) {
-      if (name == "neutral") {
-        stills.emplace_back(name, -1.0);
-        continue;
-      }
-      const auto phoneme = vl::phoneme_from_arpabet(name);
-      if (!phoneme) throw vl::InputError("--still", "'" + name + "' is not an ARPAbet phoneme or 'neutral'");
-      std::size_t index = request.segments.size();
-      for (std::size_t i = 0; i < request.segments.size() && index == request.segments.size(); ++i) {
-        if (request.segments[i].phoneme == *phoneme) index = i;
-      }
-      if (index == request.segments.size()) {
-        throw vl::InputError("--still", "phoneme '" + name + "' does not occur in '" + request.word + "'");
-      }
-      stills.emplace_back(std::string(vl::arpabet(*phoneme)), vl::render::peak_time_s(set, request.segments, index));
-    }
+    const auto stills = vl::cli::with_flags({{"stills", "--still"}}, [&] {
+      return vl::render::resolve_stills(set, request.segments, o->stills, request.word);
+    });
 
     vl::render::ClipRenderer renderer(set, settings);
     const vl::render::ClipResult r = renderer.render(request, o->output);
-    for (const auto& [name, t_s] : stills) {
-      const std::filesystem::path path = std::filesystem::path(o->output) / ("still-" + name + ".png");
-      const vl::render::Image img = t_s < 0 ? renderer.draw(renderer.neutral_values()) : renderer.draw_at(request.segments, t_s);
+    for (const auto& still : stills) {
+      const std::filesystem::path path = std::filesystem::path(o->output) / ("still-" + still.name + ".png");
+      const vl::render::Image img =
+          still.time_s ? renderer.draw_at(request.segments, *still.time_s) : renderer.draw(renderer.neutral_values());
       vl::render::write_png(path, img, 6);
-      std::cerr << "render: " << path.string() << (t_s < 0 ? std::string(" (neutral)") : " (t = " + std::to_string(t_s) + " s)") << "\n";
+      std::cerr << "render: " << path.string()
+                << (still.time_s ? " (t = " + std::to_string(*still.time_s) + " s)" : std::string(" (neutral)")) << "\n";
     }
     std::cerr << "render: " << r.frames << " frames, " << r.duration_s << " s of speech, " << r.render_wall_s
               << " s wall (" << r.frames / std::max(r.render_wall_s, 1e-9) << " frames/s), " << renderer.renderer_description()

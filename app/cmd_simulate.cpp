@@ -2,11 +2,11 @@
 // `visemelab simulate`: a plan + an observer model -> the trials CSV a participant would have
 // produced (rows marked simulated=1). Glue over vl_experiment (simulate.hpp).
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 
 #include "command_registry.hpp"
+#include "option_flags.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/experiment/simulate.hpp"
 #include "visemelab/experiment/trials_csv.hpp"
@@ -47,20 +47,13 @@ vl::cli::Action setup(CLI::App& cmd) {
       if (!d.empty()) sets.push_back(vl::StimulusManifest::load(d));
     const std::vector<std::string> who = o->all ? plan.participants() : std::vector<std::string>{o->participant};
     for (const auto& p : who) (void)plan.trials(p);  // unknown id -> InputError before any work
-    const auto rows = vl::simulate_trials(plan, who, observer, lexicon, {.seed = o->seed, .stimuli = sets});
+    const auto rows = vl::cli::with_flags({{"stimuli", "--stimuli"}}, [&] {
+      return vl::simulate_trials(plan, who, observer, lexicon, {.seed = o->seed, .stimuli = sets});
+    });
     vl::write_trials_csv(o->output, rows);
-    // Report the simulated accuracy on the initial-consonant class per talker (test trials).
-    std::map<std::string, std::pair<int, int>> score;
-    for (const auto& r : rows) {
-      if (r.plan.practice) continue;
-      auto& [correct, total] = score[r.plan.talker];
-      correct += vl::initial_class(r.plan.word, lexicon, observer) == vl::initial_class(r.response->response, lexicon, observer);
-      ++total;
-    }
     std::cerr << "wrote " << o->output << ": " << rows.size() << " simulated trials of " << who.size()
               << " participant(s); class accuracy";
-    for (const auto& [talker, ct] : score)
-      std::cerr << " " << talker << " " << static_cast<double>(ct.first) / ct.second;
+    for (const auto& a : vl::class_accuracy(rows, lexicon, observer)) std::cerr << " " << a.talker << " " << a.proportion();
     std::cerr << "\n";
     return 0;
   };

@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "option_flags.hpp"
+#include "talker_option.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/progress.hpp"
 #include "visemelab/stimuli/synthetic_set.hpp"
@@ -48,12 +50,13 @@ vl::cli::Action setup(CLI::App& cmd) {
     for (const auto& f : o->word_files)
       for (auto& w : vl::load_word_list(f))
         if (std::find(words.begin(), words.end(), w) == words.end()) words.push_back(w);
-    const vl::TalkerSpec talker = vl::parse_talker(o->talker);
+    const vl::TalkerSpec talker = vl::cli::parse_talker(o->talker);
     if (talker.kind == vl::TalkerKind::Video) {
       vl::VideoSetOptions vo;
       vo.allow_missing = o->allow_missing;
       vo.copy = o->copy;
-      auto r = vl::build_video_set(words, talker, vo, o->output);
+      auto r = vl::cli::with_flags({{"allow_missing", "--allow-missing"}},
+                                   [&] { return vl::build_video_set(words, talker, vo, o->output); });
       std::cerr << "stimuli: " << r.clips << " recordings of " << talker.name << " indexed in " << o->output
                 << "/manifest.csv";
       if (!r.missing_words.empty()) std::cerr << "; " << r.missing_words.size() << " word(s) without a recording";
@@ -68,6 +71,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.view = o->view;
     so.workers = o->workers;
     so.write_frames = o->frames;
+    vl::cli::validated(so, {{"width_px", "--size"}, {"height_px", "--size"}, {"fps", "--fps"}, {"view", "--view"},
+                            {"workers", "--workers"}});
     auto r = vl::build_synthetic_set(words, talker, so, o->output);
     std::cerr << "stimuli: " << talker.name << ": " << r.rendered << " rendered (" << r.frames << " frames), "
               << r.reused << " unchanged; wall " << vl::format_duration(r.wall_s) << " for "

@@ -145,7 +145,7 @@ std::vector<std::vector<std::string>> confusion_rows(const std::string& talker, 
 }
 
 Analysis analyse(const AnalysisOptions& o) {
-  if (o.trials.empty()) throw InputError("analyze", "no trials CSV given");
+  o.validate();
   Analysis a{load_trials(o.trials), VisemeMap::load(o.visemes.value_or(VisemeMap::default_path())), {}, {}, {}, 0, {},
              {}, {}, {}, {}, o.bootstrap};
   check_poolable(a.log, o.allow_mixed);
@@ -176,6 +176,15 @@ std::string resample_description(const BootstrapOptions& b) {
 }
 
 }  // namespace
+
+void AnalysisOptions::validate() const {
+  if (trials.empty()) throw OptionError("trials", "no trials CSV given");
+  if (bootstrap.replicates < 0)
+    throw OptionError("bootstrap.replicates", "must be >= 0 (0: no intervals), got " + std::to_string(bootstrap.replicates));
+  if (!(cluster_criterion > 0 && cluster_criterion <= 1))
+    throw OptionError("cluster_criterion", "must be in (0, 1], got " + format_number(cluster_criterion));
+  if (output.empty()) throw OptionError("output", "no report folder given");
+}
 
 AnalysisResult run_analysis(const AnalysisOptions& o) {
   const Analysis a = analyse(o);

@@ -153,8 +153,13 @@ std::vector<std::string> experiment_labels(const std::vector<fs::path>& reports)
   return labels;
 }
 
+void ComparisonOptions::validate() const {
+  if (reports.empty()) throw OptionError("reports", "no report directories given");
+  if (output.empty()) throw OptionError("output", "no comparison folder given");
+}
+
 ComparisonResult run_comparison(const ComparisonOptions& o) {
-  if (o.reports.empty()) throw InputError("compare", "no report directories given");
+  o.validate();
   const auto labels = experiment_labels(o.reports);
   std::vector<Experiment> ex;
   for (std::size_t i = 0; i < o.reports.size(); ++i) ex.push_back(load_experiment(o.reports[i], labels[i]));

@@ -49,7 +49,7 @@ std::size_t choose_reference(const std::vector<std::string>& talkers, const std:
     if (it == talkers.end()) {
       std::string list;
       for (const auto& t : talkers) list += (list.empty() ? "" : ", ") + t;
-      throw InputError("--reference", "talker '" + *requested + "' has no test trials (talkers: " + list + ")");
+      throw OptionError("reference", "talker '" + *requested + "' has no test trials (talkers: " + list + ")");
     }
     return static_cast<std::size_t>(it - talkers.begin());
   }

@@ -81,18 +81,17 @@ void check_poolable(const TrialLog& log, bool allow_mixed) {
     for (const auto& [hash, first] : sets)
       list += std::string(list.empty() ? "" : ", ") + (hash.empty() ? "(none: natural video)" : hash) +
               " (first at " + first->source + ":" + std::to_string(first->line) + ")";
-    throw InputError(log.inputs.empty() ? "trials" : log.inputs.front().path.string(),
-                     "talker '" + talker + "' has test trials from " + std::to_string(sets.size()) +
-                         " parameter sets: " + list +
-                         "; analyse them separately, or pass --allow-mixed to pool them");
+    throw OptionError("allow_mixed", "is off and talker '" + talker + "' has test trials from " +
+                                         std::to_string(sets.size()) + " parameter sets: " + list +
+                                         "; analyse them separately, or turn it on to pool them");
   }
   if (first_simulated && first_real)
-    throw InputError(log.inputs.empty() ? "trials" : log.inputs.front().path.string(),
-                     "simulated and real trials are mixed (" + std::to_string(n_simulated) +
+    throw OptionError("allow_mixed", "is off and simulated and real trials are mixed (" +
+                                         std::to_string(n_simulated) +
                          " simulated, first at " + first_simulated->source + ":" +
                          std::to_string(first_simulated->line) + "; " + std::to_string(n_real) +
                          " real, first at " + first_real->source + ":" +
-                         std::to_string(first_real->line) + "); pass --allow-mixed to pool them");
+                         std::to_string(first_real->line) + "); turn it on to pool them");
 }
 
 }  // namespace vl

@@ -63,7 +63,9 @@ TEST(analysis_Trials, RefusesTwoParameterSetsForOneTalker) {
     EXPECT_NE(msg.find("talker 'synthetic'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("1111"), std::string::npos) << msg;
     EXPECT_NE(msg.find("2222"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("--allow-mixed"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("a.csv:2"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("--"), std::string::npos) << msg;  // the library names no command-line flag
+    EXPECT_EQ(dynamic_cast<const OptionError&>(e).field(), "allow_mixed");
   }
   EXPECT_NO_THROW(check_poolable(log, true));
 }

@@ -1,5 +1,7 @@
 #include "visemelab/experiment/simulate.hpp"
 
+#include <map>
+
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/random.hpp"
 #include "visemelab/common/version.hpp"
@@ -52,13 +54,28 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
       if (!options.stimuli.empty()) {
         auto stim = find_stimulus(options.stimuli, trial.word, trial.talker);
         if (!stim)
-          throw InputError("--stimuli", "no clip for word '" + trial.word + "', talker '" + trial.talker + "'");
+          throw OptionError("stimuli", "no clip for word '" + trial.word + "', talker '" + trial.talker + "'");
         resp.stimulus_sha256 = stim->entry->sha256;
         resp.parameter_set_sha256 = stim->entry->parameter_set_sha256;
       }
       out.push_back(StoredTrial{trial, std::move(resp), version});
     }
   }
+  return out;
+}
+
+std::vector<ClassAccuracy> class_accuracy(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
+                                          const ObserverModel& observer) {
+  std::map<std::string, ClassAccuracy> by_talker;
+  for (const auto& r : rows) {
+    if (r.plan.practice || !r.response) continue;
+    ClassAccuracy& a = by_talker[r.plan.talker];
+    a.talker = r.plan.talker;
+    a.correct += initial_class(r.plan.word, lexicon, observer) == initial_class(r.response->response, lexicon, observer);
+    ++a.total;
+  }
+  std::vector<ClassAccuracy> out;
+  for (auto& [talker, a] : by_talker) out.push_back(std::move(a));
   return out;
 }
 

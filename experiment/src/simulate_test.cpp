@@ -115,6 +115,13 @@ TEST_F(SimulateFixture, EmpiricalAccuracyApproachesTheObserver) {
       }
     }
     EXPECT_EQ(total, 12 * 264);
+    // class_accuracy (the summary `visemelab simulate` prints) counts the same trials.
+    const auto summary = class_accuracy(out, *lexicon, obs);
+    ASSERT_EQ(summary.size(), 2u);
+    const ClassAccuracy& mine = summary[std::string(t) == "natural" ? 0 : 1];
+    EXPECT_EQ(mine.talker, t);
+    EXPECT_EQ(mine.correct, static_cast<std::size_t>(correct));
+    EXPECT_EQ(mine.total, static_cast<std::size_t>(total));
     const double expected = obs.expected_accuracy(t, class_counts[t]);
     EXPECT_NEAR(static_cast<double>(correct) / total, expected, 0.03) << t;
   }

@@ -12,7 +12,7 @@ View view_from_name(const std::string& name) {
   if (name == "front") return View::Front;
   if (name == "three-quarter") return View::ThreeQuarter;
   if (name == "side") return View::Side;
-  throw InputError("--view", "unknown view '" + name + "' (front, three-quarter, side)");
+  throw OptionError("view", "unknown view '" + name + "' (front, three-quarter, side)");
 }
 
 std::string view_name(View view) {

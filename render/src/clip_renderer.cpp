@@ -12,6 +12,7 @@
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/phoneme.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/version.hpp"
 #include "visemelab/common/worker_pool.hpp"
@@ -272,6 +273,24 @@ double peak_time_s(const ParameterSet& set, const Segments& segments, std::size_
     offset = offsets[offsets.size() / 2];
   }
   return std::clamp(s.centre_s() + offset, segments.front().start_s, segments.back().end_s);
+}
+
+std::vector<Still> resolve_stills(const ParameterSet& set, const Segments& segments,
+                                  const std::vector<std::string>& names, const std::string& word) {
+  std::vector<Still> stills;
+  for (const std::string& name : names) {
+    if (name == "neutral") {
+      stills.push_back({name, std::nullopt});
+      continue;
+    }
+    const auto phoneme = phoneme_from_arpabet(name);
+    if (!phoneme) throw OptionError("stills", "'" + name + "' is not an ARPAbet phoneme or 'neutral'");
+    const auto first = std::find_if(segments.begin(), segments.end(), [&](const Segment& s) { return s.phoneme == *phoneme; });
+    if (first == segments.end()) throw OptionError("stills", "phoneme '" + name + "' does not occur in '" + word + "'");
+    stills.push_back({std::string(arpabet(*phoneme)),
+                      peak_time_s(set, segments, static_cast<std::size_t>(first - segments.begin()))});
+  }
+  return stills;
 }
 
 Speech silent_speech(const std::string& word, const Segments& segments) {

@@ -170,5 +170,27 @@ TEST(RenderClipPeak, PeakIsTheSegmentCentreWithBaselineOffsets) {
   EXPECT_LE(t, 0.25);
 }
 
+TEST(RenderClipPeak, StillsResolveToPeaksOrNeutralAndNameTheField) {
+  const ParameterSet set = ParameterSet::load(ParameterSet::bundled_path("baseline"));
+  const Segments s = {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::B, 0.15, 0.25}, {Phoneme::IH, 0.25, 0.4},
+                      {Phoneme::B, 0.4, 0.5},    {Phoneme::SIL, 0.5, 0.6}};
+  const auto stills = resolve_stills(set, s, {"neutral", "B", "ih"}, "bib");
+  ASSERT_EQ(stills.size(), 3u);
+  EXPECT_EQ(stills[0].name, "neutral");
+  EXPECT_FALSE(stills[0].time_s);
+  EXPECT_EQ(stills[1].name, "b");  // canonical spelling
+  EXPECT_DOUBLE_EQ(*stills[1].time_s, peak_time_s(set, s, 1));  // the first /b/, not the second
+  EXPECT_DOUBLE_EQ(*stills[2].time_s, peak_time_s(set, s, 2));
+  for (const char* bad : {"xx", "uw"}) {
+    try {
+      resolve_stills(set, s, {bad}, "bib");
+      FAIL() << bad;
+    } catch (const OptionError& e) {
+      EXPECT_EQ(e.field(), "stills");
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vl::render

@@ -1,6 +1,7 @@
 #include "visemelab/stimuli/synthetic_set.hpp"
 
 #include <mutex>
+#include <stdexcept>
 
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
@@ -27,14 +28,6 @@ render::ClipSettings clip_settings(const SyntheticSetOptions& o) {
   s.view = render::view_from_name(o.view);
   s.write_frames = o.write_frames;
   return s;
-}
-
-void validate(const SyntheticSetOptions& o) {
-  if (o.width_px < 16 || o.height_px < 16 || o.width_px > 4096 || o.height_px > 4096 || o.width_px % 2 || o.height_px % 2)
-    throw InputError("--size", "must be WxH with even sides between 16 and 4096 (H.264 with yuv420p), got " +
-                                   std::to_string(o.width_px) + "x" + std::to_string(o.height_px));
-  if (!(o.fps > 0 && o.fps <= 240)) throw InputError("--fps", "must be in (0, 240]");
-  if (o.workers < 1 || o.workers > 16) throw InputError("--workers", "must be 1 to 16");
 }
 
 ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker, const std::string& word) {
@@ -72,10 +65,23 @@ bool reusable(const fs::path& folder, const std::string& word, const ParameterSe
 
 }  // namespace
 
+void SyntheticSetOptions::validate() const {
+  const auto side_ok = [](int px) { return px >= 16 && px <= 4096 && px % 2 == 0; };
+  if (!side_ok(width_px))
+    throw OptionError("width_px", "must be even and between 16 and 4096 (H.264 with yuv420p), got " + std::to_string(width_px));
+  if (!side_ok(height_px))
+    throw OptionError("height_px", "must be even and between 16 and 4096 (H.264 with yuv420p), got " + std::to_string(height_px));
+  if (!(fps > 0 && fps <= 240)) throw OptionError("fps", "must be in (0, 240], got " + std::to_string(fps));
+  render::view_from_name(view);
+  if (workers < 1 || workers > 16) throw OptionError("workers", "must be 1 to 16, got " + std::to_string(workers));
+}
+
 SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
                                        const SyntheticSetOptions& options, const fs::path& out_dir) {
-  validate(options);
-  if (talker.kind != TalkerKind::Synthetic) throw InputError("--talker", "'" + talker.name + "' is not synthetic");
+  options.validate();
+  talker.validate();
+  if (talker.kind != TalkerKind::Synthetic)
+    throw std::invalid_argument("build_synthetic_set: talker '" + talker.name + "' is not synthetic");
   const Stopwatch watch;
   const ParameterSet set = ParameterSet::load(talker.source);
   const render::ClipSettings settings = clip_settings(options);

@@ -24,7 +24,7 @@ TEST(SyntheticSet, RendersHashesAndRerendersOnlyWhatChanged) {
   o.height_px = 120;
   o.quiet = true;
   const std::vector<std::string> words = {"bin", "stew", "fin"};
-  auto r1 = build_synthetic_set(words, parse_talker("baseline=synthetic:" + baseline), o, root);
+  auto r1 = build_synthetic_set(words, TalkerSpec{"baseline", TalkerKind::Synthetic, baseline}, o, root);
   EXPECT_EQ(r1.rendered, 3u);
   EXPECT_EQ(r1.reused, 0u);
 
@@ -41,20 +41,20 @@ TEST(SyntheticSet, RendersHashesAndRerendersOnlyWhatChanged) {
   EXPECT_TRUE(m.verify().empty());
 
   // Same command again: nothing to render.
-  auto r2 = build_synthetic_set(words, parse_talker("baseline=synthetic:" + baseline), o, root);
+  auto r2 = build_synthetic_set(words, TalkerSpec{"baseline", TalkerKind::Synthetic, baseline}, o, root);
   EXPECT_EQ(r2.rendered, 0u);
   EXPECT_EQ(r2.reused, 3u);
 
   // A damaged clip and a new word are rendered; the rest is kept.
   fs::resize_file(root / "stew" / "clip.mp4", 100);
-  auto r3 = build_synthetic_set({"bin", "stew", "fin", "pot"}, parse_talker("baseline=synthetic:" + baseline), o, root);
+  auto r3 = build_synthetic_set({"bin", "stew", "fin", "pot"}, TalkerSpec{"baseline", TalkerKind::Synthetic, baseline}, o, root);
   EXPECT_EQ(r3.rendered, 2u);
   EXPECT_EQ(r3.reused, 2u);
   EXPECT_TRUE(StimulusManifest::load(root).verify().empty());
 
   // A changed parameter set re-renders everything; a word that left the list leaves the manifest.
   ParameterSet revised = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/revised.json");
-  auto r4 = build_synthetic_set({"bin", "fin"}, parse_talker("baseline=synthetic:" + revised.source_path().string()), o, root);
+  auto r4 = build_synthetic_set({"bin", "fin"}, TalkerSpec{"baseline", TalkerKind::Synthetic, revised.source_path()}, o, root);
   EXPECT_EQ(r4.rendered, 2u);
   StimulusManifest m4 = StimulusManifest::load(root);
   EXPECT_EQ(m4.entries().size(), 2u);
@@ -68,10 +68,27 @@ TEST(SyntheticSet, BadOptionsAndFilesAreNamed) {
   o.quiet = true;
   o.width_px = 641;
   const fs::path root = fs::temp_directory_path() / "vl_synth_bad";
-  EXPECT_THROW(build_synthetic_set({"bin"}, parse_talker("b=synthetic:/nonexistent.json"), o, root), InputError);
-  o.width_px = 640;
   try {
-    build_synthetic_set({"bin"}, parse_talker("b=synthetic:/nonexistent.json"), o, root);
+    build_synthetic_set({"bin"}, TalkerSpec{"b", TalkerKind::Synthetic, "/nonexistent.json"}, o, root);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "width_px");  // the field, not a command-line flag
+    EXPECT_STREQ(e.what(), "width_px: must be even and between 16 and 4096 (H.264 with yuv420p), got 641");
+  }
+  o.width_px = 640;
+  o.view = "top";
+  EXPECT_THROW(o.validate(), OptionError);
+  o.view = "front";
+  o.workers = 0;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "workers");
+  }
+  o.workers = 1;
+  try {
+    build_synthetic_set({"bin"}, TalkerSpec{"b", TalkerKind::Synthetic, "/nonexistent.json"}, o, root);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent.json"), std::string::npos);

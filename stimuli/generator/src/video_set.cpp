@@ -40,6 +40,7 @@ std::filesystem::path find_recording(const std::filesystem::path& folder, const 
 
 VideoSetReport build_video_set(const std::vector<std::string>& words, const TalkerSpec& talker,
                                const VideoSetOptions& options, const std::filesystem::path& out_dir) {
+  talker.validate();
   if (!std::filesystem::is_directory(talker.source))
     throw InputError(talker.source.string(), "recordings folder of talker '" + talker.name + "' does not exist");
   VideoSetReport report;
@@ -80,10 +81,15 @@ VideoSetReport build_video_set(const std::vector<std::string>& words, const Talk
   std::string message;
   for (const auto& p : problems) message += "\n  " + p;
   if (!report.missing_words.empty() && !options.allow_missing) {
-    message += "\n  no recording in " + talker.source.string() + " for " + std::to_string(report.missing_words.size()) +
-               " word(s):";
-    for (const auto& w : report.missing_words) message += " " + w;
-    message += "\n  (give --allow-missing to build the set without them)";
+    std::string missing = "no recording in " + talker.source.string() + " for " +
+                          std::to_string(report.missing_words.size()) + " word(s):";
+    for (const auto& w : report.missing_words) missing += " " + w;
+    // Only missing words: allow_missing would build the set, so the error names that option.
+    if (problems.empty())
+      throw OptionError("allow_missing", "is off and there is " + missing +
+                                             "; stimulus set refused, nothing written (turn it on to build the set "
+                                             "without those words)");
+    message += "\n  " + missing;
   }
   if (!message.empty()) throw InputError(talker.source.string(), "stimulus set refused, nothing written:" + message);
 

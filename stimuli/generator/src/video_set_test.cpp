@@ -40,7 +40,7 @@ class VideoSet : public ::testing::Test {
 TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
   VideoSetOptions o;
   o.quiet = true;
-  auto report = build_video_set({"bin", "fin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  auto report = build_video_set({"bin", "fin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   EXPECT_EQ(report.clips, 2u);
   StimulusManifest m = StimulusManifest::load(root / "set");
   const ManifestEntry* bin = m.find("bin", "natural");
@@ -60,7 +60,7 @@ TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
   VideoSetOptions o;
   o.quiet = true;
   try {
-    build_video_set({"bin", "fin", "pot", "stew", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o,
+    build_video_set({"bin", "fin", "pot", "stew", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o,
                     root / "set");
     FAIL() << "set accepted";
   } catch (const InputError& e) {
@@ -71,11 +71,20 @@ TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
     EXPECT_EQ(msg.find("bin.mp4"), std::string::npos) << msg;
   }
   EXPECT_FALSE(fs::exists(root / "set"));  // nothing written
-  // --allow-missing tolerates the missing word, never the broken files.
+  // Missing words alone: the error names the option that would build the set.
+  try {
+    build_video_set({"bin", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
+    FAIL() << "set accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "allow_missing");
+    EXPECT_NE(std::string(e.what()).find("1 word(s): thin"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "set"));
+  // allow_missing tolerates the missing word, never the broken files.
   o.allow_missing = true;
-  EXPECT_THROW(build_video_set({"bin", "pot", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set"),
+  EXPECT_THROW(build_video_set({"bin", "pot", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set"),
                InputError);
-  auto report = build_video_set({"bin", "fin", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  auto report = build_video_set({"bin", "fin", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   EXPECT_EQ(report.clips, 2u);
   EXPECT_EQ(report.missing_words, std::vector<std::string>{"thin"});
 }
@@ -84,19 +93,26 @@ TEST_F(VideoSet, CopyPutsClipsInsideTheSet) {
   VideoSetOptions o;
   o.quiet = true;
   o.copy = true;
-  build_video_set({"bin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  build_video_set({"bin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   StimulusManifest m = StimulusManifest::load(root / "set");
   EXPECT_EQ(m.find("bin", "natural")->clip, fs::path("bin/bin.mp4"));
   EXPECT_TRUE(m.verify().empty());
 }
 
-TEST(Talker, ParsesAndRefuses) {
-  auto t = parse_talker("baseline=synthetic:data/parameter_sets/baseline.json");
-  EXPECT_EQ(t.name, "baseline");
-  EXPECT_EQ(t.kind, TalkerKind::Synthetic);
-  EXPECT_THROW(parse_talker("baseline"), InputError);
-  EXPECT_THROW(parse_talker("x=audio:foo"), InputError);
-  EXPECT_THROW(parse_talker("=video:foo"), InputError);
+TEST(Talker, ValidateNamesTheField) {
+  EXPECT_NO_THROW((TalkerSpec{"baseline", TalkerKind::Synthetic, "baseline.json"}.validate()));
+  try {
+    TalkerSpec{"two words", TalkerKind::Video, "rec"}.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "name");
+  }
+  try {
+    TalkerSpec{"natural", TalkerKind::Video, ""}.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "source");
+  }
 }
 
 }  // namespace

@@ -29,6 +29,10 @@ struct AnalysisOptions {
   bool allow_mixed = false;
   double cluster_criterion = 0.75;  ///< for visemes_from_<talker>.json
   std::filesystem::path output;
+
+  /// Throws OptionError naming the field: at least one trials file, replicates >= 0,
+  /// cluster_criterion in (0, 1], an output folder.
+  void validate() const;
 };
 
 struct AnalysisResult {

@@ -18,6 +18,9 @@ namespace vl {
 struct ComparisonOptions {
   std::vector<std::filesystem::path> reports;
   std::filesystem::path output;
+
+  /// Throws OptionError naming the field: at least one report, an output folder.
+  void validate() const;
 };
 
 struct ComparisonResult {

@@ -7,8 +7,8 @@
 //                rows without trials for either talker are left out too)
 //   ratio      = candidate p_viseme_correct / reference p_viseme_correct
 //   difference = reference p_viseme_correct - candidate p_viseme_correct
-// The reference is --reference, else a talker named "natural", else the first talker in
-// alphabetical order; the candidate is the first other talker in alphabetical order.
+// The reference is the one requested (AnalysisOptions::reference), else a talker named
+// "natural", else the first talker in alphabetical order; the candidate is the first other talker in alphabetical order.
 //
 //   auto est = vl::estimate(vl::tabulate(scored, map), reference);
 //   double r = est.versus_reference[candidate].r;
@@ -25,7 +25,7 @@ namespace vl {
 /// or either side has no variance.
 double pearson_r(const ConfusionMatrix& reference, const ConfusionMatrix& candidate);
 
-/// Index into `talkers` (sorted). Throws InputError if `requested` names no talker.
+/// Index into `talkers` (sorted). Throws OptionError("reference") if `requested` names no talker.
 std::size_t choose_reference(const std::vector<std::string>& talkers, const std::optional<std::string>& requested);
 /// The first talker other than the reference, or nullopt for a single-talker analysis.
 std::optional<std::size_t> choose_candidate(const std::vector<std::string>& talkers, std::size_t reference);

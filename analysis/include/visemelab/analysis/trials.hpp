@@ -6,7 +6,7 @@
 // present). Several files are concatenated in the order given.
 //
 //   vl::TrialLog log = vl::load_trials({"exp1.csv", "exp1_day2.csv"});
-//   vl::check_poolable(log, /*allow_mixed=*/false);   // throws InputError on a mix
+//   vl::check_poolable(log, /*allow_mixed=*/false);   // throws OptionError("allow_mixed") on a mix
 #pragma once
 #include <filesystem>
 #include <string>
@@ -39,7 +39,7 @@ const std::vector<std::string>& required_trial_columns();
 /// missing column or a practice/simulated value other than 1 or 0.
 TrialLog load_trials(const std::vector<std::filesystem::path>& paths);
 
-/// Throws InputError unless every test (non-practice) trial of a talker comes from one
+/// Throws OptionError("allow_mixed", ...) naming the rows, unless every test (non-practice) trial of a talker comes from one
 /// parameter set and the rows are all simulated or all real. `allow_mixed` skips both checks.
 void check_poolable(const TrialLog& log, bool allow_mixed);
 

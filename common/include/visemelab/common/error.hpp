@@ -33,6 +33,16 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// A bad value in an options struct, found by its validate(). Names the field as the struct
+/// spells it ("fps", "workers"), never a command-line flag: the CLI maps fields to the flags
+/// that set them (app/option_flags.hpp). Message "<field>: <problem>".
+///   if (workers < 1) throw vl::OptionError("workers", "must be 1 to 16, got 0");
+class OptionError : public InputError {
+ public:
+  OptionError(const std::string& field, const std::string& problem) : InputError(field, problem) {}
+  const std::string& field() const { return where().source; }
+};
+
 /// Exit code the CLI uses for bad input (InputError).
 inline constexpr int kExitBadInput = 2;
 

@@ -33,13 +33,26 @@ struct SimulateOptions {
   std::span<const StimulusManifest> stimuli = {};
 };
 
+/// Test trials of one talker whose response's initial class is the stimulus's.
+struct ClassAccuracy {
+  std::string talker;
+  std::size_t correct = 0, total = 0;
+  double proportion() const { return total ? static_cast<double>(correct) / static_cast<double>(total) : 0.0; }
+};
+
 /// Index into observer.class_names() of a word's initial class; throws InputError if the word
 /// is not in the lexicon.
 std::size_t initial_class(std::string_view word, const Lexicon& lexicon, const ObserverModel& observer);
 
-/// Simulated trials (practice included) for these participants, in plan order.
+/// Simulated trials (practice included) for these participants, in plan order. A trial without a
+/// clip in `options.stimuli` (when given) is OptionError("stimuli", ...).
 std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std::string>& participants,
                                          const ObserverModel& observer, const Lexicon& lexicon,
                                          const SimulateOptions& options = {});
+
+/// Initial-class accuracy of the answered test trials per talker (sorted by talker): what a
+/// simulation run reports, and what the observer's matrix should give back on average.
+std::vector<ClassAccuracy> class_accuracy(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
+                                          const ObserverModel& observer);
 
 }  // namespace vl

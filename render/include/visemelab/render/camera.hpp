@@ -18,7 +18,7 @@ namespace vl::render {
 
 enum class View { Front, ThreeQuarter, Side };
 
-/// "front", "three-quarter" or "side"; anything else is InputError("--view", ...).
+/// "front", "three-quarter" or "side"; anything else is OptionError("view", ...).
 View view_from_name(const std::string& name);
 std::string view_name(View view);
 std::vector<std::string> view_names();

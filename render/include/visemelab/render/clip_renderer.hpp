@@ -21,6 +21,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -98,6 +99,18 @@ class ClipRenderer {
 /// The Cohen–Massaro peak of segment `index`: its centre plus the median peak offset of the
 /// phoneme's definitions (the moment a still of that phoneme shows).
 double peak_time_s(const ParameterSet& set, const Segments& segments, std::size_t index);
+
+/// A still picture asked for beside a clip: a phoneme's peak, or the neutral face.
+struct Still {
+  std::string name;               ///< ARPAbet phoneme ("aa") or "neutral"
+  std::optional<double> time_s;   ///< peak_time_s of the phoneme's first segment; none: neutral
+};
+
+/// Resolves still names against the utterance before any rendering, so a bad name costs no
+/// clip. Throws OptionError("stills", ...) for a name that is neither an ARPAbet phoneme nor
+/// "neutral", or a phoneme that does not occur in the segments (`word` names the utterance).
+std::vector<Still> resolve_stills(const ParameterSet& set, const Segments& segments,
+                                  const std::vector<std::string>& names, const std::string& word);
 
 /// Silent audio (22050 Hz) as long as the segments, for clips rendered from a segments file.
 Speech silent_speech(const std::string& word, const Segments& segments);

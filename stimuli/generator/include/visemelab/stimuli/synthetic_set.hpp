@@ -13,7 +13,7 @@
 // words from a shared counter (espeak-ng calls are serialised inside vl_speech).
 //
 //   vl::SyntheticSetOptions o;               // 640x480, 30 fps, front, 2 workers
-//   auto r = vl::build_synthetic_set(words, vl::parse_talker("baseline=synthetic:baseline.json"), o, "stim/baseline");
+//   auto r = vl::build_synthetic_set(words, vl::TalkerSpec{"baseline", vl::TalkerKind::Synthetic, "baseline.json"}, o, "stim/baseline");
 //   r.rendered; r.reused;
 #pragma once
 #include <filesystem>
@@ -32,6 +32,10 @@ struct SyntheticSetOptions {
   int workers = 2;             ///< render threads (one GL context each)
   bool write_frames = false;   ///< also keep DIR/<word>/frames/*.png (slow: PNG encoding)
   bool quiet = false;          ///< no progress on stderr
+
+  /// Throws OptionError naming the field: sides even and within [16, 4096] (H.264 with
+  /// yuv420p), fps in (0, 240], a known view, workers 1 to 16.
+  void validate() const;
 };
 
 struct SyntheticSetReport {
@@ -42,8 +46,9 @@ struct SyntheticSetReport {
   double wall_s = 0.0;             ///< wall time of this run
 };
 
-/// Throws InputError naming the parameter-set file, a bad option, or a word that cannot be
-/// synthesised; clips finished before the error stay in the manifest.
+/// Throws OptionError for a bad option or talker field, InputError naming the parameter-set file
+/// or a word that cannot be synthesised; clips finished before the error stay in the manifest.
+/// `talker` must be synthetic (std::invalid_argument otherwise).
 SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
                                        const SyntheticSetOptions& options, const std::filesystem::path& out_dir);
 

@@ -1,8 +1,9 @@
-// A talker of a stimulus set, as given on the command line:
-//   NAME=synthetic:PARAMS.json   the head driven by a parameter set
-//   NAME=video:FOLDER            the lab's own recordings, one file per word (bin.mp4, bin.mov…)
+// A talker of a stimulus set: the synthetic head driven by a parameter set, or the lab's own
+// recordings, one file per word (bin.mp4, bin.mov...). The command line spells it
+// NAME=synthetic:PARAMS.json or NAME=video:FOLDER (parsed in app/talker_option.hpp).
 //
-//   vl::TalkerSpec t = vl::parse_talker("natural=video:/lab/recordings");
+//   vl::TalkerSpec t{"natural", vl::TalkerKind::Video, "/lab/recordings"};
+//   t.validate();
 #pragma once
 #include <filesystem>
 #include <string>
@@ -15,9 +16,10 @@ struct TalkerSpec {
   std::string name;               ///< written to the manifest's talker column
   TalkerKind kind = TalkerKind::Synthetic;
   std::filesystem::path source;   ///< parameter-set file or recordings folder
-};
 
-/// Throws InputError("--talker", ...) naming what is wrong with the text.
-TalkerSpec parse_talker(const std::string& text);
+  /// Throws OptionError naming the field: `name` must be non-empty, without spaces, commas,
+  /// quotes or '/' (it is a CSV field and a folder name); `source` must be given.
+  void validate() const;
+};
 
 }  // namespace vl

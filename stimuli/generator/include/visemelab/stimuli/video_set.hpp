@@ -6,10 +6,10 @@
 // or an audio stream, or that fails to decode, is a problem named by file; words without a
 // recording are listed. Unless every word is present and sound (or allow_missing is set, which
 // tolerates missing words but never broken files), nothing is written and InputError lists
-// everything. Clips are referenced in place (manifest paths relative to DIR) or copied into DIR.
+// everything (OptionError naming allow_missing when missing words are the only problem). Clips are referenced in place (manifest paths relative to DIR) or copied into DIR.
 //
 //   vl::VideoSetOptions o;  o.copy = true;
-//   vl::build_video_set(words, vl::parse_talker("natural=video:/lab/rec"), o, "stimuli/natural");
+//   vl::build_video_set(words, {"natural", vl::TalkerKind::Video, "/lab/rec"}, o, "stimuli/natural");
 #pragma once
 #include <filesystem>
 #include <string>
