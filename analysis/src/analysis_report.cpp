@@ -36,15 +36,6 @@ namespace {
 std::string num(double v) { return std::isnan(v) ? std::string{} : format_number(v); }
 Json json_num(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
 
-void write_csv(const fs::path& path, const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows) {
-  AtomicFile out(path);
-  CsvWriter w(out.stream());
-  w.row(header);
-  for (const auto& r : rows) w.row(r);
-  out.commit();
-}
-
 std::string upper(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -186,57 +177,94 @@ void AnalysisOptions::validate() const {
   if (output.empty()) throw OptionError("output", "no report folder given");
 }
 
-AnalysisResult run_analysis(const AnalysisOptions& o) {
-  const Analysis a = analyse(o);
-  const auto& talkers = a.set.talkers;
-  const auto labels = class_labels(a.map);
-  const std::size_t k = a.map.classes().size();
-  fs::create_directories(o.output);
+namespace {
 
+/// A CSV file of the report: its name in the REPORT folder, header and rows.
+struct CsvFile {
+  std::string name;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// Everything the REPORT folder holds, computed from the Analysis before any file is written
+/// (only report.html is composed at write time: it embeds the PNGs the plots write).
+struct Report {
   std::vector<TalkerIntervals> talker_ci;
   std::vector<PairIntervals> pair_ci;
   std::vector<TalkerInformation> info;
-  std::vector<std::size_t> unscorable_per_talker(talkers.size(), 0);
+  std::vector<std::size_t> unscorable_per_talker;
+  std::size_t n_simulated = 0, n_test = 0;
+  PairEstimate main_pair{std::nan(""), std::nan(""), std::nan("")};
+  std::vector<CsvFile> csvs;  ///< in write order
+  CsvFile per_viseme, unscorable, information_transfer;
+  Json unscorable_json = Json::array();
+  std::vector<std::pair<std::string, VisemeMap>> derived_maps;  ///< file name, map
+  std::vector<std::pair<std::string, Clustering>> clusterings;  ///< talker, clustering
+  Json derived = Json::object();
+  std::vector<BubblePanel> panels;
+  BarChart bars;
+  Json summary;
+};
+
+/// Intervals, information transfer and counts per talker.
+void add_estimates(const Analysis& a, Report& r) {
+  const auto& talkers = a.set.talkers;
+  r.unscorable_per_talker.assign(talkers.size(), 0);
   for (std::size_t t = 0; t < talkers.size(); ++t) {
-    talker_ci.push_back(talker_intervals(a, t));
-    pair_ci.push_back(pair_intervals(a, t));
-    info.push_back(information(a, t));
+    r.talker_ci.push_back(talker_intervals(a, t));
+    r.pair_ci.push_back(pair_intervals(a, t));
+    r.info.push_back(information(a, t));
   }
   for (const auto& u : a.set.unscorable)
-    if (auto t = a.set.talker_index(a.log.trials[u.trial].talker)) ++unscorable_per_talker[*t];
+    if (auto t = a.set.talker_index(a.log.trials[u.trial].talker)) ++r.unscorable_per_talker[*t];
+  for (const Trial& t : a.log.trials)
+    if (!t.practice) ++r.n_test, r.n_simulated += t.simulated ? 1 : 0;
+  if (a.candidate) r.main_pair = a.point.versus_reference[*a.candidate];
+}
 
-  // Confusion matrices, viseme-level and phoneme-level.
+/// Confusion matrices (viseme and phoneme level) and the per-viseme table.
+void add_confusion_tables(const Analysis& a, Report& r) {
+  const auto& talkers = a.set.talkers;
+  const auto labels = class_labels(a.map);
   std::vector<std::string> consonant_labels;
   for (Phoneme p : consonants()) consonant_labels.emplace_back(arpabet(p));
   const std::vector<std::string> header{"talker", "stimulus", "response", "count", "row_total", "proportion"};
   for (std::size_t t = 0; t < talkers.size(); ++t) {
-    write_csv(o.output / ("confusion_" + file_safe(talkers[t]) + ".csv"), header,
-              confusion_rows(talkers[t], a.tables[t].visemes, labels, labels));
-    write_csv(o.output / ("confusion_phonemes_" + file_safe(talkers[t]) + ".csv"), header,
-              confusion_rows(talkers[t], phoneme_confusion(a.set, t), consonant_labels, consonant_labels));
+    r.csvs.push_back({"confusion_" + file_safe(talkers[t]) + ".csv", header,
+                      confusion_rows(talkers[t], a.tables[t].visemes, labels, labels)});
+    r.csvs.push_back({"confusion_phonemes_" + file_safe(talkers[t]) + ".csv", header,
+                      confusion_rows(talkers[t], phoneme_confusion(a.set, t), consonant_labels, consonant_labels)});
   }
-
-  // Per viseme class.
-  std::vector<std::vector<std::string>> per_viseme;
+  r.per_viseme = {"per_viseme.csv",
+                  {"talker", "viseme_class", "phonemes", "n_trials", "n_correct", "p_correct", "ci95_low", "ci95_high"},
+                  {}};
   for (std::size_t t : a.display_order)
-    for (std::size_t c = 0; c < k; ++c) {
+    for (std::size_t c = 0; c < a.map.classes().size(); ++c) {
       const ConfusionMatrix& m = a.tables[t].visemes;
-      per_viseme.push_back({talkers[t], a.map.classes()[c].name, labels[c], num(m.row_total(c)), num(m.count(c, c)),
-                            num(a.point.talkers[t].p_class_correct[c]), num(talker_ci[t].per_class[c].low),
-                            num(talker_ci[t].per_class[c].high)});
+      r.per_viseme.rows.push_back({talkers[t], a.map.classes()[c].name, labels[c], num(m.row_total(c)),
+                                   num(m.count(c, c)), num(a.point.talkers[t].p_class_correct[c]),
+                                   num(r.talker_ci[t].per_class[c].low), num(r.talker_ci[t].per_class[c].high)});
     }
-  write_csv(o.output / "per_viseme.csv",
-            {"talker", "viseme_class", "phonemes", "n_trials", "n_correct", "p_correct", "ci95_low", "ci95_high"},
-            per_viseme);
+  r.csvs.push_back(r.per_viseme);
+}
 
-  // Per participant and per word: the same tabulation with a one-hot weight.
+/// Per participant and per word: the same tabulation with a one-hot weight.
+void add_rate_tables(const Analysis& a, Report& r) {
+  const auto& talkers = a.set.talkers;
   auto rates_row = [](const TalkerTables& tt) {
     return std::vector<std::string>{num(tt.n_trials), num(tt.viseme_correct), num(tt.viseme_correct / tt.n_trials),
                                     num(tt.phoneme_correct / tt.n_trials), num(tt.word_correct / tt.n_trials)};
   };
+  const std::vector<std::string> rate_header{"n_trials", "n_viseme_correct", "p_viseme_correct", "p_phoneme_correct",
+                                             "p_word_correct"};
+  auto with = [&](std::vector<std::string> head) {
+    head.insert(head.end(), rate_header.begin(), rate_header.end());
+    return head;
+  };
+  CsvFile per_participant{"per_participant.csv", with({"participant", "group", "talker"}), {}};
+  CsvFile per_word{"per_word.csv", with({"word", "talker", "initial_phoneme", "viseme_class"}), {}};
   std::map<std::size_t, std::string> group_of;
   for (const auto& s : a.set.scored) group_of.emplace(s.participant, a.log.trials[s.trial].group);
-  std::vector<std::vector<std::string>> per_participant, per_word;
   for (std::size_t p = 0; p < a.set.participants.size(); ++p) {
     std::vector<double> w(a.set.participants.size(), 0.0);
     w[p] = 1;
@@ -245,7 +273,7 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
       if (tables[t].n_trials == 0) continue;
       std::vector<std::string> row{a.set.participants[p], group_of[p], talkers[t]};
       for (auto& v : rates_row(tables[t])) row.push_back(v);
-      per_participant.push_back(row);
+      per_participant.rows.push_back(row);
     }
   }
   std::map<std::size_t, const ScoredTrial*> first_of_word;
@@ -259,85 +287,76 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
       std::vector<std::string> row{a.set.words[word], talkers[t], std::string(arpabet(s->stimulus_phoneme)),
                                    a.map.classes()[s->stimulus_class].name};
       for (auto& v : rates_row(tables[t])) row.push_back(v);
-      per_word.push_back(row);
+      per_word.rows.push_back(row);
     }
   }
-  const std::vector<std::string> rate_header{"n_trials", "n_viseme_correct", "p_viseme_correct", "p_phoneme_correct",
-                                             "p_word_correct"};
-  auto with = [&](std::vector<std::string> head) {
-    head.insert(head.end(), rate_header.begin(), rate_header.end());
-    return head;
-  };
-  write_csv(o.output / "per_participant.csv", with({"participant", "group", "talker"}), per_participant);
-  write_csv(o.output / "per_word.csv", with({"word", "talker", "initial_phoneme", "viseme_class"}), per_word);
+  r.csvs.push_back(std::move(per_participant));
+  r.csvs.push_back(std::move(per_word));
+}
 
-  // Unscorable rows.
-  std::vector<std::vector<std::string>> unscorable;
-  Json unscorable_json = Json::array();
+/// Unscorable rows and information transfer.
+void add_unscorable_and_information(const Analysis& a, Report& r) {
+  r.unscorable = {"unscorable.csv", {"source", "line", "participant", "session", "talker", "word", "response", "reason"}, {}};
   for (const auto& u : a.set.unscorable) {
     const Trial& t = a.log.trials[u.trial];
-    unscorable.push_back({t.source, std::to_string(t.line), t.participant, t.session, t.talker, t.word, t.response, u.reason});
-    unscorable_json.push_back({{"source", t.source}, {"line", t.line}, {"participant", t.participant},
-                               {"talker", t.talker}, {"word", t.word}, {"response", t.response}, {"reason", u.reason}});
+    r.unscorable.rows.push_back(
+        {t.source, std::to_string(t.line), t.participant, t.session, t.talker, t.word, t.response, u.reason});
+    r.unscorable_json.push_back({{"source", t.source}, {"line", t.line}, {"participant", t.participant},
+                                 {"talker", t.talker}, {"word", t.word}, {"response", t.response}, {"reason", u.reason}});
   }
-  write_csv(o.output / "unscorable.csv",
-            {"source", "line", "participant", "session", "talker", "word", "response", "reason"}, unscorable);
-
-  // Information transfer.
-  std::vector<std::vector<std::string>> info_rows;
+  r.csvs.push_back(r.unscorable);
+  r.information_transfer = {"information_transfer.csv",
+                            {"talker", "measure", "transmitted_bits", "stimulus_entropy_bits", "relative"}, {}};
   for (std::size_t t : a.display_order)
-    for (const auto& [measure, it] : info[t].measures)
-      info_rows.push_back({talkers[t], measure, num(it.transmitted_bits), num(it.stimulus_entropy_bits), num(it.relative)});
-  write_csv(o.output / "information_transfer.csv",
-            {"talker", "measure", "transmitted_bits", "stimulus_entropy_bits", "relative"}, info_rows);
+    for (const auto& [measure, it] : r.info[t].measures)
+      r.information_transfer.rows.push_back({a.set.talkers[t], measure, num(it.transmitted_bits),
+                                             num(it.stimulus_entropy_bits), num(it.relative)});
+  r.csvs.push_back(r.information_transfer);
+}
 
-  // Viseme classes from each talker's confusions.
-  Json derived = Json::object();
-  std::vector<std::pair<std::string, Clustering>> clusterings;
+/// Viseme classes from each talker's confusions, and the figures' data.
+void add_derived_and_figures(const Analysis& a, const AnalysisOptions& o, Report& r) {
+  const auto& talkers = a.set.talkers;
   for (std::size_t t : a.display_order) {
     Clustering c = cluster_visemes(phoneme_confusion(a.set, t), o.cluster_criterion);
     const std::string file = "visemes_from_" + file_safe(talkers[t]) + ".json";
-    VisemeMap::from_classes(talkers[t] + "-data",
-                            "visemelab analyze: hierarchical clustering of talker '" + talkers[t] +
-                                "' consonant confusions, criterion " + format_number(o.cluster_criterion) +
-                                " within-class responses (" + software_version() + ")",
-                            c.classes)
-        .save(o.output / file);
+    r.derived_maps.emplace_back(
+        file, VisemeMap::from_classes(talkers[t] + "-data",
+                                      "visemelab analyze: hierarchical clustering of talker '" + talkers[t] +
+                                          "' consonant confusions, criterion " + format_number(o.cluster_criterion) +
+                                          " within-class responses (" + software_version() + ")",
+                                      c.classes));
     Json classes = Json::array();
     for (std::size_t i = 0; i < c.classes.size(); ++i)
       classes.push_back({{"phonemes", c.classes[i].name}, {"within", json_num(c.within[i])}});
-    derived[talkers[t]] = {{"path", file}, {"criterion", o.cluster_criterion}, {"classes", classes}};
-    clusterings.emplace_back(talkers[t], std::move(c));
+    r.derived[talkers[t]] = {{"path", file}, {"criterion", o.cluster_criterion}, {"classes", classes}};
+    r.clusterings.emplace_back(talkers[t], std::move(c));
   }
-
-  // Figures.
-  std::vector<BubblePanel> panels;
   for (std::size_t t : a.display_order)
-    panels.push_back({talkers[t] + (t == a.reference ? " (reference)" : "") + ": " +
-                          plot::fixed(a.point.talkers[t].p_viseme_correct) + " correct, n = " +
-                          num(a.tables[t].n_trials),
-                      a.tables[t].visemes});
-  write_bubble_plot(o.output / "bubbles", panels, labels);
-  BarChart bars{"Viseme accuracy by stimulus class (95% bootstrap intervals)", "proportion viseme-correct", labels, {}, 0, 1};
-  for (std::size_t t : a.display_order)
-    bars.series.push_back({talkers[t], a.point.talkers[t].p_class_correct, {}, {}});
+    r.panels.push_back({talkers[t] + (t == a.reference ? " (reference)" : "") + ": " +
+                            plot::fixed(a.point.talkers[t].p_viseme_correct) + " correct, n = " +
+                            num(a.tables[t].n_trials),
+                        a.tables[t].visemes});
+  r.bars = {"Viseme accuracy by stimulus class (95% bootstrap intervals)", "proportion viseme-correct",
+            class_labels(a.map), {}, 0, 1};
+  for (std::size_t t : a.display_order) r.bars.series.push_back({talkers[t], a.point.talkers[t].p_class_correct, {}, {}});
   for (std::size_t s = 0; s < a.display_order.size(); ++s)
-    for (const Interval& i : talker_ci[a.display_order[s]].per_class) {
-      bars.series[s].low.push_back(i.low);
-      bars.series[s].high.push_back(i.high);
+    for (const Interval& i : r.talker_ci[a.display_order[s]].per_class) {
+      r.bars.series[s].low.push_back(i.low);
+      r.bars.series[s].high.push_back(i.high);
     }
-  write_bar_chart(o.output / "per_viseme_accuracy", bars);
+}
 
-  // summary.json.
-  std::size_t n_simulated = 0, n_test = 0;
-  for (const Trial& t : a.log.trials)
-    if (!t.practice) ++n_test, n_simulated += t.simulated ? 1 : 0;
+/// summary.json (docs/formats.md §8).
+Json summary_of(const Analysis& a, const AnalysisOptions& o, const Report& r) {
+  const auto& talkers = a.set.talkers;
+  const PairEstimate& main_pair = r.main_pair;
+  const auto& pair_ci = r.pair_ci;
+  const auto& talker_ci = r.talker_ci;
   Json summary;
   summary["format"] = "visemelab.analysis-summary.v1";
   summary["reference"] = talkers[a.reference];
   summary["candidate"] = a.candidate ? Json(talkers[*a.candidate]) : Json(nullptr);
-  const PairEstimate none_pair{std::nan(""), std::nan(""), std::nan("")};
-  const PairEstimate& main_pair = a.candidate ? a.point.versus_reference[*a.candidate] : none_pair;
   summary["r"] = json_num(main_pair.r);
   summary["ratio"] = json_num(main_pair.ratio);
   summary["difference"] = json_num(main_pair.difference);
@@ -351,18 +370,18 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
   for (std::size_t t : a.display_order) {
     const TalkerEstimate& e = a.point.talkers[t];
     Json it = Json::object();
-    for (const auto& [measure, v] : info[t].measures)
+    for (const auto& [measure, v] : r.info[t].measures)
       it[measure] = {{"transmitted_bits", json_num(v.transmitted_bits)},
                      {"stimulus_entropy_bits", json_num(v.stimulus_entropy_bits)},
                      {"relative", json_num(v.relative)}};
     Json per_class = Json::object();
-    for (std::size_t c = 0; c < k; ++c)
+    for (std::size_t c = 0; c < a.map.classes().size(); ++c)
       per_class[a.map.classes()[c].name] = {{"n_trials", a.tables[t].visemes.row_total(c)},
                                             {"p_correct", json_num(e.p_class_correct[c])},
                                             {"ci95", ci_json(talker_ci[t].per_class[c])}};
     talkers_json[talkers[t]] = {
         {"n_trials", e.n_trials},
-        {"n_unscorable", unscorable_per_talker[t]},
+        {"n_unscorable", r.unscorable_per_talker[t]},
         {"p_viseme_correct", json_num(e.p_viseme_correct)},
         {"p_phoneme_correct", json_num(e.p_phoneme_correct)},
         {"p_word_correct", json_num(e.p_word_correct)},
@@ -394,26 +413,33 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
   summary["viseme_map"] = {{"name", a.map.name()}, {"path", o.visemes.value_or(VisemeMap::default_path()).string()},
                            {"sha256", a.map.sha256()}};
   summary["lexicon"] = {{"path", a.lexicon_path}, {"sha256", a.lexicon_sha256}};
-  summary["simulated"] = n_simulated > 0;
-  summary["n_simulated_trials"] = n_simulated;
-  summary["n_test_trials"] = n_test;
+  summary["simulated"] = r.n_simulated > 0;
+  summary["n_simulated_trials"] = r.n_simulated;
+  summary["n_test_trials"] = r.n_test;
   summary["n_scored"] = a.set.scored.size();
   summary["n_practice_left_out"] = a.set.practice_trials;
   summary["n_unscorable"] = a.set.unscorable.size();
-  summary["unscorable"] = unscorable_json;
+  summary["unscorable"] = r.unscorable_json;
   summary["bootstrap"] = {{"replicates", a.boot_options.replicates},
                           {"seed", a.boot_options.seed},
                           {"resample", resample_description(a.boot_options)},
                           {"interval", "percentile 2.5%-97.5%"},
                           {"rng", "std::mt19937_64, rejection-sampled indices"}};
-  summary["derived_visemes"] = derived;
+  summary["derived_visemes"] = r.derived;
   Json inputs = Json::array();
   for (const auto& in : a.log.inputs) inputs.push_back({{"path", in.path.string()}, {"sha256", in.sha256}});
   summary["inputs"] = inputs;
   summary["software_version"] = software_version();
-  write_file_atomically(o.output / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
 
-  // report.html.
+/// report.html's body; reads the PNGs write_report has just written, to embed them.
+std::string page_body(const Analysis& a, const AnalysisOptions& o, const Report& r) {
+  const auto& talkers = a.set.talkers;
+  const auto& talker_ci = r.talker_ci;
+  const auto& pair_ci = r.pair_ci;
+  const PairEstimate& main_pair = r.main_pair;
+  const std::size_t n_simulated = r.n_simulated, n_test = r.n_test;
   std::string body = "<h1>Viseme confusion report</h1>\n";
   if (n_simulated > 0)
     body += "<p class=\"warn\">SIMULATED DATA: " + std::to_string(n_simulated) + " of " + std::to_string(n_test) +
@@ -437,7 +463,7 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
   for (std::size_t t : a.display_order) {
     std::string sets;
     for (const auto& s : parameter_sets(a, talkers[t])) sets += (sets.empty() ? "" : " ") + (s.empty() ? "(video)" : s.substr(0, 12));
-    rates.row({talkers[t], num(a.tables[t].n_trials), std::to_string(unscorable_per_talker[t]),
+    rates.row({talkers[t], num(a.tables[t].n_trials), std::to_string(r.unscorable_per_talker[t]),
                plot::fixed(a.point.talkers[t].p_viseme_correct), ci_text(talker_ci[t].viseme),
                plot::fixed(a.point.talkers[t].p_phoneme_correct), ci_text(talker_ci[t].phoneme),
                plot::fixed(a.point.talkers[t].p_word_correct), ci_text(talker_ci[t].word), sets});
@@ -448,16 +474,18 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
           html::image(o.output / "bubbles.png", "bubble plot of viseme confusions") + "\n";
   body += "<h2>Accuracy per viseme class</h2>\n" + html::image(o.output / "per_viseme_accuracy.png", "per-viseme accuracy") + "\n";
   html::Table pv({"talker", "class", "n", "correct", "p", "95% CI"});
-  for (const auto& r : per_viseme) pv.row({r[0], r[2], r[3], r[4], plot::fixed(r[5].empty() ? std::nan("") : std::stod(r[5])),
-                                           r[6].empty() ? "" : "[" + plot::fixed(std::stod(r[6])) + ", " + plot::fixed(std::stod(r[7])) + "]"});
+  for (const auto& row : r.per_viseme.rows)
+    pv.row({row[0], row[2], row[3], row[4], plot::fixed(row[5].empty() ? std::nan("") : std::stod(row[5])),
+            row[6].empty() ? "" : "[" + plot::fixed(std::stod(row[6])) + ", " + plot::fixed(std::stod(row[7])) + "]"});
   body += pv.str();
   html::Table itab({"talker", "measure", "transmitted (bits)", "stimulus entropy (bits)", "relative"});
-  for (const auto& r : info_rows)
-    itab.row({r[0], r[1], plot::fixed(r[2].empty() ? std::nan("") : std::stod(r[2])),
-              plot::fixed(r[3].empty() ? std::nan("") : std::stod(r[3])), plot::fixed(r[4].empty() ? std::nan("") : std::stod(r[4]))});
+  for (const auto& row : r.information_transfer.rows)
+    itab.row({row[0], row[1], plot::fixed(row[2].empty() ? std::nan("") : std::stod(row[2])),
+              plot::fixed(row[3].empty() ? std::nan("") : std::stod(row[3])),
+              plot::fixed(row[4].empty() ? std::nan("") : std::stod(row[4]))});
   body += "<h2>Information transfer (Miller &amp; Nicely 1955)</h2>\n" + itab.str();
   body += "<h2>Viseme classes from the data (criterion " + plot::fixed(o.cluster_criterion, 2) + ")</h2>\n";
-  for (const auto& [talker, c] : clusterings) {
+  for (const auto& [talker, c] : r.clusterings) {
     std::string classes;
     for (std::size_t i = 0; i < c.classes.size(); ++i)
       if (c.classes[i].phonemes.size() > 1 || !std::isnan(c.within[i]))
@@ -465,12 +493,12 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
     body += "<p><b>" + html::escape(talker) + "</b> (visemes_from_" + html::escape(file_safe(talker)) + ".json): " +
             html::escape(classes) + "</p>\n";
   }
-  body += "<h2>Unscorable test trials (" + std::to_string(unscorable.size()) + ")</h2>\n";
-  if (unscorable.empty()) {
+  body += "<h2>Unscorable test trials (" + std::to_string(r.unscorable.rows.size()) + ")</h2>\n";
+  if (r.unscorable.rows.empty()) {
     body += "<p>None.</p>\n";
   } else {
     html::Table ut({"file", "line", "participant", "session", "talker", "word", "response", "reason"});
-    for (const auto& r : unscorable) ut.row(r);
+    for (const auto& row : r.unscorable.rows) ut.row(row);
     body += ut.str();
   }
   body += "<p>Practice trials left out: " + std::to_string(a.set.practice_trials) + ".</p>\n<h2>Inputs and versions</h2>\n";
@@ -479,13 +507,39 @@ AnalysisResult run_analysis(const AnalysisOptions& o) {
   in.row({"lexicon " + a.lexicon_path, a.lexicon_sha256});
   in.row({"viseme map " + a.map.name(), a.map.sha256()});
   body += in.str() + "<p>visemelab " + html::escape(software_version()) + "</p>\n";
-  write_file_atomically(o.output / "report.html", html::page("Viseme report", body));
+  return body;
+}
+
+/// Writes the REPORT folder from what has been computed: CSVs, derived viseme maps, figures,
+/// summary.json, and report.html last (it embeds the figures).
+void write_report(const Analysis& a, const AnalysisOptions& o, const Report& r) {
+  fs::create_directories(o.output);
+  for (const CsvFile& f : r.csvs) write_csv(o.output / f.name, f.header, f.rows);
+  for (const auto& [file, map] : r.derived_maps) map.save(o.output / file);
+  write_bubble_plot(o.output / "bubbles", r.panels, class_labels(a.map));
+  write_bar_chart(o.output / "per_viseme_accuracy", r.bars);
+  write_file_atomically(o.output / "summary.json", r.summary.dump(2) + "\n");
+  write_file_atomically(o.output / "report.html", html::page("Viseme report", page_body(a, o, r)));
+}
+
+}  // namespace
+
+AnalysisResult run_analysis(const AnalysisOptions& o) {
+  const Analysis a = analyse(o);
+  Report report;
+  add_estimates(a, report);
+  add_confusion_tables(a, report);
+  add_rate_tables(a, report);
+  add_unscorable_and_information(a, report);
+  add_derived_and_figures(a, o, report);
+  report.summary = summary_of(a, o, report);
+  write_report(a, o, report);
 
   AnalysisResult result;
   result.report_html = o.output / "report.html";
   result.summary_json = o.output / "summary.json";
-  result.reference = talkers[a.reference];
-  if (a.candidate) result.candidate = talkers[*a.candidate];
+  result.reference = a.set.talkers[a.reference];
+  if (a.candidate) result.candidate = a.set.talkers[*a.candidate];
   result.n_scored = a.set.scored.size();
   result.n_unscorable = a.set.unscorable.size();
   return result;

@@ -158,13 +158,10 @@ void ComparisonOptions::validate() const {
   if (output.empty()) throw OptionError("output", "no comparison folder given");
 }
 
-ComparisonResult run_comparison(const ComparisonOptions& o) {
-  o.validate();
-  const auto labels = experiment_labels(o.reports);
-  std::vector<Experiment> ex;
-  for (std::size_t i = 0; i < o.reports.size(); ++i) ex.push_back(load_experiment(o.reports[i], labels[i]));
+namespace {
 
-  // Per-viseme change between consecutive experiments, for the reference and the candidate role.
+/// Per-viseme change between consecutive experiments, for the reference and the candidate role.
+std::vector<Change> changes_between(std::vector<Experiment>& ex) {
   std::vector<Change> changes;
   for (std::size_t i = 1; i < ex.size(); ++i)
     for (const std::string role : {"reference", "candidate"}) {
@@ -180,15 +177,21 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
       }
     }
 
-  fs::create_directories(o.output);
-  {
-    AtomicFile out(o.output / "comparison.csv");
-    CsvWriter w(out.stream());
-    w.row({"experiment", "report", "reference", "candidate", "p_reference", "p_reference_ci95_low", "p_reference_ci95_high",
-           "p_candidate", "p_candidate_ci95_low", "p_candidate_ci95_high", "difference", "difference_ci95_low",
-           "difference_ci95_high", "ratio", "ratio_ci95_low", "ratio_ci95_high", "r", "r_ci95_low", "r_ci95_high",
-           "candidate_parameter_set_sha256", "simulated"});
-    for (const auto& e : ex) {
+  return changes;
+}
+
+const std::vector<std::string> kComparisonHeader{
+    "experiment", "report", "reference", "candidate", "p_reference", "p_reference_ci95_low", "p_reference_ci95_high",
+    "p_candidate", "p_candidate_ci95_low", "p_candidate_ci95_high", "difference", "difference_ci95_low",
+    "difference_ci95_high", "ratio", "ratio_ci95_low", "ratio_ci95_high", "r", "r_ci95_low", "r_ci95_high",
+    "candidate_parameter_set_sha256", "simulated"};
+const std::vector<std::string> kChangeHeader{"from_experiment", "to_experiment", "role", "talker", "viseme_class", "phonemes",
+                                             "p_before", "p_after", "change", "direction", "intervals_overlap"};
+
+/// comparison.csv's rows, one per experiment.
+std::vector<std::vector<std::string>> comparison_rows(const std::vector<Experiment>& ex) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& e : ex) {
       std::vector<std::string> row{e.label, e.dir.string(), e.reference, e.candidate};
       for (const Estimate* s : {&e.p_reference, &e.p_candidate, &e.difference, &e.ratio, &e.r})
         for (double v : {s->value, s->low, s->high}) row.push_back(num(v));
@@ -196,22 +199,13 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
       for (const auto& h : e.candidate_sets) sets += (sets.empty() ? "" : "|") + h;
       row.push_back(sets);
       row.push_back(e.simulated ? "1" : "0");
-      w.row(row);
+      rows.push_back(std::move(row));
     }
-    out.commit();
-  }
-  {
-    AtomicFile out(o.output / "per_viseme_change.csv");
-    CsvWriter w(out.stream());
-    w.row({"from_experiment", "to_experiment", "role", "talker", "viseme_class", "phonemes", "p_before", "p_after", "change",
-           "direction", "intervals_overlap"});
-    for (const auto& c : changes)
-      w.row({c.from, c.to, c.role, c.talker, c.viseme_class, c.phonemes, num(c.before.p.value), num(c.after.p.value),
-             num(c.change()), c.direction(), c.intervals_overlap()});
-    out.commit();
-  }
+  return rows;
+}
 
-  // Figures.
+/// The line panels of comparison.png: accuracy, difference, ratio and r across experiments.
+std::vector<LinePanel> comparison_panels(const std::vector<Experiment>& ex) {
   auto series = [&](const std::string& name, const Estimate Experiment::*member) {
     LineSeries s{name, {}, {}, {}};
     for (const auto& e : ex) {
@@ -222,14 +216,16 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
     return s;
   };
   const double lo = std::floor(lower_bound_of(ex, 0.0) * 10) / 10;
-  write_line_panels(o.output / "comparison", labels,
-                    {{"Viseme accuracy", "proportion viseme-correct",
+  return {{"Viseme accuracy", "proportion viseme-correct",
                       {series("reference", &Experiment::p_reference), series("candidate", &Experiment::p_candidate)}, 0, 1, {}},
                      {"Difference (reference - candidate)", "difference", {series("difference", &Experiment::difference)},
                       std::min(lo, -0.1), 0.5, 0.0},
                      {"Ratio and r", "value", {series("ratio", &Experiment::ratio), series("r", &Experiment::r)},
-                      std::min(lo, 0.5), 1.2, 1.0}});
-  std::vector<std::string> class_groups;
+                      std::min(lo, 0.5), 1.2, 1.0}};
+}
+
+/// The candidate's per-viseme changes as a bar chart (no series: nothing changed or one experiment).
+BarChart change_chart(const std::vector<Change>& changes) {
   BarChart bars{"Change in candidate per-viseme accuracy between consecutive experiments", "change in proportion correct",
                 {}, {}, -0.1, 0.1};
   std::map<std::string, std::size_t> series_of;
@@ -252,10 +248,11 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
     bars.y_min = std::min(bars.y_min, -extent);
     bars.y_max = std::max(bars.y_max, extent);
   }
-  const bool have_changes = !bars.series.empty();
-  if (have_changes) write_bar_chart(o.output / "per_viseme_change", bars);
+  return bars;
+}
 
-  // comparison.json.
+/// comparison.json (docs/formats.md §8).
+Json comparison_json(const std::vector<Experiment>& ex, const std::vector<Change>& changes) {
   Json j;
   j["format"] = "visemelab.comparison.v1";
   Json exps = Json::array();
@@ -273,9 +270,12 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
                   {"change", json_num(c.change())}, {"direction", c.direction()}});
   j["per_viseme_change"] = ch;
   j["software_version"] = software_version();
-  write_file_atomically(o.output / "comparison.json", j.dump(2) + "\n");
+  return j;
+}
 
-  // comparison.html.
+/// comparison.html's body; reads the PNGs already written in `out`, to embed them.
+std::string comparison_body(const std::vector<Experiment>& ex, const std::vector<Change>& changes, bool have_changes,
+                            const fs::path& out) {
   std::string body = "<h1>Successive experiments</h1>\n";
   bool any_simulated = false;
   for (const auto& e : ex) any_simulated = any_simulated || e.simulated;
@@ -289,10 +289,10 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
            plot::fixed(e.p_candidate.value), ci_text(e.p_candidate), plot::fixed(e.difference.value), ci_text(e.difference),
            plot::fixed(e.ratio.value), ci_text(e.ratio), plot::fixed(e.r.value), ci_text(e.r), sets, e.simulated ? "yes" : "no"});
   }
-  body += t.str() + html::image(o.output / "comparison.png", "accuracy, difference, ratio and r across experiments") + "\n";
+  body += t.str() + html::image(out / "comparison.png", "accuracy, difference, ratio and r across experiments") + "\n";
   if (have_changes) {
     body += "<h2>Per-viseme change between consecutive experiments</h2>\n" +
-            html::image(o.output / "per_viseme_change.png", "per-viseme change") + "\n";
+            html::image(out / "per_viseme_change.png", "per-viseme change") + "\n";
     html::Table c({"from", "to", "role", "talker", "class", "before", "after", "change", "direction", "intervals overlap"});
     for (const auto& x : changes)
       c.row({x.from, x.to, x.role, x.talker, x.phonemes, plot::fixed(x.before.p.value), plot::fixed(x.after.p.value),
@@ -302,7 +302,34 @@ ComparisonResult run_comparison(const ComparisonOptions& o) {
   html::Table in({"report", "summary.json sha256"});
   for (const auto& e : ex) in.row({e.dir.string(), e.summary_sha256});
   body += "<h2>Inputs</h2>\n" + in.str() + "<p>visemelab " + html::escape(software_version()) + "</p>\n";
-  write_file_atomically(o.output / "comparison.html", html::page("Comparison of experiments", body));
+  return body;
+}
+
+}  // namespace
+
+ComparisonResult run_comparison(const ComparisonOptions& o) {
+  o.validate();
+  const auto labels = experiment_labels(o.reports);
+  std::vector<Experiment> ex;
+  for (std::size_t i = 0; i < o.reports.size(); ++i) ex.push_back(load_experiment(o.reports[i], labels[i]));
+  // Everything is computed before the first file is written.
+  const std::vector<Change> changes = changes_between(ex);
+  std::vector<std::vector<std::string>> change_rows;
+  for (const auto& c : changes)
+    change_rows.push_back({c.from, c.to, c.role, c.talker, c.viseme_class, c.phonemes, num(c.before.p.value),
+                           num(c.after.p.value), num(c.change()), c.direction(), c.intervals_overlap()});
+  const BarChart bars = change_chart(changes);
+  const bool have_changes = !bars.series.empty();
+  const Json json = comparison_json(ex, changes);
+
+  fs::create_directories(o.output);
+  write_csv(o.output / "comparison.csv", kComparisonHeader, comparison_rows(ex));
+  write_csv(o.output / "per_viseme_change.csv", kChangeHeader, change_rows);
+  write_line_panels(o.output / "comparison", labels, comparison_panels(ex));
+  if (have_changes) write_bar_chart(o.output / "per_viseme_change", bars);
+  write_file_atomically(o.output / "comparison.json", json.dump(2) + "\n");
+  write_file_atomically(o.output / "comparison.html",
+                        html::page("Comparison of experiments", comparison_body(ex, changes, have_changes, o.output)));
   return {o.output / "comparison.html", labels};
 }
 

@@ -147,6 +147,15 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
   out_ << '\n';
 }
 
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows) {
+  AtomicFile out(path);
+  CsvWriter w(out.stream());
+  w.row(header);
+  for (const auto& r : rows) w.row(r);
+  out.commit();
+}
+
 std::string format_number(double value) {
   // std::to_chars without a precision gives the shortest digits that read back as `value`
   // (and, unlike printf, ignores the locale). That digit count, at least 9, is then used as a

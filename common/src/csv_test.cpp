@@ -1,10 +1,13 @@
 #include "visemelab/common/csv.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
+#include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
 
 namespace vl {
@@ -38,6 +41,17 @@ TEST(Csv, WriterQuotesAndRoundTrips) {
   EXPECT_EQ(out.str(), "h1,h2\n\"a\"\"b\",\"c,d\"\n");
   CsvTable t = parse_csv(out.str(), "x");
   EXPECT_EQ(t.rows[0].fields[0], "a\"b");
+}
+
+TEST(Csv, WriteCsvWritesTheWholeFileAtomically) {
+  const auto dir = std::filesystem::temp_directory_path() / ("vl_csv_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_csv(dir / "t.csv", {"a", "b"}, {{"1", "x,y"}, {"2", ""}});
+  EXPECT_EQ(read_file(dir / "t.csv"), "a,b\n1,\"x,y\"\n2,\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left beside it
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Csv, FormatNumberRoundTrips) {

@@ -52,6 +52,10 @@ class CsvWriter {
   std::ostream& out_;
 };
 
+/// Writes a whole CSV file (header, then rows) through a temporary renamed onto `path`.
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows);
+
 /// Shortest text that reads back as the same double, in %g style with at least 9 significant
 /// digits (0.1 -> "0.1", 100000 -> "100000", 1.0/3 -> "0.3333333333333333"). Locale-independent.
 std::string format_number(double value);
