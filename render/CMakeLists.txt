@@ -34,16 +34,16 @@ vl_add_test(NAME render_gl_test
   SOURCES src/render_gl_test.cpp src/test_meshes.cpp
   LIBS vl_render)
 vl_add_test(NAME render_video_test
-  SOURCES src/render_video_test.cpp src/video_reader_for_tests.cpp
-  LIBS vl_render PkgConfig::FFMPEG)
+  SOURCES src/render_video_test.cpp
+  LIBS vl_render)
 
 if(TARGET vl_head AND TARGET vl_speech)
   vl_add_test(NAME render_clip_test
-    SOURCES src/render_clip_test.cpp src/video_reader_for_tests.cpp
-    LIBS vl_render PkgConfig::FFMPEG nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+    SOURCES src/render_clip_test.cpp
+    LIBS vl_render nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
   vl_add_test(NAME render_cli_test TIMEOUT 600
-    SOURCES src/render_cli_test.cpp src/video_reader_for_tests.cpp
-    LIBS vl_render PkgConfig::FFMPEG nlohmann_json::nlohmann_json)
+    SOURCES src/render_cli_test.cpp
+    LIBS vl_render nlohmann_json::nlohmann_json)
   if(TARGET render_cli_test AND "app" IN_LIST VISEMELAB_PARTS)
     add_dependencies(render_cli_test visemelab)
   endif()

@@ -60,6 +60,7 @@ class Decoder {
       aindex_ = av_find_best_stream(raw, AVMEDIA_TYPE_AUDIO, -1, -1, nullptr, 0);
       if (aindex_ < 0) throw InputError(path_.string(), "no audio stream (feedback needs the clip's audio)");
       audio_ = open_decoder(path_, raw->streams[aindex_]);
+      clip_.audio_codec = avcodec_get_name(raw->streams[aindex_]->codecpar->codec_id);
       AVChannelLayout out_layout;
       av_channel_layout_default(&out_layout, audio_out_->channels);
       SwrContext* swr = nullptr;
@@ -101,6 +102,7 @@ class Decoder {
     AVRational rate = vs->avg_frame_rate.num > 0 ? vs->avg_frame_rate : vs->r_frame_rate;
     if (rate.num <= 0 || rate.den <= 0) throw InputError(path_.string(), "video stream has no frame rate");
     clip_.fps = av_q2d(rate);
+    video_time_base_s_ = av_q2d(vs->time_base);
     clip_.width = video_->width;
     clip_.height = video_->height;
   }
@@ -131,6 +133,7 @@ class Decoder {
     int stride[4] = {clip_.width * 3, 0, 0, 0};
     sws_scale(sws_.get(), f.data, f.linesize, 0, f.height, dst, stride);
     clip_.frames.push_back(std::move(rgb));
+    clip_.frame_pts_s.push_back(static_cast<double>(f.best_effort_timestamp) * video_time_base_s_);
   }
 
   void take_audio(const AVFrame& f) {
@@ -159,6 +162,7 @@ class Decoder {
   std::unique_ptr<AVFormatContext, FormatCloser> fmt_;
   CodecPtr video_, audio_;
   int vindex_ = -1, aindex_ = -1;
+  double video_time_base_s_ = 0;
   std::unique_ptr<AVFrame, FrameFree> frame_;
   std::unique_ptr<SwsContext, SwsFree> sws_;
   std::unique_ptr<SwrContext, SwrFree> swr_;

@@ -60,12 +60,16 @@ TEST(MediaDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
   ASSERT_EQ(silent.frames[0].size(), 320u * 240u * 3u);
   EXPECT_TRUE(silent.audio.empty());
   EXPECT_NE(silent.frames[0], silent.frames[15]) << "testsrc moves: frames must differ";
+  ASSERT_EQ(silent.frame_pts_s.size(), 30u);
+  for (std::size_t k = 0; k < 30; ++k) EXPECT_NEAR(silent.frame_pts_s[k], k / 30.0, 1e-3) << "frame " << k;
+  EXPECT_TRUE(silent.audio_codec.empty());  // audio not asked for
 
   const AudioFormat mono{22050, 1};
   const DecodedClip a = decode_clip(dir / "tone.mp4", &mono);
   // AAC frames are 1024 samples: the decoded length is the tone's, to within one frame.
   EXPECT_NEAR(static_cast<double>(a.audio_frames()), 22050.0, 1024.0);
   EXPECT_NEAR(tone_hz(a, 0), 440.0, 3.0);
+  EXPECT_EQ(a.audio_codec, "aac");
 
   const AudioFormat stereo{48000, 2};
   const DecodedClip b = decode_clip(dir / "tone.mp4", &stereo);

@@ -1,5 +1,7 @@
 #include "visemelab/render/image.hpp"
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cstdlib>
@@ -51,6 +53,12 @@ Image read_png(const std::filesystem::path& path) {
     for (int c = 0; c < 3; ++c) image.rgb[i * 3 + c] = all[i * channels + std::min(c, channels - 1)];
   }
   return image;
+}
+
+Image image_from(media::RgbFrameView view) {
+  Image out(view.width, view.height);
+  std::copy_n(view.pixels, out.rgb.size(), out.rgb.begin());
+  return out;
 }
 
 double mean_abs_difference(const Image& a, const Image& b) {

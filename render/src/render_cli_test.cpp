@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "video_reader_for_tests.hpp"
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/render/image.hpp"
 
 namespace vl::render {
@@ -58,12 +58,13 @@ TEST(RenderCli, TextBinWritesAConsistentClip) {
     ++pngs;
   }
   EXPECT_EQ(pngs, frames);
-  const testing::DecodedClip clip = testing::decode_clip(dir / "clip.mp4");
+  const media::AudioFormat mono{22050, 1};
+  const media::DecodedClip clip = media::decode_clip(dir / "clip.mp4", &mono);
   EXPECT_EQ(clip.frames.size(), pngs);
-  EXPECT_NEAR(clip.video_fps, 30.0, 1e-6);
-  EXPECT_TRUE(clip.has_audio);
+  EXPECT_NEAR(clip.fps, 30.0, 1e-6);
+  EXPECT_FALSE(clip.audio.empty());
   EXPECT_EQ(clip.audio_codec, "aac");
-  EXPECT_NEAR(clip.audio_duration_s, duration, 0.06);
+  EXPECT_NEAR(clip.audio_source_duration_s, duration, 0.06);
   ASSERT_FALSE(clip.frames.empty());
   for (std::size_t k : {std::size_t{0}, pngs / 2, pngs - 1}) {
     char name[16];
@@ -71,7 +72,7 @@ TEST(RenderCli, TextBinWritesAConsistentClip) {
     const Image png = read_png(dir / "frames" / name);
     EXPECT_EQ(png.width_px, 640);
     EXPECT_EQ(png.height_px, 480);
-    EXPECT_LT(mean_abs_difference(clip.frames[k], png), 6.0) << name;
+    EXPECT_LT(mean_abs_difference(image_from(clip.frame(k)), png), 6.0) << name;
   }
   std::filesystem::remove_all(dir);
 }

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "video_reader_for_tests.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/render/appearance.hpp"
 #include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/render/clip_renderer.hpp"
@@ -132,13 +132,14 @@ TEST_F(RenderClip, ClipFolderIsCompleteAndConsistent) {
   std::size_t pngs = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "frames")) ++pngs;
   EXPECT_EQ(pngs, r.frames);
-  const testing::DecodedClip clip = testing::decode_clip(dir / "clip.mp4");
+  const media::AudioFormat mono{22050, 1};
+  const media::DecodedClip clip = media::decode_clip(dir / "clip.mp4", &mono);
   ASSERT_EQ(clip.frames.size(), r.frames);
-  EXPECT_TRUE(clip.has_audio);
+  EXPECT_FALSE(clip.audio.empty());
   for (std::size_t k : {std::size_t{0}, std::size_t{9}, r.frames - 1}) {
     char name[16];
     std::snprintf(name, sizeof name, "%05zu.png", k);
-    EXPECT_LT(mean_abs_difference(clip.frames[k], read_png(dir / "frames" / name)), 6.0) << name;
+    EXPECT_LT(mean_abs_difference(image_from(clip.frame(k)), read_png(dir / "frames" / name)), 6.0) << name;
   }
   // The mouth opens during /aa/: a late frame differs from the /m/ frame.
   EXPECT_GT(mean_abs_difference(read_png(dir / "frames/00006.png"), read_png(dir / "frames/00012.png")), 0.5);

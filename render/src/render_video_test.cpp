@@ -7,8 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "video_reader_for_tests.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/media/video_writer.hpp"
+#include "visemelab/render/image.hpp"
 
 namespace vl::render {
 namespace {
@@ -58,20 +59,21 @@ TEST(RenderVideo, FramesComeBackExactlyInOrderWithAudio) {
     EXPECT_FALSE(std::filesystem::exists(dir / "clip.mp4"));  // not before finish()
     out.finish();
   }
-  const testing::DecodedClip clip = testing::decode_clip(dir / "clip.mp4");
+  const media::AudioFormat mono{22050, 1};
+  const media::DecodedClip clip = media::decode_clip(dir / "clip.mp4", &mono);
   ASSERT_EQ(clip.frames.size(), static_cast<std::size_t>(n));
-  EXPECT_NEAR(clip.video_fps, 30.0, 1e-6);
+  EXPECT_NEAR(clip.fps, 30.0, 1e-6);
   for (int k = 0; k < n; ++k) {
-    EXPECT_LT(mean_abs_difference(clip.frames[k], frames[k]), 4.0) << "frame " << k;
+    EXPECT_LT(mean_abs_difference(image_from(clip.frame(k)), frames[k]), 4.0) << "frame " << k;
     EXPECT_NEAR(clip.frame_pts_s[k], k / 30.0, 1e-3) << "frame " << k;
     // Each decoded frame is closest to its own source frame, not a neighbour.
     if (k > 0) {
-      EXPECT_LT(mean_abs_difference(clip.frames[k], frames[k]), mean_abs_difference(clip.frames[k], frames[k - 1]));
+      EXPECT_LT(mean_abs_difference(image_from(clip.frame(k)), frames[k]), mean_abs_difference(image_from(clip.frame(k)), frames[k - 1]));
     }
   }
-  EXPECT_TRUE(clip.has_audio);
+  EXPECT_FALSE(clip.audio.empty());
   EXPECT_EQ(clip.audio_codec, "aac");
-  EXPECT_NEAR(clip.audio_duration_s, 1.2, 0.05);
+  EXPECT_NEAR(clip.audio_source_duration_s, 1.2, 0.05);
   // Nothing but the clip in the folder: the temporary was renamed.
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "visemelab/media/rgb_frame.hpp"
@@ -28,9 +29,11 @@ struct DecodedClip {
   int height = 0;
   double fps = 0;                                ///< native frame rate of the video stream
   std::vector<std::vector<std::uint8_t>> frames; ///< RGB24, width*height*3 bytes each
+  std::vector<double> frame_pts_s;               ///< presentation time of each frame (stream time base)
   AudioFormat audio_format;                      ///< of `audio` (zero if not decoded)
   std::vector<float> audio;                      ///< interleaved PCM in [-1, 1]
   double audio_source_duration_s = 0;            ///< audio length before resampling
+  std::string audio_codec;                       ///< FFmpeg's name of the audio codec ("aac"), if decoded
 
   double video_duration_s() const { return fps > 0 ? frames.size() / fps : 0.0; }
   std::size_t audio_frames() const {

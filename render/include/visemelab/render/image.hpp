@@ -37,6 +37,9 @@ void write_png_in_place(const std::filesystem::path& path, const Image& image, i
 /// Reads any 8-bit picture OpenImageIO opens, as RGB; throws InputError naming the file.
 Image read_png(const std::filesystem::path& path);
 
+/// A copy of a tightly packed RGB24 picture (a decoded clip's frame, media::DecodedClip::frame).
+Image image_from(media::RgbFrameView view);
+
 /// Mean over all channels of |a - b| in 0..255 units; the sizes must match.
 double mean_abs_difference(const Image& a, const Image& b);
 
