@@ -20,7 +20,4 @@ target_link_libraries(vl_analysis PUBLIC vl_common vl_wordlists PRIVATE nlohmann
 vl_add_test(NAME analysis_test
   SOURCES src/trials_test.cpp src/scoring_test.cpp src/statistics_test.cpp src/bootstrap_test.cpp
           src/information_transfer_test.cpp src/clustering_test.cpp src/analysis_report_test.cpp src/comparison_test.cpp
-  LIBS vl_analysis nlohmann_json::nlohmann_json PkgConfig::CAIRO)
-if(TARGET analysis_test)
-  add_dependencies(analysis_test visemelab)
-endif()
+  LIBS vl_analysis vl_test_support nlohmann_json::nlohmann_json PkgConfig::CAIRO)

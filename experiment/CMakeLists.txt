@@ -1,5 +1,5 @@
 # vl_experiment: counterbalanced plans, the crash-safe trial store, the tidy trials CSV and
-# simulated observers (issue 4 §1, §3, §4). The session runner (GLFW) lives in runner/.
+# simulated observers (docs/formats.md §6). The session runner (GLFW) lives in runner/.
 add_library(vl_experiment
   src/plan.cpp
   src/trial_store.cpp
@@ -15,7 +15,7 @@ file(GLOB VL_EXPERIMENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 if(VL_EXPERIMENT_TESTS)
   vl_add_test(NAME experiment_test SOURCES ${VL_EXPERIMENT_TESTS} LIBS vl_experiment SQLite::SQLite3)
   if(TARGET experiment_test)
-    add_dependencies(experiment_test visemelab)   # the CLI tests run `visemelab plan/export/simulate`
+    add_dependencies(experiment_test visemelab)   # plan_test.cpp still runs `visemelab plan`
   endif()
 endif()
 

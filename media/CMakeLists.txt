@@ -12,4 +12,4 @@ target_link_libraries(vl_media PUBLIC vl_common PRIVATE PkgConfig::FFMPEG)
 # Decodes clips made by the ffmpeg program (an independent encoder).
 vl_add_test(NAME media_test
   SOURCES src/decoded_clip_test.cpp
-  LIBS vl_media)
+  LIBS vl_media vl_test_support)

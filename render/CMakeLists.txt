@@ -41,12 +41,6 @@ if(TARGET vl_head AND TARGET vl_speech)
   vl_add_test(NAME render_clip_test
     SOURCES src/render_clip_test.cpp
     LIBS vl_render nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
-  vl_add_test(NAME render_cli_test TIMEOUT 600
-    SOURCES src/render_cli_test.cpp
-    LIBS vl_render nlohmann_json::nlohmann_json)
-  if(TARGET render_cli_test AND "app" IN_LIST VISEMELAB_PARTS)
-    add_dependencies(render_cli_test visemelab)
-  endif()
 endif()
 
 # The window half of the drawing path (GLFW); starts its own Xvfb when there is no DISPLAY.

@@ -1,4 +1,32 @@
-# Integration tests that run the built `visemelab` CLI as a user would (end to end, across
-# stages). Unit tests live beside the code of each stage.
-vl_add_test(NAME cli_test SOURCES src/cli_test.cpp src/run_command.cpp LIBS vl_common vl_synthesis)
-add_dependencies(cli_test visemelab)
+# Tests that run the built `visemelab` CLI as a user would: exit codes, messages naming the
+# flag, files that match what the libraries produce. These are the only test targets that
+# depend on the executable; each library's own tests live beside its code and link the library
+# and vl_test_support (tests/support/) only.
+set(VL_CLI_TESTS cli_test)
+vl_add_test(NAME cli_test SOURCES src/cli_test.cpp LIBS vl_common vl_synthesis vl_test_support)
+if(TARGET vl_analysis)
+  vl_add_test(NAME analysis_cli_test SOURCES src/analysis_cli_test.cpp
+    LIBS vl_analysis vl_test_support nlohmann_json::nlohmann_json)
+  if(TARGET analysis_cli_test)
+    target_include_directories(analysis_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/analysis/src)  # test_support.hpp
+  endif()
+  list(APPEND VL_CLI_TESTS analysis_cli_test)
+endif()
+if(TARGET vl_experiment)
+  vl_add_test(NAME experiment_cli_test SOURCES src/experiment_cli_test.cpp LIBS vl_experiment vl_test_support)
+  list(APPEND VL_CLI_TESTS experiment_cli_test)
+endif()
+if(TARGET vl_speech)
+  vl_add_test(NAME phonemes_cli_test SOURCES src/phonemes_cli_test.cpp LIBS vl_speech PkgConfig::SNDFILE)
+  list(APPEND VL_CLI_TESTS phonemes_cli_test)
+endif()
+if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
+  vl_add_test(NAME render_cli_test TIMEOUT 600 SOURCES src/render_cli_test.cpp
+    LIBS vl_render nlohmann_json::nlohmann_json)
+  list(APPEND VL_CLI_TESTS render_cli_test)
+endif()
+foreach(t ${VL_CLI_TESTS})
+  if(TARGET ${t} AND TARGET visemelab)
+    add_dependencies(${t} visemelab)
+  endif()
+endforeach()

@@ -1,42 +1,47 @@
-// End-to-end: the `visemelab analyze` CLI on generated CSVs, checked through summary.json,
-// the CSVs and the pixels of the bubble plot.
+// run_analysis on generated CSVs, checked through summary.json, the CSVs and the pixels of the
+// bubble plot. The `visemelab analyze` command itself is tested in tests/src/analysis_cli_test.cpp.
 #include "visemelab/analysis/analysis_report.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
 
 namespace vl {
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(VISEMELAB_CLI) + " " + args + " >" + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-class analysis_Cli : public ::testing::Test {
+class analysis_Report : public ::testing::Test {
  protected:
   test::TempDir dir;
   fs::path lexicon = dir.write("lexicon.tsv", test::lexicon_text());
   fs::path map = dir.write("map.json", test::viseme_map_text());
   fs::path trials = dir.write("trials.csv", test::trials_csv(test::hand_case_rows()));
-  std::string common = "--lexicon " + lexicon.string() + " --visemes " + map.string() + " --bootstrap 200 --seed 5 ";
+
+  AnalysisOptions options(const fs::path& input, const fs::path& out) const {
+    AnalysisOptions o;
+    o.trials = {input};
+    o.lexicon = lexicon;
+    o.visemes = map;
+    o.bootstrap = {.replicates = 200, .seed = 5};
+    o.output = out;
+    return o;
+  }
 };
 
-TEST_F(analysis_Cli, SummaryHoldsTheHandComputedValues) {
+TEST_F(analysis_Report, SummaryHoldsTheHandComputedValues) {
   const fs::path out = dir.path() / "REPORT";
-  ASSERT_EQ(run("analyze " + trials.string() + " " + common + "-o " + out.string(), dir.path() / "log"), 0)
-      << read_file(dir.path() / "log");
+  const AnalysisResult r = run_analysis(options(trials, out));
+  EXPECT_EQ(r.report_html, out / "report.html");
+  EXPECT_EQ(r.n_scored, 13u);
+  EXPECT_EQ(r.n_unscorable, 3u);
   const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(s["reference"], "natural");
   EXPECT_EQ(s["candidate"], "synthetic");
@@ -73,12 +78,11 @@ TEST_F(analysis_Cli, SummaryHoldsTheHandComputedValues) {
   for (const char* f : {"bubbles.svg", "bubbles.pdf", "per_viseme_accuracy.png", "per_participant.csv", "per_word.csv",
                         "visemes_from_natural.json", "information_transfer.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
-  EXPECT_NE(read_file(dir.path() / "log").find("report.html"), std::string::npos);
 }
 
-TEST_F(analysis_Cli, BubblePlotIsNotBlank) {
+TEST_F(analysis_Report, BubblePlotIsNotBlank) {
   const fs::path out = dir.path() / "REPORT";
-  ASSERT_EQ(run("analyze " + trials.string() + " " + common + "-o " + out.string(), dir.path() / "log"), 0);
+  run_analysis(options(trials, out));
   cairo_surface_t* png = cairo_image_surface_create_from_png((out / "bubbles.png").c_str());
   ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
   const int w = cairo_image_surface_get_width(png), h = cairo_image_surface_get_height(png);
@@ -96,37 +100,68 @@ TEST_F(analysis_Cli, BubblePlotIsNotBlank) {
   EXPECT_GT(blue[1], 2000);
 }
 
-TEST_F(analysis_Cli, RefusedMixExitsTwoAndWritesNothing) {
+TEST_F(analysis_Report, RefusedMixNamesTheOptionAndWritesNothing) {
   auto rows = test::hand_case_rows();
   rows.push_back({"P2", "pat", "synthetic", "pat", false, "bbbb"});
   const fs::path mixed = dir.write("mixed.csv", test::trials_csv(rows));
   const fs::path out = dir.path() / "MIXED";
-  EXPECT_EQ(run("analyze " + mixed.string() + " " + common + "-o " + out.string(), dir.path() / "log"), 2);
-  const std::string log = read_file(dir.path() / "log");
-  EXPECT_NE(log.find("talker 'synthetic'"), std::string::npos) << log;
-  EXPECT_NE(log.find("bbbb"), std::string::npos) << log;
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
-  EXPECT_EQ(run("analyze " + mixed.string() + " " + common + "--allow-mixed -o " + out.string(), dir.path() / "log"), 0);
+  AnalysisOptions o = options(mixed, out);
+  try {
+    run_analysis(o);
+    FAIL() << "mix accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "allow_mixed");
+    EXPECT_NE(std::string(e.what()).find("talker 'synthetic'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bbbb"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+  o.allow_mixed = true;
+  run_analysis(o);
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
-TEST_F(analysis_Cli, MissingColumnExitsTwoNamingIt) {
+TEST_F(analysis_Report, MissingColumnIsNamedAndWritesNothing) {
   const fs::path bad = dir.write("bad.csv", "participant,session,practice,word,response,parameter_set_sha256,simulated\n"
                                             "P1,1,0,pat,pat,,0\n");
-  EXPECT_EQ(run("analyze " + bad.string() + " " + common + "-o " + (dir.path() / "B").string(), dir.path() / "log"), 2);
-  EXPECT_NE(read_file(dir.path() / "log").find("missing column(s): talker"), std::string::npos);
+  try {
+    run_analysis(options(bad, dir.path() / "B"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing column(s): talker"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "B"));
 }
 
-TEST_F(analysis_Cli, ReferenceOptionAndHelp) {
+TEST_F(analysis_Report, ReferenceOptionChoosesTheReference) {
   const fs::path out = dir.path() / "R";
-  ASSERT_EQ(run("analyze " + trials.string() + " " + common + "--reference synthetic -o " + out.string(), dir.path() / "log"), 0);
+  AnalysisOptions o = options(trials, out);
+  o.reference = "synthetic";
+  EXPECT_EQ(run_analysis(o).reference, "synthetic");
   const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(s["reference"], "synthetic");
   EXPECT_NEAR(s["ratio"].get<double>(), 6.0 / 7.0, 1e-12);
-  EXPECT_EQ(run("analyze --help", dir.path() / "log"), 0);
-  const std::string help = read_file(dir.path() / "log");
-  for (const char* opt : {"--visemes", "--reference", "--bootstrap", "--seed", "--bootstrap-items", "--allow-mixed", "Example"})
-    EXPECT_NE(help.find(opt), std::string::npos) << opt;
+  o.reference = "nobody";
+  try {
+    run_analysis(o);
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "reference");
+  }
+}
+
+TEST(analysis_ReportOptions, ValidateNamesTheField) {
+  AnalysisOptions o;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "trials");
+  }
+  o.trials = {"t.csv"};
+  o.output = "R";
+  EXPECT_NO_THROW(o.validate());
+  o.cluster_criterion = 0;
+  EXPECT_THROW(o.validate(), OptionError);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -36,9 +35,7 @@ TEST(analysis_Comparison, TableAndPerVisemeChangeFollowTheReports) {
     reports.push_back(o.output);
   }
   const fs::path out = dir.path() / "COMPARISON";
-  const std::string cmd = std::string(VISEMELAB_CLI) + " compare " + reports[0].string() + " " + reports[1].string() +
-                          " -o " + out.string() + " >/dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  run_comparison({reports, out});
 
   const CsvTable table = read_csv(out / "comparison.csv");
   ASSERT_EQ(table.rows.size(), 2u);

@@ -1,36 +1,18 @@
-// Small controlled inputs for the analysis tests: a temporary directory with a tiny lexicon,
+// Small controlled inputs for the analysis tests: a temporary directory (vl_test_support) with a tiny lexicon,
 // a three-class viseme map and trials CSVs written row by row (hand-computed cases need them).
 #pragma once
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "visemelab/test/temp_dir.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
 #include "visemelab/wordlists/viseme_map.hpp"
 
 namespace vl::test {
-
-class TempDir {
- public:
-  TempDir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("vl_analysis_" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return path_ / name;
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// Words: pat bat mat fat vat sat tat (consonant initials), ant (vowel initial).
 inline std::string lexicon_text() {

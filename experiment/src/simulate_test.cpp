@@ -143,14 +143,10 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
   EXPECT_EQ(trials_csv_text(p03), trials_csv_text(p03_in_all));
   EXPECT_NE(trials_csv_text(p03), trials_csv_text(other));
 
-  // Through the CLI: same rows, simulated column 1, pinned header.
-  const std::string cmd = std::string(VISEMELAB_CLI) + " simulate --plan " + (dir / "plan").string() +
-                          " --participant P03 --observer " + (dir / "observer.json").string() + " --lexicon " +
-                          (dir / "lexicon.tsv").string() + " --visemes " + (dir / "map.json").string() +
-                          " --seed 5 -o " + (dir / "sim.csv").string() + " 2>/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  // Written as simulated rows under the pinned header (the CLI's run: tests/src/experiment_cli_test.cpp).
+  write_trials_csv(dir / "sim.csv", p03);
   const std::string csv = read_file(dir / "sim.csv");
-  EXPECT_EQ(test::mask_version(csv), test::mask_version(trials_csv_text(p03)));
+  EXPECT_EQ(csv, trials_csv_text(p03));
   const auto back = read_trials_csv(dir / "sim.csv");
   for (const auto& r : back) EXPECT_TRUE(r.response && r.response->simulated);
   EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");

@@ -1,4 +1,4 @@
-// Export: the pinned trials CSV, row by row, through the library and the CLI.
+// Export: the pinned trials CSV, row by row (`visemelab export` itself: tests/src/experiment_cli_test.cpp).
 #include "visemelab/experiment/trials_csv.hpp"
 
 #include <gtest/gtest.h>
@@ -63,10 +63,7 @@ TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
   test::ScratchDir dir("export");
   fill_store(dir / "p02.sqlite", "P02", "B");
   fill_store(dir / "p01.sqlite", "P01", "A");
-  const std::string cmd = std::string(VISEMELAB_CLI) + " export --store " + (dir / "p02.sqlite").string() +
-                          " --store " + (dir / "p01.sqlite").string() + " -o " + (dir / "trials.csv").string() +
-                          " 2>/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  write_trials_csv(dir / "trials.csv", export_rows({dir / "p02.sqlite", dir / "p01.sqlite"}));
   const auto lines = lines_of(read_file(dir / "trials.csv"));
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[0], kHeader);
@@ -96,10 +93,7 @@ TEST(TrialsCsv, TheSameSessionInTwoStoresIsRefused) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("two.sqlite: holds P01 session 1"), std::string::npos) << e.what();
   }
-  const std::string cmd = std::string(VISEMELAB_CLI) + " export --store " + (dir / "missing.sqlite").string() +
-                          " -o " + (dir / "t.csv").string() + " 2>/dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
-  EXPECT_FALSE(std::filesystem::exists(dir / "t.csv"));
+  EXPECT_THROW(export_rows({dir / "missing.sqlite"}), InputError);
 }
 
 }  // namespace

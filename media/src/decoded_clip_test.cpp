@@ -1,5 +1,5 @@
-// Decodes clips made by the ffmpeg program (an encoder independent of video_writer.cpp):
-// testsrc video and sine tones, so frames and pitch can be checked.
+// Decodes clips made by the ffmpeg program (vl::test::make_test_clip, an encoder independent of
+// video_writer.cpp): testsrc video and sine tones, so frames and pitch can be checked.
 #include "visemelab/media/decoded_clip.hpp"
 
 #include <gtest/gtest.h>
@@ -9,30 +9,15 @@
 #include <string>
 
 #include "visemelab/common/error.hpp"
+#include "visemelab/test/clip_maker.hpp"
+#include "visemelab/test/temp_dir.hpp"
 
 namespace vl::media {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::path(VISEMELAB_BINARY_DIR) / "media-test" / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
-}
-
-/// Runs the ffmpeg program quietly with `args`; true on success.
+/// Runs the ffmpeg program quietly with `args` (files that are not test clips); true on success.
 bool ffmpeg(const std::string& args) {
   return std::system(("ffmpeg -y -loglevel error " + args).c_str()) == 0;
-}
-
-/// testsrc video + a sine tone at 22050 Hz, H.264 without B-frames + AAC in MP4.
-void make_clip(const std::filesystem::path& out, double seconds, int fps, int width, int height, int tone_hz) {
-  const std::string d = std::to_string(seconds);
-  ASSERT_TRUE(ffmpeg("-f lavfi -i testsrc=size=" + std::to_string(width) + "x" + std::to_string(height) +
-                     ":rate=" + std::to_string(fps) + ":duration=" + d + " -f lavfi -i sine=frequency=" +
-                     std::to_string(tone_hz) + ":sample_rate=22050:duration=" + d +
-                     " -c:v libx264 -preset ultrafast -bf 0 -pix_fmt yuv420p -c:a aac -b:a 64k -shortest '" +
-                     out.string() + "'"));
 }
 
 // Zero crossings per second of channel `ch` = 2 x the tone frequency.
@@ -49,8 +34,8 @@ double tone_hz(const DecodedClip& c, int ch) {
 }
 
 TEST(MediaDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
-  const auto dir = fresh_dir("decode");
-  make_clip(dir / "tone.mp4", 1.0, 30, 320, 240, 440);
+  const test::TempDir dir("media_decode");
+  test::make_test_clip(dir / "tone.mp4", {.seconds = 1.0, .fps = 30, .width_px = 320, .height_px = 240});
 
   const DecodedClip silent = decode_clip(dir / "tone.mp4", nullptr);
   EXPECT_EQ(silent.frames.size(), 30u);
@@ -84,7 +69,7 @@ TEST(MediaDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
 
 TEST(MediaDecodedClip, DecodesASeparateAudioFile) {
   // A manifest row may name a separate `audio` file (e.g. a WAV): feedback then plays that.
-  const auto dir = fresh_dir("decode_wav");
+  const test::TempDir dir("media_decode_wav");
   ASSERT_TRUE(ffmpeg("-f lavfi -i sine=frequency=500:sample_rate=44100:duration=0.8 -ac 2 '" +
                      (dir / "word.wav").string() + "'"));
   const AudioFormat mono{22050, 1};
@@ -97,7 +82,7 @@ TEST(MediaDecodedClip, DecodesASeparateAudioFile) {
 }
 
 TEST(MediaDecodedClip, NamesTheFileWhenItCannotDecode) {
-  const auto dir = fresh_dir("decode_bad");
+  const test::TempDir dir("media_decode_bad");
   try {
     decode_clip(dir / "absent.mp4", nullptr);
     FAIL() << "expected InputError";
@@ -105,8 +90,7 @@ TEST(MediaDecodedClip, NamesTheFileWhenItCannotDecode) {
     EXPECT_NE(std::string(e.what()).find("absent.mp4"), std::string::npos);
   }
   // Video without audio: fine silently, refused when feedback audio is needed.
-  ASSERT_TRUE(ffmpeg("-f lavfi -i testsrc=size=160x120:rate=25:duration=0.4 -c:v libx264 -bf 0 '" +
-                     (dir / "mute.mp4").string() + "'"));
+  test::make_test_clip(dir / "mute.mp4", {.seconds = 0.4, .fps = 25, .audio = false});
   EXPECT_EQ(decode_clip(dir / "mute.mp4", nullptr).frames.size(), 10u);
   const AudioFormat mono{22050, 1};
   EXPECT_THROW(decode_clip(dir / "mute.mp4", &mono), InputError);

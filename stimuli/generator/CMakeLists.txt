@@ -9,4 +9,4 @@ target_link_libraries(vl_stimuli_generator PUBLIC vl_stimuli vl_common
   PRIVATE vl_render vl_media vl_speech vl_synthesis vl_wordlists Threads::Threads)
 
 vl_add_test(NAME stimuli_generator_test SOURCES src/video_set_test.cpp src/synthetic_set_test.cpp
-  LIBS vl_stimuli_generator vl_synthesis)
+  LIBS vl_stimuli_generator vl_synthesis vl_test_support)

@@ -16,9 +16,3 @@ vl_add_test(NAME speech_test
   SOURCES src/espeak_phonemes_test.cpp src/alignment_test.cpp src/speech_test.cpp src/wav_test.cpp
   LIBS vl_speech PkgConfig::SNDFILE)
 
-vl_add_test(NAME speech_cli_test
-  SOURCES src/cmd_phonemes_test.cpp
-  LIBS vl_speech)
-if(TARGET speech_cli_test)
-  add_dependencies(speech_cli_test visemelab)
-endif()

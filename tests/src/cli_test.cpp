@@ -6,7 +6,7 @@
 #include <fstream>
 #include <regex>
 
-#include "run_command.hpp"
+#include "visemelab/test/process.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/synthesis/tracks.hpp"
 

@@ -9,32 +9,23 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/test/clip_maker.hpp"
+#include "visemelab/test/temp_dir.hpp"
 
 namespace vl {
 namespace {
 
 namespace fs = std::filesystem;
 
-void encode_clip(const fs::path& out, double seconds, bool audio = true) {
-  std::string cmd = "ffmpeg -loglevel error -y -f lavfi -i testsrc=size=160x120:rate=30 ";
-  if (audio) cmd += "-f lavfi -i sine=frequency=440:sample_rate=22050 ";
-  cmd += "-t " + std::to_string(seconds) + " -c:v libx264 -pix_fmt yuv420p ";
-  cmd += audio ? "-c:a aac " : "-an ";
-  cmd += out.string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-}
-
 class VideoSet : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() / ("vl_video_set_" + std::to_string(::getpid()));
-    fs::remove_all(root);
     fs::create_directories(root / "rec");
-    encode_clip(root / "rec" / "bin.mp4", 0.5);
-    encode_clip(root / "rec" / "fin.mov", 0.4);
+    test::make_test_clip(root / "rec" / "bin.mp4", {.seconds = 0.5});
+    test::make_test_clip(root / "rec" / "fin.mov", {.seconds = 0.4});
   }
-  void TearDown() override { fs::remove_all(root); }
-  fs::path root;
+  test::TempDir dir{"video_set"};
+  fs::path root = dir.path();
 };
 
 TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
@@ -54,9 +45,9 @@ TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
 }
 
 TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
-  encode_clip(root / "rec" / "pot.mp4", 0.5);
+  test::make_test_clip(root / "rec" / "pot.mp4", {.seconds = 0.5});
   fs::resize_file(root / "rec" / "pot.mp4", fs::file_size(root / "rec" / "pot.mp4") / 2);
-  encode_clip(root / "rec" / "stew.mp4", 0.5, /*audio=*/false);
+  test::make_test_clip(root / "rec" / "stew.mp4", {.seconds = 0.5, .audio = false});
   VideoSetOptions o;
   o.quiet = true;
   try {

@@ -1,4 +1,4 @@
-#include "run_command.hpp"
+#include "visemelab/test/process.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>

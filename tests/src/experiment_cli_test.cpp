@@ -1,0 +1,60 @@
+// `visemelab plan`, `simulate` and `export` as a user runs them, on the bundled word lists and
+// observer: the files match what the libraries produce, bad input exits 2 and writes nothing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/paths.hpp"
+#include "visemelab/experiment/simulate.hpp"
+#include "visemelab/experiment/trials_csv.hpp"
+#include "visemelab/test/process.hpp"
+#include "visemelab/test/temp_dir.hpp"
+
+namespace vl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kCli = VISEMELAB_CLI;
+
+TEST(ExperimentCli, SimulateWritesTheLibrarysRowsAndReportsAccuracy) {
+  const test::TempDir dir("experiment_cli");
+  const std::string observer = data_path("data/observers/example.json").string();
+  auto r = test::run_command(kCli + " plan --words " + data_path("wordlists/test_words.txt").string() + " --practice " +
+                             data_path("wordlists/practice_words.txt").string() +
+                             " --talkers natural,synthetic --participants 2 --seed 7 -o " + (dir / "plan").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = test::run_command(kCli + " simulate --plan " + (dir / "plan").string() + " --participant P02 --observer " +
+                        observer + " --seed 5 -o " + (dir / "sim.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const Plan plan = Plan::load(dir / "plan");
+  const VisemeMap map = VisemeMap::load(VisemeMap::default_path());
+  const ObserverModel model = ObserverModel::load(observer, map);
+  const auto rows = simulate_trials(plan, {"P02"}, model, Lexicon::bundled(), {.seed = 5});
+  EXPECT_EQ(read_file(dir / "sim.csv"), trials_csv_text(rows));
+  const std::string csv = read_file(dir / "sim.csv");
+  EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");
+  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 2, 2), ",1");
+  // The summary line is the library's class_accuracy.
+  for (const auto& a : class_accuracy(rows, Lexicon::bundled(), model))
+    EXPECT_NE(r.err.find(" " + a.talker + " "), std::string::npos) << r.err;
+
+  r = test::run_command(kCli + " simulate --plan " + (dir / "plan").string() + " --participant P02 --observer " +
+                        observer + " --stimuli " + (dir / "nowhere").string() + " -o " + (dir / "bad.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.csv"));
+}
+
+TEST(ExperimentCli, ExportOfAMissingStoreExitsTwoAndWritesNothing) {
+  const test::TempDir dir("export_cli");
+  const auto r = test::run_command(kCli + " export --store " + (dir / "missing.sqlite").string() + " -o " +
+                                   (dir / "t.csv").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.sqlite"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "t.csv"));
+}
+
+}  // namespace
+}  // namespace vl
