@@ -1,5 +1,5 @@
 # visemelab: animated visible-speech synthesis and its perceptual evaluation.
-# One library per pipeline stage (see ../shared/DESIGN.md); the `visemelab` CLI in app/ is thin glue.
+# One library per pipeline stage (see docs/architecture.md); the `visemelab` CLI in app/ is thin glue.
 cmake_minimum_required(VERSION 3.25)
 project(visemelab VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -44,6 +44,10 @@ foreach(part render stimuli experiment)
     list(APPEND vl_parts media)
   endif()
 endforeach()
+# Test support (temporary folders, running programs, test clips) for every part's tests.
+if(VISEMELAB_BUILD_TESTS)
+  add_subdirectory(tests/support)
+endif()
 foreach(part ${VISEMELAB_ALL_PARTS})
   if(part IN_LIST vl_parts)
     add_subdirectory(${part})

@@ -1,7 +1,9 @@
 #include "visemelab/experiment/simulate.hpp"
 
-#include "seeded_random.hpp"
+#include <map>
+
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/random.hpp"
 #include "visemelab/common/version.hpp"
 
 namespace vl {
@@ -33,7 +35,7 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
   const std::string version = software_version();
   std::vector<StoredTrial> out;
   for (const auto& id : participants) {
-    detail::SeededRandom rng(detail::derive_seed(options.seed, id));
+    SeededRandom rng(derive_seed(options.seed, id));
     for (const PlanTrial& trial : plan.trials(id)) {
       const std::vector<double>& row = observer.row(trial.talker, initial_class(trial.word, lexicon, observer));
       // Inverse-CDF draw of the response class; the last class with p > 0 takes rounding slack.
@@ -52,13 +54,28 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
       if (!options.stimuli.empty()) {
         auto stim = find_stimulus(options.stimuli, trial.word, trial.talker);
         if (!stim)
-          throw InputError("--stimuli", "no clip for word '" + trial.word + "', talker '" + trial.talker + "'");
+          throw OptionError("stimuli", "no clip for word '" + trial.word + "', talker '" + trial.talker + "'");
         resp.stimulus_sha256 = stim->entry->sha256;
         resp.parameter_set_sha256 = stim->entry->parameter_set_sha256;
       }
       out.push_back(StoredTrial{trial, std::move(resp), version});
     }
   }
+  return out;
+}
+
+std::vector<ClassAccuracy> class_accuracy(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
+                                          const ObserverModel& observer) {
+  std::map<std::string, ClassAccuracy> by_talker;
+  for (const auto& r : rows) {
+    if (r.plan.practice || !r.response) continue;
+    ClassAccuracy& a = by_talker[r.plan.talker];
+    a.talker = r.plan.talker;
+    a.correct += initial_class(r.plan.word, lexicon, observer) == initial_class(r.response->response, lexicon, observer);
+    ++a.total;
+  }
+  std::vector<ClassAccuracy> out;
+  for (auto& [talker, a] : by_talker) out.push_back(std::move(a));
   return out;
 }
 

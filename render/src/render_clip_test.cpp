@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "video_reader_for_tests.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/render/appearance.hpp"
 #include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/render/clip_renderer.hpp"
@@ -132,13 +132,14 @@ TEST_F(RenderClip, ClipFolderIsCompleteAndConsistent) {
   std::size_t pngs = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "frames")) ++pngs;
   EXPECT_EQ(pngs, r.frames);
-  const testing::DecodedClip clip = testing::decode_clip(dir / "clip.mp4");
+  const media::AudioFormat mono{22050, 1};
+  const media::DecodedClip clip = media::decode_clip(dir / "clip.mp4", &mono);
   ASSERT_EQ(clip.frames.size(), r.frames);
-  EXPECT_TRUE(clip.has_audio);
+  EXPECT_FALSE(clip.audio.empty());
   for (std::size_t k : {std::size_t{0}, std::size_t{9}, r.frames - 1}) {
     char name[16];
     std::snprintf(name, sizeof name, "%05zu.png", k);
-    EXPECT_LT(mean_abs_difference(clip.frames[k], read_png(dir / "frames" / name)), 6.0) << name;
+    EXPECT_LT(mean_abs_difference(image_from(clip.frame(k)), read_png(dir / "frames" / name)), 6.0) << name;
   }
   // The mouth opens during /aa/: a late frame differs from the /m/ frame.
   EXPECT_GT(mean_abs_difference(read_png(dir / "frames/00006.png"), read_png(dir / "frames/00012.png")), 0.5);
@@ -168,6 +169,28 @@ TEST(RenderClipPeak, PeakIsTheSegmentCentreWithBaselineOffsets) {
   const double t = peak_time_s(set, s, 1);
   EXPECT_GE(t, 0.15);
   EXPECT_LE(t, 0.25);
+}
+
+TEST(RenderClipPeak, StillsResolveToPeaksOrNeutralAndNameTheField) {
+  const ParameterSet set = ParameterSet::load(ParameterSet::bundled_path("baseline"));
+  const Segments s = {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::B, 0.15, 0.25}, {Phoneme::IH, 0.25, 0.4},
+                      {Phoneme::B, 0.4, 0.5},    {Phoneme::SIL, 0.5, 0.6}};
+  const auto stills = resolve_stills(set, s, {"neutral", "B", "ih"}, "bib");
+  ASSERT_EQ(stills.size(), 3u);
+  EXPECT_EQ(stills[0].name, "neutral");
+  EXPECT_FALSE(stills[0].time_s);
+  EXPECT_EQ(stills[1].name, "b");  // canonical spelling
+  EXPECT_DOUBLE_EQ(*stills[1].time_s, peak_time_s(set, s, 1));  // the first /b/, not the second
+  EXPECT_DOUBLE_EQ(*stills[2].time_s, peak_time_s(set, s, 2));
+  for (const char* bad : {"xx", "uw"}) {
+    try {
+      resolve_stills(set, s, {bad}, "bib");
+      FAIL() << bad;
+    } catch (const OptionError& e) {
+      EXPECT_EQ(e.field(), "stills");
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 # verify the lab's recordings) into a folder with manifest.csv.
 add_library(vl_stimuli_generator
   src/talker.cpp
-  src/progress.cpp
   src/video_set.cpp
   src/synthetic_set.cpp)
 target_include_directories(vl_stimuli_generator PUBLIC include)
@@ -10,4 +9,4 @@ target_link_libraries(vl_stimuli_generator PUBLIC vl_stimuli vl_common
   PRIVATE vl_render vl_media vl_speech vl_synthesis vl_wordlists Threads::Threads)
 
 vl_add_test(NAME stimuli_generator_test SOURCES src/video_set_test.cpp src/synthetic_set_test.cpp
-  LIBS vl_stimuli_generator vl_synthesis)
+  LIBS vl_stimuli_generator vl_synthesis vl_test_support)

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <regex>
 
-#include "run_command.hpp"
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/test/process.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/synthesis/tracks.hpp"
 

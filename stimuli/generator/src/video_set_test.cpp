@@ -9,38 +9,29 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
+#include "visemelab/test/clip_maker.hpp"
+#include "visemelab/test/temp_dir.hpp"
 
 namespace vl {
 namespace {
 
 namespace fs = std::filesystem;
 
-void encode_clip(const fs::path& out, double seconds, bool audio = true) {
-  std::string cmd = "ffmpeg -loglevel error -y -f lavfi -i testsrc=size=160x120:rate=30 ";
-  if (audio) cmd += "-f lavfi -i sine=frequency=440:sample_rate=22050 ";
-  cmd += "-t " + std::to_string(seconds) + " -c:v libx264 -pix_fmt yuv420p ";
-  cmd += audio ? "-c:a aac " : "-an ";
-  cmd += out.string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-}
-
 class VideoSet : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() / ("vl_video_set_" + std::to_string(::getpid()));
-    fs::remove_all(root);
     fs::create_directories(root / "rec");
-    encode_clip(root / "rec" / "bin.mp4", 0.5);
-    encode_clip(root / "rec" / "fin.mov", 0.4);
+    test::make_test_clip(root / "rec" / "bin.mp4", {.seconds = 0.5});
+    test::make_test_clip(root / "rec" / "fin.mov", {.seconds = 0.4});
   }
-  void TearDown() override { fs::remove_all(root); }
-  fs::path root;
+  test::TempDir dir{"video_set"};
+  fs::path root = dir.path();
 };
 
 TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
   VideoSetOptions o;
   o.quiet = true;
-  auto report = build_video_set({"bin", "fin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  auto report = build_video_set({"bin", "fin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   EXPECT_EQ(report.clips, 2u);
   StimulusManifest m = StimulusManifest::load(root / "set");
   const ManifestEntry* bin = m.find("bin", "natural");
@@ -54,13 +45,13 @@ TEST_F(VideoSet, IndexesSoundRecordingsWithHashes) {
 }
 
 TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
-  encode_clip(root / "rec" / "pot.mp4", 0.5);
+  test::make_test_clip(root / "rec" / "pot.mp4", {.seconds = 0.5});
   fs::resize_file(root / "rec" / "pot.mp4", fs::file_size(root / "rec" / "pot.mp4") / 2);
-  encode_clip(root / "rec" / "stew.mp4", 0.5, /*audio=*/false);
+  test::make_test_clip(root / "rec" / "stew.mp4", {.seconds = 0.5, .audio = false});
   VideoSetOptions o;
   o.quiet = true;
   try {
-    build_video_set({"bin", "fin", "pot", "stew", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o,
+    build_video_set({"bin", "fin", "pot", "stew", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o,
                     root / "set");
     FAIL() << "set accepted";
   } catch (const InputError& e) {
@@ -71,11 +62,20 @@ TEST_F(VideoSet, RefusesTruncatedSilentAndMissingNamingEach) {
     EXPECT_EQ(msg.find("bin.mp4"), std::string::npos) << msg;
   }
   EXPECT_FALSE(fs::exists(root / "set"));  // nothing written
-  // --allow-missing tolerates the missing word, never the broken files.
+  // Missing words alone: the error names the option that would build the set.
+  try {
+    build_video_set({"bin", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
+    FAIL() << "set accepted";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "allow_missing");
+    EXPECT_NE(std::string(e.what()).find("1 word(s): thin"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "set"));
+  // allow_missing tolerates the missing word, never the broken files.
   o.allow_missing = true;
-  EXPECT_THROW(build_video_set({"bin", "pot", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set"),
+  EXPECT_THROW(build_video_set({"bin", "pot", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set"),
                InputError);
-  auto report = build_video_set({"bin", "fin", "thin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  auto report = build_video_set({"bin", "fin", "thin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   EXPECT_EQ(report.clips, 2u);
   EXPECT_EQ(report.missing_words, std::vector<std::string>{"thin"});
 }
@@ -84,19 +84,26 @@ TEST_F(VideoSet, CopyPutsClipsInsideTheSet) {
   VideoSetOptions o;
   o.quiet = true;
   o.copy = true;
-  build_video_set({"bin"}, parse_talker("natural=video:" + (root / "rec").string()), o, root / "set");
+  build_video_set({"bin"}, TalkerSpec{"natural", TalkerKind::Video, root / "rec"}, o, root / "set");
   StimulusManifest m = StimulusManifest::load(root / "set");
   EXPECT_EQ(m.find("bin", "natural")->clip, fs::path("bin/bin.mp4"));
   EXPECT_TRUE(m.verify().empty());
 }
 
-TEST(Talker, ParsesAndRefuses) {
-  auto t = parse_talker("baseline=synthetic:data/parameter_sets/baseline.json");
-  EXPECT_EQ(t.name, "baseline");
-  EXPECT_EQ(t.kind, TalkerKind::Synthetic);
-  EXPECT_THROW(parse_talker("baseline"), InputError);
-  EXPECT_THROW(parse_talker("x=audio:foo"), InputError);
-  EXPECT_THROW(parse_talker("=video:foo"), InputError);
+TEST(Talker, ValidateNamesTheField) {
+  EXPECT_NO_THROW((TalkerSpec{"baseline", TalkerKind::Synthetic, "baseline.json"}.validate()));
+  try {
+    TalkerSpec{"two words", TalkerKind::Video, "rec"}.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "name");
+  }
+  try {
+    TalkerSpec{"natural", TalkerKind::Video, ""}.validate();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "source");
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `visemelab analyze`: trials CSVs -> the REPORT directory (issue 5 §1-§3, §5).
+// `visemelab analyze`: trials CSVs -> the REPORT directory (docs/formats.md §8).
 //
 // Everything is computed before anything is written, and every file is written atomically, so
 // bad input leaves no partial report. Files (docs/formats.md): summary.json,
@@ -29,6 +29,10 @@ struct AnalysisOptions {
   bool allow_mixed = false;
   double cluster_criterion = 0.75;  ///< for visemes_from_<talker>.json
   std::filesystem::path output;
+
+  /// Throws OptionError naming the field: at least one trials file, replicates >= 0,
+  /// cluster_criterion in (0, 1], an output folder.
+  void validate() const;
 };
 
 struct AnalysisResult {
