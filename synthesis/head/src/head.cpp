@@ -30,15 +30,12 @@ void compute_normals(HeadMesh& mesh) {
   const std::size_t nt = mesh.indices.size();
   for (std::size_t t = 0; t < nt; t += 3) {
     const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-    const glm::vec3 n = glm::cross(pos[b] - pos[a], pos[c] - pos[a]);  // |n| = 2 * area: area weighting
+    const glm::vec3 n = face_normal(pos[a], pos[b], pos[c]);
     mesh.normals[a] += n;
     mesh.normals[b] += n;
     mesh.normals[c] += n;
   }
-  for (auto& n : mesh.normals) {
-    const float len2 = glm::dot(n, n);
-    n = len2 > 0.0f ? n / std::sqrt(len2) : glm::vec3(0, 0, 1);
-  }
+  for (auto& n : mesh.normals) n = unit_normal(n);
 }
 
 std::array<double, kParamCount> Head::Impl::to_params(std::span<const double> set_values) const {
@@ -48,31 +45,21 @@ std::array<double, kParamCount> Head::Impl::to_params(std::span<const double> se
   return v;
 }
 
+Head::Impl::FrameValues Head::Impl::frame_values(const std::array<double, kParamCount>& v) const {
+  FrameValues f;
+  for (std::size_t k = 0; k < kParamCount; ++k) f.value[k] = static_cast<float>(v[k]);
+  const float angle = static_cast<float>(v[static_cast<std::size_t>(Param::JawRotation)] * std::numbers::pi / 180.0);
+  f.jaw_cos = std::cos(angle);
+  f.jaw_sin = std::sin(angle);
+  return f;
+}
+
 void Head::Impl::deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const {
   const std::size_t n = base.positions_mm.size();
   if (out.positions_mm.size() != n || out.indices.size() != base.indices.size()) out = base;
-  std::array<float, kParamCount> value{};
-  for (std::size_t k = 0; k < kParamCount; ++k) value[k] = static_cast<float>(v[k]);
-  // Jaw opening is a rotation about the x-parallel axis through the pivot; positive angles
-  // move the chin down and back (rotation from +z towards -y).
-  const float angle = static_cast<float>(v[static_cast<std::size_t>(Param::JawRotation)] * std::numbers::pi / 180.0);
-  const float c = std::cos(angle), s = std::sin(angle);
-  const glm::vec3 pivot = anatomy.jaw_pivot_mm;
-  const glm::vec3* rest = base.positions_mm.data();
+  const FrameValues f = frame_values(v);
   glm::vec3* dst = out.positions_mm.data();
-  const std::uint32_t* rows = row_start.data();
-  const FieldEntry* e = entries.data();
-  const float* jw = jaw_weight.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    glm::vec3 p = rest[i];
-    for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) p += value[e[k].param] * e[k].vector;
-    if (jw[i] > 0.0f) {
-      const float y = p.y - pivot.y, z = p.z - pivot.z;
-      const glm::vec3 q(p.x, pivot.y + y * c - z * s, pivot.z + y * s + z * c);
-      p += jw[i] * (q - p);
-    }
-    dst[i] = p;
-  }
+  for (std::size_t i = 0; i < n; ++i) dst[i] = deformed_vertex(i, f);
   apply_lip_contact(out);
   compute_normals(out);
 }
@@ -105,30 +92,35 @@ void Head::Impl::build_lip_contact() {
   }
 }
 
+glm::vec3 Head::Impl::lip_contact_clamped(glm::vec3 p, const glm::vec3* upper, std::size_t col) const {
+  // The contact surface at p.z: the upper lip's lower envelope (its (y, z) polyline
+  // interpolated at p.z), and in front of any upper-lip point no higher than that point:
+  // a lower lip pushed up and forward presses flat under the upper lip instead of riding
+  // up its front (the running minimum over the upper points behind p).
+  const std::size_t stride = lip_contact_stride;
+  float limit = std::numeric_limits<float>::max();
+  for (std::size_t k = 0; k < stride; ++k) {
+    const glm::vec3 a = upper[k];
+    if (a.z <= p.z) limit = std::min(limit, a.y);
+    if (k + 1 == stride) break;
+    const glm::vec3 b = upper[k + 1];
+    const float z0 = std::min(a.z, b.z), z1 = std::max(a.z, b.z);
+    if (p.z < z0 || p.z > z1 || z1 - z0 < 1e-6f) continue;
+    limit = std::min(limit, a.y + (b.y - a.y) * (p.z - a.z) / (b.z - a.z));
+  }
+  if (p.y > limit) p.y -= lip_contact_weight[col] * (p.y - limit);
+  return p;
+}
+
 void Head::Impl::apply_lip_contact(HeadMesh& out) const {
   glm::vec3* pos = out.positions_mm.data();
   const std::size_t stride = lip_contact_stride;
+  std::vector<glm::vec3> upper(stride);  // the clamp moves lower-lip vertices only
   for (std::size_t col = 0; col < lip_contact_weight.size(); ++col) {
     const std::uint32_t* up = &lip_contact_upper[col * stride];
     const std::uint32_t* lo = &lip_contact_lower[col * stride];
-    for (std::size_t i = 0; i < stride; ++i) {
-      glm::vec3& p = pos[lo[i]];
-      // The contact surface at p.z: the upper lip's lower envelope (its (y, z) polyline
-      // interpolated at p.z), and in front of any upper-lip point no higher than that point:
-      // a lower lip pushed up and forward presses flat under the upper lip instead of riding
-      // up its front (the running minimum over the upper points behind p).
-      float limit = std::numeric_limits<float>::max();
-      for (std::size_t k = 0; k < stride; ++k) {
-        const glm::vec3 a = pos[up[k]];
-        if (a.z <= p.z) limit = std::min(limit, a.y);
-        if (k + 1 == stride) break;
-        const glm::vec3 b = pos[up[k + 1]];
-        const float z0 = std::min(a.z, b.z), z1 = std::max(a.z, b.z);
-        if (p.z < z0 || p.z > z1 || z1 - z0 < 1e-6f) continue;
-        limit = std::min(limit, a.y + (b.y - a.y) * (p.z - a.z) / (b.z - a.z));
-      }
-      if (p.y > limit) p.y -= lip_contact_weight[col] * (p.y - limit);
-    }
+    for (std::size_t k = 0; k < stride; ++k) upper[k] = pos[up[k]];
+    for (std::size_t i = 0; i < stride; ++i) pos[lo[i]] = lip_contact_clamped(pos[lo[i]], upper.data(), col);
   }
 }
 

@@ -6,11 +6,13 @@
 // their ring/column so that the parameter fields (fields.cpp) can tell lips from skin.
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <span>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "visemelab/head/head.hpp"
@@ -98,6 +100,20 @@ struct Head::Impl {
   std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
   std::vector<double> neutral_values;     ///< set order
 
+  /// One frame's values as the per-vertex code uses them: single precision, and the jaw
+  /// rotation's cosine and sine.
+  struct FrameValues {
+    std::array<float, kParamCount> value{};
+    float jaw_cos = 1.0f, jaw_sin = 0.0f;
+  };
+  FrameValues frame_values(const std::array<double, kParamCount>& v) const;
+  /// Vertex i after its linear terms and the jaw rotation blend (before the lip contact): the
+  /// per-vertex code of deform() and of VertexSubset.
+  glm::vec3 deformed_vertex(std::size_t i, const FrameValues& f) const;
+  /// Lower-lip point p of contact column `col` after the contact clamp, given that column's
+  /// lip_contact_stride upper-lip points (already deformed; the clamp never moves them).
+  glm::vec3 lip_contact_clamped(glm::vec3 p, const glm::vec3* upper, std::size_t col) const;
+
   /// Deforms with values indexed by Param (not set order).
   void deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const;
   std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
@@ -113,7 +129,29 @@ double head_sdf(const glm::dvec3& p);
 /// Outermost crossing of the head surface along the ray from `origin` in direction `dir`.
 glm::dvec3 project_to_surface(const glm::dvec3& origin, const glm::dvec3& dir);
 
-/// Recomputes area-weighted vertex normals of `mesh` (positions and indices given).
+/// Recomputes area-weighted vertex normals of `mesh` (positions and indices given): each
+/// vertex sums face_normal of its triangles in triangle order, then unit_normal.
 void compute_normals(HeadMesh& mesh);
+/// Twice the area times the unit normal of triangle (a, b, c): area weighting for free.
+inline glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) { return glm::cross(b - a, c - a); }
+/// The normalised sum (+z for a vertex whose triangles have no area).
+inline glm::vec3 unit_normal(const glm::vec3& sum) {
+  const float len2 = glm::dot(sum, sum);
+  return len2 > 0.0f ? sum / std::sqrt(len2) : glm::vec3(0, 0, 1);
+}
+
+inline glm::vec3 Head::Impl::deformed_vertex(std::size_t i, const FrameValues& f) const {
+  glm::vec3 p = base.positions_mm[i];
+  for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) p += f.value[entries[k].param] * entries[k].vector;
+  if (jaw_weight[i] > 0.0f) {
+    // Jaw opening is a rotation about the x-parallel axis through the pivot; positive angles
+    // move the chin down and back (rotation from +z towards -y).
+    const glm::vec3 pivot = anatomy.jaw_pivot_mm;
+    const float y = p.y - pivot.y, z = p.z - pivot.z;
+    const glm::vec3 q(p.x, pivot.y + y * f.jaw_cos - z * f.jaw_sin, pivot.z + y * f.jaw_sin + z * f.jaw_cos);
+    p += jaw_weight[i] * (q - p);
+  }
+  return p;
+}
 
 }  // namespace vl::head

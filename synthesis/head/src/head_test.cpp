@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -530,6 +532,82 @@ TEST(head_deform, neutral_equals_deform_of_neutral_values_and_is_repeatable) {
   head().deform(targets(Phoneme::AA), b);
   head().deform(head().impl().neutral_values, b);
   EXPECT_EQ(b.positions_mm, head().neutral().positions_mm);
+}
+
+}  // namespace
+}  // namespace vl::head
+
+namespace vl::head {
+namespace {
+
+// Random parameter vectors over each range (and 10% beyond it, as a fit's finite-difference
+// step may go), plus the /b/ press (lower_lip_raise at its maximum), which engages the contact.
+std::vector<std::vector<double>> subset_test_values() {
+  std::mt19937_64 rng(41);
+  std::vector<std::vector<double>> out;
+  for (int r = 0; r < 12; ++r) {
+    std::vector<double> v;
+    for (const auto& s : baseline().parameters())
+      v.push_back(std::uniform_real_distribution<double>(s.min - 0.1 * s.range(), s.max + 0.1 * s.range())(rng));
+    out.push_back(v);
+  }
+  std::vector<double> press = targets(Phoneme::B);
+  const std::size_t llr = baseline().index_of("lower_lip_raise").value();
+  press[llr] = baseline().parameters()[llr].max;
+  out.push_back(press);
+  return out;
+}
+
+void expect_subset_matches(const VertexSubset& subset, const std::vector<double>& values) {
+  SubsetMesh sub;
+  subset.deform(values, sub);
+  const HeadMesh full = deformed(values);
+  ASSERT_EQ(sub.positions_mm.size(), subset.vertices().size());
+  for (std::size_t i = 0; i < subset.vertices().size(); ++i) {
+    const std::uint32_t v = subset.vertices()[i];
+    // Bit-identical (the same float operations in the same order), so 0, not merely < 1e-9 mm.
+    ASSERT_EQ(sub.positions_mm[i], full.positions_mm[v]) << "vertex " << v;
+    ASSERT_EQ(sub.normals[i], full.normals[v]) << "vertex " << v;
+  }
+}
+
+TEST(head_subset, chosen_vertices_equal_full_deform_including_the_lip_contact) {
+  const Head::Impl& im = head().impl();
+  // Lower-lip vertices the contact clamps at the press, a few with their upper partners, random
+  // vertices of every part, and repeats.
+  const std::vector<std::vector<double>> cases = subset_test_values();
+  const auto press = im.to_params(cases.back());
+  const HeadMesh pressed = deformed(cases.back());
+  const auto f = im.frame_values(press);
+  std::vector<std::uint32_t> chosen;
+  for (std::uint32_t v : im.lip_contact_lower)
+    if (pressed.positions_mm[v] != im.deformed_vertex(v, f) && chosen.size() < 12) chosen.push_back(v);
+  ASSERT_GE(chosen.size(), 12u) << "the press should clamp lower-lip vertices";
+  chosen.push_back(im.lip_contact_upper[0]);
+  std::mt19937 rng(5);
+  for (std::size_t p = 0; p < kPartCount; ++p) {
+    const Range r = im.part_vertices[p];
+    for (int k = 0; k < 3; ++k) chosen.push_back(r.begin + static_cast<std::uint32_t>(rng() % r.size()));
+  }
+  chosen.push_back(chosen[0]);
+  chosen.push_back(chosen[5]);
+  const VertexSubset subset(head(), chosen);
+  EXPECT_LT(subset.support_size(), 2000u);  // the point: a few hundred vertices, not 28k
+  for (const auto& values : cases) expect_subset_matches(subset, values);
+}
+
+TEST(head_subset, every_vertex_at_once_equals_full_deform) {
+  std::vector<std::uint32_t> all(head().neutral().positions_mm.size());
+  for (std::uint32_t v = 0; v < all.size(); ++v) all[v] = v;
+  const VertexSubset subset(head(), all);
+  const auto cases = subset_test_values();
+  for (std::size_t c = 0; c < cases.size(); c += 4) expect_subset_matches(subset, cases[c]);
+  expect_subset_matches(subset, cases.back());
+}
+
+TEST(head_subset, unknown_vertex_is_out_of_range) {
+  const auto n = static_cast<std::uint32_t>(head().neutral().positions_mm.size());
+  EXPECT_THROW(VertexSubset(head(), {0, n}), std::out_of_range);
 }
 
 }  // namespace

@@ -18,6 +18,12 @@
 //   vl::head::HeadMesh mesh = head.neutral();
 //   std::vector<double> values = ...;              // one per set parameter, set order, set units
 //   head.deform(values, mesh);                     // positions and normals updated
+//
+// VertexSubset computes the same positions and normals for a few chosen vertices (stage-1
+// marker fitting deforms ~500 times per frame and needs ~20 vertices):
+//   vl::head::VertexSubset markers(head, {812, 1301});
+//   vl::head::SubsetMesh sub;
+//   markers.deform(values, sub);                   // sub.positions_mm[0] == mesh.positions_mm[812]
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -73,6 +79,45 @@ class Head {
 
  private:
   std::unique_ptr<Impl> impl_;
+};
+
+/// Positions and normals of chosen vertices, bit-identical to Head::deform's at those vertices
+/// (the same per-vertex code: linear terms, jaw blend, lip contact, area-weighted normals), from
+/// only the vertices they depend on: the chosen ones, their triangles' other corners (normals),
+/// and for a lower-lip vertex under the contact constraint its column's upper-lip vertices.
+/// Holds a pointer to the head's internals: the Head must outlive it (moving the Head is fine).
+struct SubsetMesh {
+  std::vector<glm::vec3> positions_mm;  ///< per chosen vertex, in the order given
+  std::vector<glm::vec3> normals;       ///< per chosen vertex
+  std::vector<glm::vec3> support_mm;    ///< working storage: every vertex evaluated
+};
+
+class VertexSubset {
+ public:
+  /// `vertices` may repeat; an index the head does not have throws std::out_of_range.
+  VertexSubset(const Head& head, std::vector<std::uint32_t> vertices);
+  const std::vector<std::uint32_t>& vertices() const { return vertices_; }
+  /// How many vertices one deform() evaluates (the chosen ones and what they depend on).
+  std::size_t support_size() const { return support_.size(); }
+  /// Sets out's positions and normals for `values` (one per set parameter, in set order).
+  void deform(std::span<const double> values, SubsetMesh& out) const;
+
+ private:
+  const Head::Impl* impl_;
+  std::vector<std::uint32_t> vertices_;
+  std::vector<std::uint32_t> slot_;          ///< per chosen vertex: its index in support_
+  std::vector<std::uint32_t> support_;       ///< mesh vertex of each evaluated vertex
+  // Normals: per distinct chosen vertex (support_ indices 0..normal_start_.size()-2), its
+  // triangles in mesh order as support_ indices of their corners (a, b, c).
+  std::vector<std::uint32_t> normal_start_;
+  std::vector<std::uint32_t> normal_corners_;
+  // Lip contact: per column touched, the column and its upper-lip vertices (support_ indices),
+  // then the touched lower-lip vertices of that column.
+  struct ContactColumn {
+    std::uint32_t column = 0;
+    std::vector<std::uint32_t> upper, lower;
+  };
+  std::vector<ContactColumn> contact_;
 };
 
 }  // namespace vl::head
