@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include <ceres/ceres.h>
@@ -17,24 +18,82 @@ namespace {
 
 Eigen::Vector3d to_eigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
-// Model marker positions for parameter values; reuses one mesh buffer per thread.
+/// The mesh vertices a marker's position depends on: its vertex, or its triangle's corners.
+std::vector<std::uint32_t> corners_of(const head::HeadMesh& mesh, const MarkerPoint& p) {
+  if (p.vertex) return {*p.vertex};
+  std::vector<std::uint32_t> c;
+  for (std::size_t k = 0; k < 3; ++k) c.push_back(mesh.indices[3 * static_cast<std::size_t>(*p.triangle) + k]);
+  return c;
+}
+
+/// A marker's position from its corners' positions and normals (one corner for a vertex
+/// marker, three for a triangle point), moved off the skin along the (interpolated) normal.
+Eigen::Vector3d marker_position(const MarkerPoint& p, const glm::vec3* position_mm, const glm::vec3* normal) {
+  Eigen::Vector3d pos, n;
+  if (p.vertex) {
+    pos = to_eigen(position_mm[0]);
+    n = to_eigen(normal[0]);
+  } else {
+    pos.setZero();
+    n.setZero();
+    for (std::size_t c = 0; c < 3; ++c) {
+      pos += p.barycentric[c] * to_eigen(position_mm[c]);
+      n += p.barycentric[c] * to_eigen(normal[c]);
+    }
+  }
+  const double len = n.norm();
+  return pos + (len > 0 ? p.normal_offset_mm / len : 0.0) * n;
+}
+
+// Model marker positions for parameter values. The fit's path deforms only the markers' corners
+// and what they depend on (head::VertexSubset: the same floats as Head::deform at those
+// vertices); MarkerFitOptions::deform_whole_mesh keeps the whole-mesh path to compare against.
 struct MarkerModel {
   const head::Head& head;
   std::vector<MarkerPoint> points;      ///< the fitted markers
   std::vector<double> base_values;      ///< all set parameters; fitted ones overwritten
   std::vector<std::size_t> fitted;      ///< set indices of the fitted parameters
+  bool whole_mesh = false;
+  head::VertexSubset corners;           ///< every point's corners, point after point
 
-  std::vector<Eigen::Vector3d> positions(const double* x) const {
-    thread_local head::HeadMesh mesh;
-    thread_local const head::Head* mesh_of = nullptr;
-    if (mesh_of != &head) {
-      mesh = head.neutral();
-      mesh_of = &head;
-    }
-    std::vector<double> values = base_values;
+  MarkerModel(const head::Head& h, std::vector<MarkerPoint> pts, std::vector<double> base, bool whole)
+      : head(h), points(std::move(pts)), base_values(std::move(base)), whole_mesh(whole), corners(h, all_corners(h, points)) {}
+
+  static std::vector<std::uint32_t> all_corners(const head::Head& h, const std::vector<MarkerPoint>& pts) {
+    std::vector<std::uint32_t> c;
+    for (const auto& p : pts)
+      for (std::uint32_t v : corners_of(h.neutral(), p)) c.push_back(v);
+    return c;
+  }
+
+  /// For the fitted parameters' values x (the others at base_values).
+  void positions(const double* x, std::vector<Eigen::Vector3d>& out) const {
+    thread_local std::vector<double> values;
+    values = base_values;
     for (std::size_t j = 0; j < fitted.size(); ++j) values[fitted[j]] = x[j];
-    head.deform(values, mesh);
-    return marker_positions(mesh, points);
+    positions_at(values, out);
+  }
+  /// For every set parameter's value.
+  void positions_at(std::span<const double> values, std::vector<Eigen::Vector3d>& out) const {
+    if (whole_mesh) {
+      thread_local head::HeadMesh mesh;  // reused per thread
+      thread_local const head::Head* mesh_of = nullptr;
+      if (mesh_of != &head) {
+        mesh = head.neutral();
+        mesh_of = &head;
+      }
+      head.deform(values, mesh);
+      out = marker_positions(mesh, points);
+      return;
+    }
+    thread_local head::SubsetMesh sub;
+    corners.deform(values, sub);
+    out.resize(points.size());
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      out[i] = marker_position(points[i], &sub.positions_mm[c], &sub.normals[c]);
+      c += points[i].vertex ? 1 : 3;
+    }
   }
 };
 
@@ -69,7 +128,8 @@ class FrameCost final : public ceres::CostFunction {
 
  private:
   void residuals(const double* x, double* r) const {
-    const auto p = model_.positions(x);
+    thread_local std::vector<Eigen::Vector3d> p;
+    model_.positions(x, p);
     for (std::size_t i = 0; i < present_.size(); ++i) {
       const Eigen::Vector3d d = p[static_cast<std::size_t>(present_[i])] - measured_[i];
       r[3 * i] = d.x();
@@ -90,21 +150,13 @@ std::vector<Eigen::Vector3d> marker_positions(const head::HeadMesh& mesh, const 
   std::vector<Eigen::Vector3d> out;
   out.reserve(points.size());
   for (const auto& p : points) {
-    Eigen::Vector3d pos, normal;
-    if (p.vertex) {
-      pos = to_eigen(mesh.positions_mm[*p.vertex]);
-      normal = to_eigen(mesh.normals[*p.vertex]);
-    } else {
-      pos.setZero();
-      normal.setZero();
-      for (std::size_t c = 0; c < 3; ++c) {
-        const std::uint32_t v = mesh.indices[3 * static_cast<std::size_t>(*p.triangle) + c];
-        pos += p.barycentric[c] * to_eigen(mesh.positions_mm[v]);
-        normal += p.barycentric[c] * to_eigen(mesh.normals[v]);
-      }
+    glm::vec3 pos[3], normal[3];
+    const auto corners = corners_of(mesh, p);
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      pos[c] = mesh.positions_mm[corners[c]];
+      normal[c] = mesh.normals[corners[c]];
     }
-    const double n = normal.norm();
-    out.push_back(pos + (n > 0 ? p.normal_offset_mm / n : 0.0) * normal);
+    out.push_back(marker_position(p, pos, normal));
   }
   return out;
 }
@@ -184,8 +236,9 @@ MarkerFitResult fit_markers(const head::Head& head, const ParameterSet& set, con
   }
 
   // --- which parameters move the fitted markers ------------------------------------------------
-  MarkerModel model{head, fit_points, {}, {}};
-  for (const auto& p : set.parameters()) model.base_values.push_back(p.neutral);
+  std::vector<double> neutral_values;
+  for (const auto& p : set.parameters()) neutral_values.push_back(p.neutral);
+  MarkerModel model(head, fit_points, neutral_values, options.deform_whole_mesh);
   std::vector<std::size_t> candidates;
   if (options.parameters.empty()) {
     for (std::size_t k = 0; k < set.parameter_count(); ++k) candidates.push_back(k);
@@ -199,11 +252,12 @@ MarkerFitResult fit_markers(const head::Head& head, const ParameterSet& set, con
   }
   {
     const auto rest = marker_positions(neutral, fit_points);
+    std::vector<Eigen::Vector3d> moved;
     for (std::size_t k : candidates) {
       const ParameterSpec& s = set.parameters()[k];
-      MarkerModel probe{head, fit_points, model.base_values, {k}};
-      const double v = s.neutral + 0.25 * s.range() <= s.max ? s.neutral + 0.25 * s.range() : s.neutral - 0.25 * s.range();
-      const auto moved = probe.positions(&v);
+      std::vector<double> probe = neutral_values;
+      probe[k] = s.neutral + 0.25 * s.range() <= s.max ? s.neutral + 0.25 * s.range() : s.neutral - 0.25 * s.range();
+      model.positions_at(probe, moved);
       double most = 0.0;
       for (std::size_t i = 0; i < rest.size(); ++i) most = std::max(most, (moved[i] - rest[i]).norm());
       if (most > options.min_effect_mm) model.fitted.push_back(k);

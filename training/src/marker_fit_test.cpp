@@ -79,6 +79,51 @@ TEST(TrainingMarkerFit, ExactWithoutNoise) {
   for (double res : r.residual_rms_mm) EXPECT_LT(res, 1e-3);
 }
 
+// The fit's evaluation path (head::VertexSubset) against the whole-mesh one (Head::deform per
+// evaluation): the same floats, so the same Ceres run and the same tracks, with vertex markers
+// and with triangle-point markers (their three corners and interpolated normal).
+TEST(TrainingMarkerFit, MarkerVerticesOnlyGiveTheWholeMeshTracks) {
+  Scenario sc(8, kNoiseMm);
+  MarkerPoints with_triangles = sc.points;
+  const head::HeadMesh& mesh = sc.head.neutral();
+  int converted = 0;
+  for (auto& p : with_triangles.points) {
+    if (!p.vertex || !p.fit || (p.marker != "lip_lower" && p.marker != "corner_r" && p.marker != "chin")) continue;
+    for (std::uint32_t t = 0; t < mesh.triangle_count(); ++t)
+      if (mesh.indices[3 * t] == *p.vertex) {  // a triangle at the vertex, the point near it
+        p.vertex.reset();
+        p.triangle = t;
+        p.barycentric = {0.6, 0.25, 0.15};
+        ++converted;
+        break;
+      }
+  }
+  ASSERT_EQ(converted, 3);
+  for (const MarkerPoints* points : {&sc.points, &with_triangles}) {
+    MarkerFitOptions whole;
+    whole.deform_whole_mesh = true;
+    const MarkerFitResult a = fit_markers(sc.head, sc.set, sc.rec, *points, {});
+    const MarkerFitResult b = fit_markers(sc.head, sc.set, sc.rec, *points, whole);
+    ASSERT_EQ(a.tracks.names, b.tracks.names);
+    ASSERT_EQ(a.tracks.values.size(), b.tracks.values.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.tracks.values.size(); ++i) worst = std::max(worst, std::abs(a.tracks.values[i] - b.tracks.values[i]));
+    EXPECT_LE(worst, 1e-9);
+    for (std::size_t f = 0; f < a.residual_rms_mm.size(); ++f) EXPECT_NEAR(a.residual_rms_mm[f], b.residual_rms_mm[f], 1e-9);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_GT(a.iterations, 0);
+  }
+  // marker_positions on the deformed mesh is what both paths compute per evaluation.
+  std::vector<double> values;
+  for (const auto& p : sc.set.parameters()) values.push_back(p.neutral);
+  values[*sc.set.index_of("lower_lip_raise")] = sc.set.parameters()[*sc.set.index_of("lower_lip_raise")].max;
+  head::HeadMesh deformed = mesh;
+  sc.head.deform(values, deformed);
+  const auto moved = marker_positions(deformed, with_triangles.points);
+  const auto rest = marker_positions(mesh, with_triangles.points);
+  EXPECT_GT((moved[1] - rest[1]).norm(), 1.0);  // lip_lower (a triangle point) rises
+}
+
 TEST(TrainingMarkerFit, RoundTripsFilesAndReportsBadInput) {
   Scenario sc(3, 0.0);
   const auto dir = std::filesystem::temp_directory_path() / ("vl_markers_" + std::to_string(::getpid()));

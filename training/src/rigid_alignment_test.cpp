@@ -1,4 +1,5 @@
-// Kabsch/Umeyama alignment recovers a known rotation, translation and scale.
+// Kabsch/Umeyama alignment recovers a known rotation, translation and scale, and gives the
+// closed-form least-squares answer on noisy and mirrored points.
 #include "visemelab/training/rigid_alignment.hpp"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <random>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 namespace vl::training {
 namespace {
@@ -30,6 +32,58 @@ TEST(TrainingRigidAlignment, RecoversKnownSimilarity) {
   // Composition.
   const auto C = S.then_after(K);
   EXPECT_LT((C.apply(from[0]) - S.apply(K.apply(from[0]))).norm(), 1e-9);
+}
+
+// The hand-written solution fit_similarity used before it called Eigen::umeyama, kept here as
+// the oracle: Kabsch/Umeyama from the SVD of the summed cross-covariance, reflection fixed.
+SimilarityTransform closed_form_reference(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to, bool with_scale) {
+  const double n = static_cast<double>(from.size());
+  Eigen::Vector3d mu_from = Eigen::Vector3d::Zero(), mu_to = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    mu_from += from[i] / n;
+    mu_to += to[i] / n;
+  }
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double var_from = 0.0;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    cov += (to[i] - mu_to) * (from[i] - mu_from).transpose();
+    var_from += (from[i] - mu_from).squaredNorm();
+  }
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1.0;
+  SimilarityTransform T;
+  T.rotation = svd.matrixU() * d * svd.matrixV().transpose();
+  T.scale = with_scale ? (svd.singularValues().asDiagonal() * d).trace() / var_from : 1.0;
+  T.translation = mu_to - T.scale * (T.rotation * mu_from);
+  return T;
+}
+
+// Noisy correspondences (no exact answer), including mirrored targets, where the best proper
+// rotation needs the reflection fix: Eigen::umeyama gives the closed form's answer.
+TEST(TrainingRigidAlignment, MatchesTheClosedFormOnNoisyAndMirroredPoints) {
+  std::mt19937 rng(8);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int mirrored = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t n = 3 + static_cast<std::size_t>(trial % 9);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(3.0 * g(rng), Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d M = trial % 4 == 3 ? Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix() : Eigen::Matrix3d::Identity();
+    mirrored += trial % 4 == 3;
+    std::vector<Eigen::Vector3d> from, to;
+    for (std::size_t i = 0; i < n; ++i) {
+      from.emplace_back(40 * g(rng), 40 * g(rng), 40 * g(rng));
+      to.push_back(0.9 * (R * M * from.back()) + Eigen::Vector3d(100, -20, 700) + 2.0 * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+    }
+    for (bool with_scale : {true, false}) {
+      const auto got = fit_similarity(from, to, with_scale), want = closed_form_reference(from, to, with_scale);
+      EXPECT_NEAR(got.scale, want.scale, 1e-12) << "trial " << trial;
+      EXPECT_LT((got.rotation - want.rotation).norm(), 1e-12) << "trial " << trial;
+      EXPECT_NEAR(got.rotation.determinant(), 1.0, 1e-12) << "trial " << trial;
+      EXPECT_LT((got.translation - want.translation).norm(), 1e-9) << "trial " << trial;
+    }
+  }
+  EXPECT_EQ(mirrored, 10);
 }
 
 TEST(TrainingRigidAlignment, RejectsCollinearPoints) {

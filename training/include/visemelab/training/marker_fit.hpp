@@ -7,9 +7,11 @@
 //     first frame is taken as rest: recordings start with the mouth at rest).
 //  3. Per frame, starting from the previous frame's answer (the first from neutral), the
 //     parameters are fitted to the fitted markers' positions with Ceres (Levenberg–Marquardt,
-//     bounds [min, max], forward differences through Head::deform with a step of 1e-3 of the
-//     parameter's range: the mesh is single precision). Only parameters that move some fitted marker are fitted
-//     and written (tongue parameters move no skin marker); the others stay neutral.
+//     bounds [min, max], forward differences with a step of 1e-3 of the parameter's range: the
+//     mesh is single precision). Each evaluation deforms only the markers' vertices and those
+//     their normals and the lip contact depend on (head::VertexSubset: Head::deform's floats at
+//     a few hundred of the 28k vertices). Only parameters that move some fitted marker are
+//     fitted and written (tongue parameters move no skin marker); the others stay neutral.
 //  Output: the pinned tracks CSV (ready for `visemelab train`) and, per frame, the RMS distance
 //  in mm between model and aligned measured markers (TRACKS.residuals.csv, training.md).
 //
@@ -36,6 +38,10 @@ struct MarkerFitOptions {
   std::vector<std::string> parameters;         ///< empty: every parameter moving a fitted marker
   int max_iterations = 50;                     ///< per frame
   double min_effect_mm = 0.01;                 ///< a parameter moving no marker more is not fitted
+  /// The reference path for tests and training_bench: every cost evaluation deforms the whole
+  /// mesh (Head::deform) instead of only the markers' vertices (head::VertexSubset). The results
+  /// are the same to the bit; it is about 40 times slower.
+  bool deform_whole_mesh = false;
   std::function<void(const std::string&)> progress;
   const std::atomic<bool>* stop = nullptr;     ///< stops after the current frame (frames so far kept)
 };

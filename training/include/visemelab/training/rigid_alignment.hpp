@@ -2,8 +2,9 @@
 // removing head motion with the reference markers, then aligning the recording to the model).
 //
 // fit_similarity(from, to, with_scale) returns T minimising sum_i |T(from_i) - to_i|^2 with
-// T(x) = scale * R x + t, R a proper rotation (Kabsch 1976 / Horn 1987; Umeyama 1991 for the
-// scale), via the SVD of the cross-covariance with the reflection fix.
+// T(x) = scale * R x + t, R a proper rotation (Kabsch 1976; Umeyama 1991 with the scale):
+// Eigen::umeyama (the SVD of the cross-covariance with the reflection fix), after checking the
+// answer is unique (the points not collinear).
 //
 //   auto T = vl::training::fit_similarity(frame_refs, first_frame_refs, /*with_scale=*/false);
 //   Eigen::Vector3d p = T.apply(marker);
