@@ -6,11 +6,16 @@
 //     Ceres iterations, held-out normalised RMS before/after, and the fit as a multiple of the
 //     baseline.
 //   - Stage2FitFullAutoDiff vs Stage2Fit on one parameter: the per-term Jacobian's gain.
-//   - Stage1: fit-markers frames per second, against one Head::deform per frame.
+//   - Stage1: fit-markers frames per second on a 30-frame take (17 markers, 12 parameters), the
+//     fit's path (head::VertexSubset) against the whole-mesh path (Head::deform per evaluation)
+//     in the same run, with the largest difference of their tracks; then a 12,000-frame corpus
+//     (100 takes of 120 frames) on the fit's path.
 // Run: build-*/bench/training_bench  (figures recorded in bench/README.md)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 
 #include "visemelab/synthesis/coarticulation.hpp"
@@ -95,6 +100,11 @@ const head::Head& the_head() {
 
 constexpr std::size_t kMarkerFrames = 30;
 
+const SyntheticMarkerTake& marker_take() {
+  static const SyntheticMarkerTake t = synthetic_marker_take(the_head(), truth(), kMarkerFrames, 0.02, 5);
+  return t;
+}
+
 void Baseline_HeadDeformPerFrame(benchmark::State& state) {
   head::HeadMesh mesh = the_head().neutral();
   std::vector<double> values;
@@ -107,19 +117,74 @@ void Baseline_HeadDeformPerFrame(benchmark::State& state) {
   state.counters["deforms_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void Stage1_FitMarkers(benchmark::State& state) {
-  const auto take = synthetic_marker_take(the_head(), truth(), kMarkerFrames, 0.02, 5);
+// Stage 1 over the same take: the whole-mesh path (baseline: Head::deform per cost evaluation,
+// the fit before head::VertexSubset), then the fit's path; their tracks must agree.
+double whole_mesh_frames_per_s = 0.0;
+MarkerFitResult whole_mesh_result;
+
+void fit_take(benchmark::State& state, bool whole_mesh) {
+  MarkerFitOptions o;
+  o.deform_whole_mesh = whole_mesh;
   MarkerFitResult r;
+  std::size_t fits = 0;
   const std::clock_t cpu0 = std::clock();
-  for (auto _ : state) r = fit_markers(the_head(), truth(), take.recording, take.points, {});
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    r = fit_markers(the_head(), truth(), marker_take().recording, marker_take().points, o);
+    ++fits;
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  state.counters["process_cpu_s"] = cpu_s;
-  state.counters["frames_per_cpu_s"] = static_cast<double>(kMarkerFrames) / cpu_s;
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(kMarkerFrames), benchmark::Counter::kIsIterationInvariantRate);
+  const double frames = static_cast<double>(kMarkerFrames * fits);
+  state.counters["frames_per_s"] = frames / wall_s;
+  state.counters["frames_per_cpu_s"] = frames / cpu_s;
   state.counters["ceres_iterations"] = r.iterations;
+  if (whole_mesh) {
+    whole_mesh_frames_per_s = frames / wall_s;
+    whole_mesh_result = r;
+  } else if (whole_mesh_frames_per_s > 0) {
+    state.counters["x_whole_mesh"] = frames / wall_s / whole_mesh_frames_per_s;
+    double worst = 0.0;  // the same tracks (the test asserts it; shown here for the record)
+    for (std::size_t i = 0; i < r.tracks.values.size(); ++i)
+      worst = std::max(worst, std::abs(r.tracks.values[i] - whole_mesh_result.tracks.values[i]));
+    state.counters["max_track_diff"] = worst;
+  }
 }
+
+void Stage1_FitMarkers_WholeMesh(benchmark::State& state) { fit_take(state, true); }
+void Stage1_FitMarkers(benchmark::State& state) { fit_take(state, false); }
+
+// A corpus the size of the seed's 100 sentences: 100 takes of 120 frames (~2 s at 60 fps),
+// 12,000 frames, each take fitted on its own (its own alignment), the fit's path only (the
+// whole-mesh path's time for it follows from its frames/s above).
+void Stage1_FitCorpus_100Takes(benchmark::State& state) {
+  constexpr std::size_t kTakes = 100, kFrames = 120;
+  std::vector<SyntheticMarkerTake> takes;
+  for (std::size_t t = 0; t < kTakes; ++t) takes.push_back(synthetic_marker_take(the_head(), truth(), kFrames, 0.02, 100 + t));
+  double residual = 0.0;
+  const std::clock_t cpu0 = std::clock();
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    residual = 0.0;
+    for (const auto& take : takes) {
+      const MarkerFitResult r = fit_markers(the_head(), truth(), take.recording, take.points, {});
+      for (double x : r.residual_rms_mm) residual += x;
+    }
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double frames = static_cast<double>(kTakes * kFrames * state.iterations());
+  state.counters["frames"] = frames;
+  state.counters["wall_s"] = wall_s;
+  state.counters["process_cpu_s"] = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  state.counters["frames_per_s"] = frames / wall_s;
+  state.counters["mean_residual_mm"] = residual / frames;
+  if (whole_mesh_frames_per_s > 0) state.counters["whole_mesh_estimate_s"] = frames / whole_mesh_frames_per_s;
+}
+
 BENCHMARK(Baseline_HeadDeformPerFrame)->UseRealTime();
-BENCHMARK(Stage1_FitMarkers)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(Stage1_FitMarkers_WholeMesh)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(Stage1_FitMarkers)->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(Stage1_FitCorpus_100Takes)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 #endif
 
 }  // namespace
