@@ -40,7 +40,7 @@ struct MarkerFitOptions {
   double min_effect_mm = 0.01;                 ///< a parameter moving no marker more is not fitted
   /// The reference path for tests and training_bench: every cost evaluation deforms the whole
   /// mesh (Head::deform) instead of only the markers' vertices (head::VertexSubset). The results
-  /// are the same to the bit; it is about 40 times slower.
+  /// are the same to the bit; it is about 100 times slower (bench/README.md).
   bool deform_whole_mesh = false;
   std::function<void(const std::string&)> progress;
   const std::atomic<bool>* stop = nullptr;     ///< stops after the current frame (frames so far kept)
