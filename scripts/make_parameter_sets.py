@@ -2,7 +2,7 @@
 """Writes the two bundled parameter sets, data/parameter_sets/{baseline,revised}.json.
 
 The numbers are hand-set phonetic targets, not measurements. Where they come from:
-- Ranges follow typical adult dimensions (../shared/DESIGN.md, "Typical adult dimensions"):
+- Ranges follow typical adult dimensions (docs/formats.md, "The canonical head"):
   jaw opening up to ~25 deg (40-50 mm between incisors), lip protrusion 5-10 mm and mouth width
   -10..-20 mm for /uw w/, +5 mm spreading for /iy/.
 - Targets encode the textbook articulations the foundation issue lists: bilabials close the
@@ -10,7 +10,15 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~14 deg,
   about 15 mm between the incisal edges, dominant alpha 2.5; the upper lip rises 3 mm), /th dh/ put
   the tongue tip between the teeth, /l/ raises
-  the tip, /k g ng/ raise the tongue body.
+  the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
+  6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
+  back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
+- Diphthongs /ay aw oy ey ow/ are moving targets: the ordinary definition is the onset and an
+  "offglide" block (docs/formats.md) holds the second target, peaking late in the segment:
+  /ay/ open to spread and high-front, /aw/ open and unrounded to rounded, /oy/ rounded to spread,
+  /ey/ mid-front to high-front, /ow/ rounded to rounder. /aw/'s rounding is not anticipated
+  early: its offglide rises fast and late (theta_anticipatory 20 /s) so the lips round only in
+  the second half of the segment.
 - Dominance: alpha 1, theta 12 /s, c 1 by default (Cohen & Massaro 1993 use exponential
   dominance of this order); /s t d n/ etc. are weak for lip shape (alpha 0.3) so that a strong
   rounded vowel spreads over them (seed Figure 1, "stew"); lip closure of /p b m/, the tuck of
@@ -48,8 +56,8 @@ JAW = {  # degrees of jaw rotation per phoneme
     "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
     "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
-    "aa": 14.0, "ae": 12.0, "ah": 9.0, "ao": 11.5, "aw": 11.0, "ay": 11.0, "eh": 8.0,
-    "er": 5.0, "ey": 6.0, "ih": 4.5, "iy": 3.0, "ow": 6.5, "oy": 7.0, "uh": 5.0, "uw": 3.0,
+    "aa": 14.0, "ae": 12.0, "ah": 9.0, "ao": 11.5, "aw": 12.0, "ay": 12.0, "eh": 8.0,
+    "er": 5.0, "ey": 7.0, "ih": 4.5, "iy": 3.0, "ow": 7.5, "oy": 9.0, "uh": 5.0, "uw": 3.0,
 }
 
 # (parameter, {phoneme: target}) rows; a phoneme absent from a row keeps the neutral value.
@@ -57,13 +65,13 @@ TARGETS = {
     "jaw_thrust": {"s": 1.0, "z": 1.0, "sh": 1.0, "zh": 1.0, "ch": 1.0, "jh": 1.0, "th": 1.5,
                    "dh": 1.5, "iy": 0.5, "f": -1.0, "v": -1.0},
     "mouth_width": {"uw": -15.0, "w": -16.0, "ow": -10.0, "oy": -8.0, "uh": -6.0, "ao": -5.0,
-                    "aw": -4.0, "aa": -5.0, "r": -6.0, "er": -4.0, "sh": -6.0, "zh": -6.0, "ch": -6.0,
+                    "aw": 1.0, "ay": -1.0, "aa": -5.0, "r": -6.0, "er": -4.0, "sh": -6.0, "zh": -6.0, "ch": -6.0,
                     "jh": -6.0, "iy": 5.0, "ih": 3.0, "ey": 3.0, "eh": 2.0, "ae": 3.0,
                     "s": 2.0, "z": 2.0, "y": 4.0},
     "lip_protrusion": {"uw": 8.0, "w": 7.0, "ow": 6.0, "oy": 5.0, "uh": 4.0, "ao": 3.0,
-                       "aw": 2.5, "sh": 5.0, "zh": 5.0, "ch": 5.0, "jh": 5.0, "r": 3.0, "er": 2.0},
+                       "sh": 5.0, "zh": 5.0, "ch": 5.0, "jh": 5.0, "r": 3.0, "er": 2.0},
     "lip_rounding": {"uw": 0.9, "w": 0.9, "ow": 0.7, "oy": 0.6, "uh": 0.5, "ao": 0.4,
-                     "aw": 0.3, "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
+                     "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
     "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
                        "z": 0.4, "y": 0.6},
     "upper_lip_raise": {"f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
@@ -76,18 +84,50 @@ TARGETS = {
     "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
     "tongue_tip_height": {"t": 10.0, "d": 10.0, "n": 10.0, "l": 12.0, "s": 9.0, "z": 9.0,
                           "sh": 8.0, "zh": 8.0, "ch": 9.0, "jh": 9.0, "th": 4.0, "dh": 4.0,
-                          "r": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
+                          "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
     "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 3.0, "d": 3.0, "n": 3.0, "l": 3.0,
                            "s": 3.0, "z": 3.0, "iy": 2.0, "aa": -2.0, "ao": -2.0, "k": -3.0,
-                           "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0},
-    "tongue_body_height": {"k": 10.0, "g": 10.0, "ng": 10.0, "iy": 8.0, "ih": 6.0, "ey": 6.0,
-                           "y": 9.0, "uw": 7.0, "uh": 5.0, "ow": 4.0, "sh": 6.0, "zh": 6.0,
-                           "ch": 6.0, "jh": 6.0, "aa": -2.0, "ae": 1.0, "ao": -1.0},
-    "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 4.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
+                           "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0, "er": -3.0},
+    "tongue_body_height": {"k": 10.0, "g": 10.0, "ng": 10.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
+                           "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
+                           "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
+                           "w": 8.0, "sh": 6.0, "zh": 6.0, "ch": 6.0, "jh": 6.0, "aa": -2.0,
+                           "ao": -1.0},
+    "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 3.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
                             "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
-                            "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0},
+                            "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0,
+                            "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0},
 }
 TARGETS["jaw_rotation"] = JAW
+
+# Diphthong offglides: the second target of the moving vowel, per parameter (the onset is the
+# phoneme's ordinary row above). Every diphthong's onset peaks at 30 % of the segment and its
+# offglide at 80 %; an offglide definition takes the onset's dominance unless OFFGLIDE_DOMINANCE
+# says otherwise.
+OFFGLIDE_TIMING = {"onset_peak_fraction": 0.3, "peak_fraction": 0.8}
+OFFGLIDES = {
+    "ay": {"jaw_rotation": 4.5, "mouth_width": 4.0, "lip_retraction": 0.5, "tongue_body_height": 6.0,
+           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0},
+    "aw": {"jaw_rotation": 5.0, "mouth_width": -11.0, "lip_protrusion": 5.5, "lip_rounding": 0.7,
+           "cheek_hollow": 0.2, "tongue_body_height": 5.0, "tongue_body_advance": -4.0},
+    "oy": {"jaw_rotation": 4.5, "mouth_width": 3.0, "lip_protrusion": 1.0, "lip_rounding": 0.1,
+           "lip_retraction": 0.4, "cheek_hollow": 0.0, "tongue_body_height": 6.0,
+           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0},
+    "ey": {"jaw_rotation": 3.5, "mouth_width": 4.5, "lip_retraction": 0.6, "tongue_body_height": 7.5,
+           "tongue_body_advance": 5.0, "tongue_tip_height": 3.0},
+    "ow": {"jaw_rotation": 4.5, "mouth_width": -13.0, "lip_protrusion": 7.0, "lip_rounding": 0.85,
+           "cheek_hollow": 0.4, "tongue_body_height": 5.0, "tongue_body_advance": -4.0},
+}
+# (phonemes, parameters, alpha) for offglide definitions, over the inherited onset dominance:
+# the spread or rounded end of a diphthong is a visible goal like that of /iy/ or /uw/.
+OFFGLIDE_DOMINANCE = [
+    (["ay", "oy", "ey"], ["lip_retraction", "mouth_width"], 2.0),
+    (["aw", "ow"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 2.0),
+]
+# (phonemes, parameters, theta_anticipatory) for offglide definitions: /aw/ opens unrounded and
+# rounds only in its second half, so its rounding offglide rises fast and late (20 /s, against
+# the ordinary 12 /s) instead of being anticipated like the rounding of /uw w ow oy/.
+OFFGLIDE_ANTICIPATORY = [(["aw"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 20.0)]
 
 LIP_SHAPE = ["lip_protrusion", "lip_rounding", "mouth_width", "lip_retraction", "cheek_hollow"]
 WEAK_FOR_LIPS = ["s", "z", "t", "d", "n", "l", "k", "g", "ng", "hh", "th", "dh", "y"]
@@ -106,6 +146,7 @@ DOMINANCE = [
 ]
 # Rounded vowels anticipate over weak consonants (seed Figure 1): a slower anticipatory rate.
 ANTICIPATORY = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 10.0)]
+# ... but not the offglides: /aw/ must not round early (only their onsets take ANTICIPATORY).
 
 PHONEMES = ["aa", "ae", "ah", "ao", "aw", "ay", "b", "ch", "d", "dh", "eh", "er", "ey", "f", "g",
             "hh", "ih", "iy", "jh", "k", "l", "m", "n", "ng", "ow", "oy", "p", "r", "s", "sh", "t",
@@ -115,24 +156,40 @@ DEFAULTS = {"alpha": 1.0, "theta_anticipatory": 12.0, "theta_carryover": 12.0, "
             "peak_offset_s": 0.0}
 
 
-def build(name, description, targets, dominance, anticipatory):
+def definition(target, alpha, theta_anticipatory):
+    return {"target": target, "alpha": alpha, "theta_anticipatory": theta_anticipatory,
+            "theta_carryover": DEFAULTS["theta_carryover"], "c": DEFAULTS["c"],
+            "peak_offset_s": DEFAULTS["peak_offset_s"]}
+
+
+def matching(rules, ph, pname, value):
+    """The value of the last (phonemes, parameters, value) rule naming ph and pname."""
+    for phs, params, v in rules:
+        if ph in phs and pname in params:
+            value = v
+    return value
+
+
+def build(name, description, targets, dominance, anticipatory, offglides):
     segments = {}
+    ranges = {p[0]: (p[1], p[2]) for p in PARAMETERS}
     for ph in PHONEMES:
         entry = {}
         for pname, lo, hi, neutral, _ in PARAMETERS:
-            d = dict(DEFAULTS)
-            d["target"] = targets.get(pname, {}).get(ph, neutral)
-            assert lo <= d["target"] <= hi, (name, ph, pname)
-            for phs, params, alpha in dominance:
-                if ph in phs and pname in params:
-                    d["alpha"] = alpha
-            for phs, params, theta in anticipatory:
-                if ph in phs and pname in params:
-                    d["theta_anticipatory"] = theta
-            entry[pname] = {"target": d["target"], "alpha": d["alpha"],
-                            "theta_anticipatory": d["theta_anticipatory"],
-                            "theta_carryover": d["theta_carryover"], "c": d["c"],
-                            "peak_offset_s": d["peak_offset_s"]}
+            target = targets.get(pname, {}).get(ph, neutral)
+            assert lo <= target <= hi, (name, ph, pname)
+            entry[pname] = definition(target, matching(dominance, ph, pname, DEFAULTS["alpha"]),
+                                      matching(anticipatory, ph, pname, DEFAULTS["theta_anticipatory"]))
+        if ph in offglides:
+            defs = {}
+            for pname, _, _, _, _ in PARAMETERS:  # set order, as the loader writes it back
+                if pname not in offglides[ph]:
+                    continue
+                target = offglides[ph][pname]
+                assert ranges[pname][0] <= target <= ranges[pname][1], (name, ph, "offglide", pname)
+                defs[pname] = definition(target, matching(OFFGLIDE_DOMINANCE, ph, pname, entry[pname]["alpha"]),
+                                         matching(OFFGLIDE_ANTICIPATORY, ph, pname, DEFAULTS["theta_anticipatory"]))
+            entry["offglide"] = dict(OFFGLIDE_TIMING, definitions=defs)
         segments[ph] = entry
     return {
         "format": "visemelab.parameter-set.v1",
@@ -148,16 +205,20 @@ def revised_tables():
     """The second set: what a lab would change after a first experiment showed lip shapes and
     the /th/ tongue too weak. Documented in data/parameter_sets/README.md."""
     t = copy.deepcopy(TARGETS)
+    g = copy.deepcopy(OFFGLIDES)
     for ph in ["uw", "w", "ow"]:
         t["lip_protrusion"][ph] = min(12.0, t["lip_protrusion"][ph] * 1.25)
         t["mouth_width"][ph] = max(-20.0, t["mouth_width"][ph] * 1.2)
+    for ph in ["ow", "aw"]:  # the rounded ends of diphthongs, likewise
+        g[ph]["lip_protrusion"] = min(12.0, g[ph]["lip_protrusion"] * 1.25)
+        g[ph]["mouth_width"] = max(-20.0, g[ph]["mouth_width"] * 1.2)
     t["tongue_tip_advance"]["th"] = t["tongue_tip_advance"]["dh"] = 14.0
     t["lower_lip_tuck"]["f"] = t["lower_lip_tuck"]["v"] = 1.0
     t["jaw_rotation"]["aa"] = 16.0
     t["jaw_rotation"]["ae"] = 13.5
     dom = list(DOMINANCE) + [(["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise"], 8.0)]
     ant = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 8.0)]
-    return t, dom, ant
+    return t, dom, ant, g
 
 
 def main():
@@ -165,9 +226,9 @@ def main():
     os.makedirs(root, exist_ok=True)
     sets = {
         "baseline": build("baseline", "Hand-set phonetic targets (scripts/make_parameter_sets.py); "
-                          "see data/parameter_sets/README.md.", TARGETS, DOMINANCE, ANTICIPATORY),
+                          "see data/parameter_sets/README.md.", TARGETS, DOMINANCE, ANTICIPATORY, OFFGLIDES),
         "revised": build("revised", "baseline with stronger /uw w ow/ protrusion and narrowing (x1.25, x1.2), "
-                         "earlier rounding anticipation (theta 8), /th dh/ tip fully between the teeth, "
+                         "and of the /ow aw/ offglides, earlier rounding anticipation (theta 8), /th dh/ tip fully between the teeth, "
                          "full /f v/ tuck, wider /aa ae/ jaw, more dominant /p b m/ closure (alpha 8).",
                          *revised_tables()),
     }

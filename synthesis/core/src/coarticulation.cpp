@@ -23,23 +23,38 @@ std::vector<std::vector<Definition>> resolve_definitions(const ParameterSet& set
   return defs;
 }
 
-double cohen_massaro_value(const std::vector<std::vector<Definition>>& defs, const Segments& segments,
-                           std::size_t parameter, double t_s) {
+std::vector<DominanceSource> dominance_sources(const ParameterSet& set, const Segments& segments,
+                                               const std::vector<std::vector<Definition>>& resolved, std::size_t k) {
+  std::vector<DominanceSource> out;
+  out.reserve(segments.size() + 2);
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& seg = segments[s];
+    const Offglide* g = set.offglide(seg.phoneme);
+    if (g && g->lists(k)) {  // a diphthong: onset early, offglide late
+      out.push_back({resolved[s][k], time_at_fraction_s(seg, g->onset_peak_fraction)});
+      out.push_back({*g->definitions[k], time_at_fraction_s(seg, g->peak_fraction)});
+    } else {
+      out.push_back({resolved[s][k], seg.centre_s()});
+    }
+  }
+  return out;
+}
+
+double cohen_massaro_value(const std::vector<DominanceSource>& sources, double t_s) {
   // F(t) = sum D_s T_s / sum D_s. All D_s share the factor exp(-max log D), which cancels; taking
   // it out keeps the largest term at 1, so the sum can neither underflow to 0/0 nor overflow.
   double max_log = -INFINITY;
   thread_local std::vector<double> log_d;
-  log_d.resize(segments.size());
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    const Definition& d = defs[s][parameter];
-    const double peak = segments[s].centre_s() + d.peak_offset_s;
-    log_d[s] = log_dominance(d.alpha, d.theta_anticipatory, d.theta_carryover, d.c, peak, t_s);
+  log_d.resize(sources.size());
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    const Definition& d = sources[s].definition;
+    log_d[s] = log_dominance(d.alpha, d.theta_anticipatory, d.theta_carryover, d.c, sources[s].peak_s(), t_s);
     max_log = std::max(max_log, log_d[s]);
   }
   double num = 0, den = 0;
-  for (std::size_t s = 0; s < segments.size(); ++s) {
+  for (std::size_t s = 0; s < sources.size(); ++s) {
     const double w = std::exp(log_d[s] - max_log);
-    num += w * defs[s][parameter].target;
+    num += w * sources[s].definition.target;
     den += w;
   }
   return num / den;  // den >= 1: the maximal term contributes exactly 1
@@ -69,15 +84,15 @@ struct DominanceColumns {
   bool all_linear = true;  // every c == 1: |tau|^c is |tau|, no pow() needed
 };
 
-DominanceColumns columns_for(const std::vector<std::vector<Definition>>& defs, const Segments& segments, std::size_t k) {
+DominanceColumns columns_for(const std::vector<DominanceSource>& sources) {
   DominanceColumns col;
-  for (std::size_t s = 0; s < segments.size(); ++s) {
-    const Definition& d = defs[s][k];
+  for (const DominanceSource& src : sources) {
+    const Definition& d = src.definition;
     col.log_alpha.push_back(std::log(d.alpha));
     col.theta_a.push_back(d.theta_anticipatory);
     col.theta_c.push_back(d.theta_carryover);
     col.c.push_back(d.c);
-    col.peak_s.push_back(segments[s].centre_s() + d.peak_offset_s);
+    col.peak_s.push_back(src.peak_s());
     col.target.push_back(d.target);
     col.all_linear = col.all_linear && d.c == 1.0;
   }
@@ -85,7 +100,7 @@ DominanceColumns columns_for(const std::vector<std::vector<Definition>>& defs, c
 }
 
 // The pinned formula (dominance.hpp) for one time, with the same max-scaling as
-// cohen_massaro_value(); `log_d` is scratch space of the segments' size.
+// cohen_massaro_value(); `log_d` is scratch space of the sources' size.
 double evaluate_columns(const DominanceColumns& col, double t_s, std::vector<double>& log_d) {
   const std::size_t n = col.peak_s.size();
   double max_log = -INFINITY;
@@ -112,9 +127,10 @@ class CohenMassaro final : public CoarticulationModel {
   Tracks evaluate(const ParameterSet& set, const Segments& segments, std::span<const double> times_s) const override {
     Tracks out = empty_tracks(set, times_s);
     const auto defs = resolve_definitions(set, segments);
-    std::vector<double> scratch(segments.size());
+    std::vector<double> scratch;
     for (std::size_t k = 0; k < out.columns(); ++k) {
-      const DominanceColumns col = columns_for(defs, segments, k);
+      const DominanceColumns col = columns_for(dominance_sources(set, segments, defs, k));
+      scratch.resize(col.peak_s.size());
       for (std::size_t f = 0; f < out.frames(); ++f) out.value(f, k) = evaluate_columns(col, out.time_s[f], scratch);
     }
     clamp_to_ranges(set, out);
@@ -122,29 +138,31 @@ class CohenMassaro final : public CoarticulationModel {
   }
 };
 
-// The seed's Figure 1 dashed line: each segment's target sits at its centre; between two
-// centres the value follows half a cosine period (an ogive); flat outside the first and last.
+// The seed's Figure 1 dashed line: each segment's target sits at its centre (a diphthong's
+// onset and offglide targets at their anchors); between two successive knots the value follows
+// half a cosine period (an ogive); flat before the first knot and after the last.
 class Ogival final : public CoarticulationModel {
  public:
   std::string name() const override { return "ogival"; }
   Tracks evaluate(const ParameterSet& set, const Segments& segments, std::span<const double> times_s) const override {
     Tracks out = empty_tracks(set, times_s);
     const auto defs = resolve_definitions(set, segments);
-    std::size_t seg = 0;  // times are increasing: walk the segments once
-    for (std::size_t f = 0; f < out.frames(); ++f) {
-      const double t = out.time_s[f];
-      while (seg + 1 < segments.size() && segments[seg + 1].centre_s() <= t) ++seg;
-      for (std::size_t k = 0; k < out.columns(); ++k) {
+    for (std::size_t k = 0; k < out.columns(); ++k) {
+      const std::vector<DominanceSource> knots = dominance_sources(set, segments, defs, k);
+      std::size_t i = 0;  // times are increasing: walk the knots once
+      for (std::size_t f = 0; f < out.frames(); ++f) {
+        const double t = out.time_s[f];
+        while (i + 1 < knots.size() && knots[i + 1].anchor_s <= t) ++i;
         double v;
-        if (t <= segments.front().centre_s()) {
-          v = defs.front()[k].target;
-        } else if (seg + 1 >= segments.size()) {
-          v = defs.back()[k].target;
+        if (t <= knots.front().anchor_s) {
+          v = knots.front().definition.target;
+        } else if (i + 1 >= knots.size()) {
+          v = knots.back().definition.target;
         } else {
-          const double c0 = segments[seg].centre_s(), c1 = segments[seg + 1].centre_s();
+          const double c0 = knots[i].anchor_s, c1 = knots[i + 1].anchor_s;
           const double u = (t - c0) / (c1 - c0);
           const double w = 0.5 * (1.0 - std::cos(M_PI * u));
-          v = defs[seg][k].target + (defs[seg + 1][k].target - defs[seg][k].target) * w;
+          v = knots[i].definition.target + (knots[i + 1].definition.target - knots[i].definition.target) * w;
         }
         out.value(f, k) = v;
       }

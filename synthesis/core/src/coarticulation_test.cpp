@@ -54,7 +54,8 @@ TEST(CohenMassaro, ThreeSegmentsWithExponentAndPeakOffset) {
     const double expected = (d1 * 1 + d2 * 3 + d3 * 9) / (d1 + d2 + d3);
     EXPECT_NEAR(value_at(set, segs, t), expected, 1e-12) << "t=" << t;
     // The single-value path (what training's residuals share) gives the same number.
-    EXPECT_NEAR(cohen_massaro_value(resolve_definitions(set, segs), segs, 0, t), expected, 1e-12) << "t=" << t;
+    EXPECT_NEAR(cohen_massaro_value(dominance_sources(set, segs, resolve_definitions(set, segs), 0), t), expected, 1e-12)
+        << "t=" << t;
   }
 }
 
@@ -87,6 +88,60 @@ TEST(Ogival, CosineBetweenCentresFlatOutside) {
   EXPECT_DOUBLE_EQ(value_at(set, segs, 0.5, "ogival"), 8);
   EXPECT_NEAR(value_at(set, segs, 0.25, "ogival"), 5, 1e-12);  // midway between centres 0.1, 0.4
   EXPECT_NEAR(value_at(set, segs, 0.175, "ogival"), 2 + 6 * 0.5 * (1 - std::cos(M_PI * 0.25)), 1e-12);
+}
+
+// /ay/ over [0.1, 0.5] with onset at 0.25 (t = 0.2) and offglide at 0.75 (t = 0.4) of the
+// segment, between /m/ and /t/: two sources for "p", one for "q" (not in the offglide).
+ParameterSet diphthong_set(bool with_offglide) {
+  json segments = {{"m", {{"p", {{"target", 1}}}, {"q", {{"target", 1}}}}},
+                   {"t", {{"p", {{"target", 2}}}, {"q", {{"target", 2}}}}},
+                   {"ay", {{"p", {{"target", 3}, {"alpha", 2}}}, {"q", {{"target", 6}}}}}};
+  if (with_offglide)
+    segments["ay"]["offglide"] = {{"onset_peak_fraction", 0.25},
+                                  {"peak_fraction", 0.75},
+                                  {"definitions", {{"p", {{"target", 9}, {"alpha", 3}, {"theta_anticipatory", 20}}}}}};
+  json d = {{"format", "visemelab.parameter-set.v1"},
+            {"name", "t"},
+            {"parameters", {{"p", {{"min", 0}, {"max", 10}, {"neutral", 0}}}, {"q", {{"min", 0}, {"max", 10}, {"neutral", 0}}}}},
+            {"defaults", {{"alpha", 1.0}, {"theta_anticipatory", 10.0}, {"theta_carryover", 10.0}, {"c", 1.0}, {"peak_offset_s", 0.0}}},
+            {"segments", segments}};
+  return ParameterSet::from_json(d, "test");
+}
+const Segments kMayt{{Phoneme::M, 0.0, 0.1}, {Phoneme::AY, 0.1, 0.5}, {Phoneme::T, 0.5, 0.6}};
+
+TEST(CohenMassaro, DiphthongIsTwoSourcesOnsetEarlyOffglideLate) {
+  const ParameterSet set = diphthong_set(true);
+  for (double t : {0.0, 0.12, 0.2, 0.3, 0.4, 0.45, 0.55}) {
+    auto dom = [t](double alpha, double th_a, double th_c, double peak) {
+      const double tau = peak - t;
+      return alpha * std::exp(-(tau > 0 ? th_a : th_c) * std::fabs(tau));
+    };
+    const double m = dom(1, 10, 10, 0.05), onset = dom(2, 10, 10, 0.2), off = dom(3, 20, 10, 0.4), tt = dom(1, 10, 10, 0.55);
+    const double expected = (m * 1 + onset * 3 + off * 9 + tt * 2) / (m + onset + off + tt);
+    std::vector<double> times{t};
+    EXPECT_NEAR(make_coarticulation_model("cohen-massaro")->evaluate(set, kMayt, times).value(0, 0), expected, 1e-12) << t;
+  }
+  // The parameter the offglide does not list is exactly the plain formula (one source, centre).
+  const ParameterSet plain = diphthong_set(false);
+  const auto times = frame_times(0.6, 200);
+  const Tracks a = make_coarticulation_model("cohen-massaro")->evaluate(set, kMayt, times);
+  const Tracks b = make_coarticulation_model("cohen-massaro")->evaluate(plain, kMayt, times);
+  for (std::size_t f = 0; f < a.frames(); ++f) EXPECT_EQ(a.value(f, 1), b.value(f, 1)) << f;
+  // The movement: early in /ay/ near the onset target, late near the offglide's.
+  EXPECT_LT(value_at(set, kMayt, 0.2), 4.5);
+  EXPECT_GT(value_at(set, kMayt, 0.42), 7.0);
+}
+
+TEST(Ogival, DiphthongPassesThroughOnsetThenOffglide) {
+  const ParameterSet set = diphthong_set(true);
+  EXPECT_NEAR(value_at(set, kMayt, 0.2, "ogival"), 3, 1e-12);   // onset knot
+  EXPECT_NEAR(value_at(set, kMayt, 0.4, "ogival"), 9, 1e-12);   // offglide knot
+  EXPECT_NEAR(value_at(set, kMayt, 0.3, "ogival"), 6, 1e-12);   // midway between them
+  EXPECT_NEAR(value_at(set, kMayt, 0.125, "ogival"), 1 + 2 * 0.5 * (1 - std::cos(M_PI * 0.5)), 1e-12);  // m -> onset
+  EXPECT_NEAR(value_at(set, kMayt, 0.55, "ogival"), 2, 1e-12);  // t's centre, flat after
+  // q has no offglide: its knot is the centre of /ay/ (0.3).
+  std::vector<double> times{0.3};
+  EXPECT_NEAR(make_coarticulation_model("ogival")->evaluate(set, kMayt, times).value(0, 1), 6, 1e-12);
 }
 
 TEST(Models, UnknownNameIsBadInput) { EXPECT_THROW(make_coarticulation_model("spline"), InputError); }
@@ -157,10 +212,55 @@ TEST(Baseline, FasterSpeechUndershootsTargets) {
   EXPECT_LT(jaw1, target_jaw);  // coarticulated: even at rate 1 the target is approached, not hit
 }
 
+// "bite" and "bout": /b/ + diphthong + /t/ with espeak-like durations.
+Segments b_diphthong_t(Phoneme diphthong) {
+  return {{Phoneme::SIL, 0, 0.15}, {Phoneme::B, 0.15, 0.22}, {diphthong, 0.22, 0.47}, {Phoneme::T, 0.47, 0.54},
+          {Phoneme::SIL, 0.54, 0.69}};
+}
+// Value of `param` at fraction f of segment 2 (the diphthong).
+double at_fraction(const Tracks& t, const Segments& segs, const std::string& param, double f) {
+  const double time = segs[2].start_s + f * segs[2].duration_s();
+  std::size_t frame = 0;
+  while (frame + 1 < t.frames() && t.time_s[frame] < time) ++frame;
+  return t.value(frame, *t.column_of(param));
+}
+
+TEST(Baseline, AyOffglideSpreadsTheLipsLate) {
+  const Segments segs = b_diphthong_t(Phoneme::AY);
+  for (const auto& model : coarticulation_model_names()) {
+    const Tracks t = tracks_of(segs, model);
+    const double width_early = at_fraction(t, segs, "mouth_width", 0.2), width_late = at_fraction(t, segs, "mouth_width", 0.85);
+    const double retr_early = at_fraction(t, segs, "lip_retraction", 0.2), retr_late = at_fraction(t, segs, "lip_retraction", 0.85);
+    EXPECT_GT(width_late, width_early + 2.5) << model << ": mouth width " << width_early << " -> " << width_late << " mm";
+    EXPECT_GT(retr_late, retr_early + 0.2) << model << ": retraction " << retr_early << " -> " << retr_late;
+    // The spreading grows through the segment: 20 % < 50 % < 85 %.
+    EXPECT_LT(width_early, at_fraction(t, segs, "mouth_width", 0.5)) << model;
+    EXPECT_LT(at_fraction(t, segs, "mouth_width", 0.5), width_late) << model;
+    // ...while the jaw closes from the open onset towards the high offglide.
+    double jaw_early = 0.0;
+    for (double f = 0.2; f <= 0.45; f += 0.05) jaw_early = std::max(jaw_early, at_fraction(t, segs, "jaw_rotation", f));
+    EXPECT_GT(jaw_early, at_fraction(t, segs, "jaw_rotation", 0.85) + 2.0) << model;
+  }
+}
+
+TEST(Baseline, AwRoundsTheLipsOnlyLate) {
+  const Segments segs = b_diphthong_t(Phoneme::AW);
+  for (const auto& model : coarticulation_model_names()) {
+    const Tracks t = tracks_of(segs, model);
+    double early_max = 0.0;
+    for (double f = 0.0; f <= 0.4; f += 0.05) early_max = std::max(early_max, at_fraction(t, segs, "lip_rounding", f));
+    const double late = at_fraction(t, segs, "lip_rounding", 0.85);
+    EXPECT_LT(early_max, 0.2) << model << ": rounding in the first 40 % of /aw/";
+    EXPECT_GT(late, 0.4) << model << ": rounding late in /aw/";
+    EXPECT_GT(late, 2.5 * early_max) << model;
+    EXPECT_GT(at_fraction(t, segs, "lip_protrusion", 0.85), at_fraction(t, segs, "lip_protrusion", 0.2) + 2.0) << model;
+  }
+}
+
 TEST(Baseline, NeverNaNNorOutOfRange) {
   for (const auto& model : coarticulation_model_names())
     for (double rate : {0.5, 1.0, 3.0})
-      for (const Segments& segs : {stew(rate), pot(rate)}) {
+      for (const Segments& segs : {stew(rate), pot(rate), scale_rate(b_diphthong_t(Phoneme::OY), rate)}) {
         Tracks t = tracks_of(segs, model, 100);
         for (std::size_t f = 0; f < t.frames(); ++f)
           for (std::size_t k = 0; k < t.columns(); ++k) {

@@ -2,7 +2,9 @@
 // offending field, e.g. "segments.uw.lip_protrusion.alpha: must be > 0".
 #include "visemelab/synthesis/parameter_set.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
@@ -13,6 +15,8 @@ namespace vl {
 namespace {
 
 constexpr const char* kFormat = "visemelab.parameter-set.v1";
+// Key of a phoneme's diphthong block inside its "segments" entry; no parameter may take it.
+constexpr const char* kOffglide = "offglide";
 
 using json = nlohmann::ordered_json;
 
@@ -86,6 +90,39 @@ void check_target(const Validator& v, const ParameterSpec& spec, double target, 
                                  ", " + std::to_string(spec.max) + "] of " + spec.name);
 }
 
+// segments.<p>.offglide: {"onset_peak_fraction": f0, "peak_fraction": f1, "definitions":
+// {"<parameter>": {definition}}}; each definition's missing fields come from p's own.
+void read_offglide(const Validator& v, ParameterSet& set, Phoneme p, const json& obj, const std::string& path) {
+  if (!obj.is_object()) v.fail(path, "must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (it.key() != "onset_peak_fraction" && it.key() != "peak_fraction" && it.key() != "definitions")
+      v.fail(path + "." + it.key(), "unknown field (onset_peak_fraction, peak_fraction, definitions)");
+  for (const char* key : {"onset_peak_fraction", "peak_fraction", "definitions"})
+    if (!obj.contains(key)) v.fail(path + "." + key, "missing");
+  const double onset = v.number(obj.at("onset_peak_fraction"), path + ".onset_peak_fraction");
+  const double peak = v.number(obj.at("peak_fraction"), path + ".peak_fraction");
+  if (onset < 0.0 || onset >= 1.0) v.fail(path + ".onset_peak_fraction", "must be in [0, 1)");
+  if (peak <= onset || peak > 1.0) v.fail(path + ".peak_fraction", "must be > onset_peak_fraction and <= 1");
+  const json& defs = obj.at("definitions");
+  if (!defs.is_object() || defs.empty()) v.fail(path + ".definitions", "must be an object listing at least one parameter");
+  set.set_offglide_timing(p, onset, peak);
+  for (auto it = defs.begin(); it != defs.end(); ++it) {
+    const std::string fpath = path + ".definitions." + it.key();
+    auto k = set.index_of(it.key());
+    if (!k) v.fail(fpath, "unknown parameter '" + it.key() + "'");
+    const Definition d = read_definition(v, it.value(), fpath, set.definition(p, *k), true);
+    check_target(v, set.parameters()[*k], d.target, fpath);
+    set.set_offglide_definition(p, *k, d);
+  }
+}
+
+json offglide_json(const Offglide& g, const std::vector<ParameterSpec>& parameters) {
+  json defs = json::object();
+  for (std::size_t k = 0; k < parameters.size(); ++k)
+    if (g.lists(k)) defs[parameters[k].name] = definition_json(*g.definitions[k]);
+  return json{{"onset_peak_fraction", g.onset_peak_fraction}, {"peak_fraction", g.peak_fraction}, {"definitions", defs}};
+}
+
 }  // namespace
 
 std::filesystem::path ParameterSet::bundled_path(const std::string& name) {
@@ -127,6 +164,7 @@ ParameterSet ParameterSet::from_json(const json& doc, const std::string& source)
   for (auto it = params.begin(); it != params.end(); ++it) {
     const std::string path = "parameters." + it.key();
     if (!it.value().is_object()) v.fail(path, "must be an object");
+    if (it.key() == kOffglide) v.fail(path, "'offglide' is reserved for a phoneme's diphthong block");
     ParameterSpec spec;
     spec.name = it.key();
     const json& p = it.value();
@@ -165,12 +203,15 @@ ParameterSet ParameterSet::from_json(const json& doc, const std::string& source)
   }
 
   // Walks "<key>": {"<parameter>": {definition}}; check_key validates the key before its contents.
-  auto read_pairs = [&](const json& section, const std::string& path, auto&& check_key, auto&& store) {
+  // In "segments" (skip_offglide) the "offglide" key is the diphthong block, read afterwards.
+  auto read_pairs = [&](const json& section, const std::string& path, auto&& check_key, auto&& store,
+                        bool skip_offglide) {
     for (auto it = section.begin(); it != section.end(); ++it) {
       const std::string ppath = path + "." + it.key();
       check_key(it.key(), ppath);
       if (!it.value().is_object()) v.fail(ppath, "must be an object");
       for (auto pit = it.value().begin(); pit != it.value().end(); ++pit) {
+        if (skip_offglide && pit.key() == kOffglide) continue;
         const std::string fpath = ppath + "." + pit.key();
         auto k = set.index_of(pit.key());
         if (!k) v.fail(fpath, "unknown parameter '" + pit.key() + "'");
@@ -194,7 +235,12 @@ ParameterSet ParameterSet::from_json(const json& doc, const std::string& source)
       check_target(v, set.parameters_[k], d.target, fpath);
       set.table_[index(*ph)][k] = d;
       set.listed_[index(*ph)][k] = true;
-    });
+    }, true);
+    // Offglides last: their missing fields come from the phoneme's own (complete) definitions.
+    for (auto it = segs.begin(); it != segs.end(); ++it)
+      if (it.value().contains(kOffglide))
+        read_offglide(v, set, phoneme_key(it.key(), "segments." + it.key()), it.value().at(kOffglide),
+                      "segments." + it.key() + "." + kOffglide);
   }
   if (doc.contains("context")) {
     const json& ctx = v.object(doc, "context", "");
@@ -215,7 +261,7 @@ ParameterSet ParameterSet::from_json(const json& doc, const std::string& source)
       auto& slot = set.context_[{a, b}];
       slot.resize(n);
       slot[k] = d;
-    });
+    }, false);
   }
   return set;
 }
@@ -235,9 +281,12 @@ json ParameterSet::to_json() const {
                          {"c", defaults_.c},
                          {"peak_offset_s", defaults_.peak_offset_s}};
   json segs = json::object();
-  for (Phoneme ph : all_phonemes())
+  for (Phoneme ph : all_phonemes()) {
     for (std::size_t k = 0; k < parameters_.size(); ++k)
       if (listed_[index(ph)][k]) segs[std::string(arpabet(ph))][parameters_[k].name] = definition_json(table_[index(ph)][k]);
+    // A set without offglides writes exactly what it wrote before the block existed (same hash).
+    if (const Offglide* g = offglide(ph)) segs[std::string(arpabet(ph))][kOffglide] = offglide_json(*g, parameters_);
+  }
   doc["segments"] = segs;
   if (!context_.empty()) {
     json ctx = json::object();
@@ -281,6 +330,38 @@ void ParameterSet::set_context_definition(Phoneme p, Phoneme next, std::size_t k
   slot.resize(parameters_.size());
   slot[k] = d;
   file_sha256_.clear();
+}
+
+const Offglide* ParameterSet::offglide(Phoneme p) const {
+  const auto& g = offglide_[index(p)];
+  return g ? &*g : nullptr;
+}
+
+const Definition* ParameterSet::offglide_definition(Phoneme p, std::size_t k) const {
+  const Offglide* g = offglide(p);
+  return g && g->lists(k) ? &*g->definitions[k] : nullptr;
+}
+
+void ParameterSet::set_offglide_timing(Phoneme p, double onset_peak_fraction, double peak_fraction) {
+  if (!(onset_peak_fraction >= 0.0 && onset_peak_fraction < peak_fraction && peak_fraction <= 1.0))
+    throw std::invalid_argument("offglide fractions must satisfy 0 <= onset < peak <= 1");
+  auto& g = offglide_[index(p)];
+  if (!g) g.emplace();
+  g->onset_peak_fraction = onset_peak_fraction;
+  g->peak_fraction = peak_fraction;
+  g->definitions.resize(parameters_.size());
+  file_sha256_.clear();
+}
+
+void ParameterSet::set_offglide_definition(Phoneme p, std::size_t k, const Definition& d) {
+  auto& g = offglide_[index(p)];
+  if (!g) throw std::logic_error("set_offglide_timing must come before set_offglide_definition");
+  g->definitions.at(k) = d;
+  file_sha256_.clear();
+}
+
+bool ParameterSet::has_offglides() const {
+  return std::any_of(offglide_.begin(), offglide_.end(), [](const auto& g) { return g.has_value(); });
 }
 
 std::size_t ParameterSet::context_pair_count() const { return context_.size(); }

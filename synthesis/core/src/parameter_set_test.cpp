@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
 
@@ -105,6 +106,63 @@ TEST(ParameterSet, ContextSectionRoundTrips) {
   EXPECT_NE(error_of(d).find("context.s-uw"), std::string::npos);
 }
 
+json with_offglide() {
+  json d = minimal();
+  d["segments"]["ay"]["jaw_rotation"] = json{{"target", 11.0}};
+  d["segments"]["ay"]["offglide"] = json{{"onset_peak_fraction", 0.3},
+                                         {"peak_fraction", 0.8},
+                                         {"definitions", {{"jaw_rotation", {{"target", 4.0}, {"alpha", 2.0}}}}}};
+  return d;
+}
+
+TEST(ParameterSet, OffglideBlockResolvesRoundTripsAndLeavesPlainSetsAlone) {
+  const ParameterSet set = ParameterSet::from_json(with_offglide(), "p.json");
+  const Offglide* g = set.offglide(Phoneme::AY);
+  ASSERT_NE(g, nullptr);
+  EXPECT_DOUBLE_EQ(g->onset_peak_fraction, 0.3);
+  EXPECT_DOUBLE_EQ(g->peak_fraction, 0.8);
+  const Definition* off = set.offglide_definition(Phoneme::AY, 0);
+  ASSERT_NE(off, nullptr);
+  EXPECT_DOUBLE_EQ(off->target, 4.0);
+  EXPECT_DOUBLE_EQ(off->alpha, 2.0);
+  EXPECT_DOUBLE_EQ(off->theta_anticipatory, 12.0);  // missing field: from /ay/'s own definition
+  EXPECT_EQ(set.offglide_definition(Phoneme::AY, 1), nullptr);  // lip_protrusion: not listed
+  EXPECT_EQ(set.offglide(Phoneme::AA), nullptr);
+  EXPECT_DOUBLE_EQ(set.definition(Phoneme::AY, 0).target, 11.0);  // the onset is the ordinary definition
+  const ParameterSet back = ParameterSet::from_json(set.to_json(), "x");
+  EXPECT_EQ(back.to_json(), set.to_json());
+  EXPECT_DOUBLE_EQ(back.offglide_definition(Phoneme::AY, 0)->target, 4.0);
+  EXPECT_TRUE(set.to_json()["segments"]["ay"].contains("offglide"));
+  // A set without the block writes no trace of it: its bytes and hash are what they always were.
+  const ParameterSet plain = ParameterSet::from_json(minimal(), "p.json");
+  EXPECT_FALSE(plain.has_offglides());
+  EXPECT_EQ(plain.to_json().dump().find("offglide"), std::string::npos);
+}
+
+TEST(ParameterSet, BadOffglideBlocksNameTheField) {
+  json d = with_offglide();
+  d["segments"]["ay"]["offglide"]["peak_fraction"] = 0.2;
+  EXPECT_EQ(error_of(d), "p.json: segments.ay.offglide.peak_fraction: must be > onset_peak_fraction and <= 1");
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"].erase("onset_peak_fraction");
+  EXPECT_EQ(error_of(d), "p.json: segments.ay.offglide.onset_peak_fraction: missing");
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"]["definitions"]["jaw_rotation"]["target"] = 40;
+  EXPECT_NE(error_of(d).find("segments.ay.offglide.definitions.jaw_rotation.target: target 40"), std::string::npos);
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"]["definitions"]["nose"] = json::object();
+  EXPECT_NE(error_of(d).find("segments.ay.offglide.definitions.nose: unknown parameter"), std::string::npos);
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"]["definitions"] = json::object();
+  EXPECT_NE(error_of(d).find("segments.ay.offglide.definitions: must be an object listing"), std::string::npos);
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"]["peak"] = 1;
+  EXPECT_NE(error_of(d).find("segments.ay.offglide.peak: unknown field"), std::string::npos);
+  d = with_offglide();
+  d["segments"]["ay"]["offglide"]["definitions"]["jaw_rotation"]["alpha"] = -1;
+  EXPECT_EQ(error_of(d), "p.json: segments.ay.offglide.definitions.jaw_rotation.alpha: must be > 0");
+}
+
 TEST(ParameterSet, BundledSetsDefineEveryPhonemeForTheRequiredParameters) {
   const std::vector<std::string> required = {
       "jaw_rotation", "jaw_thrust", "mouth_width", "lip_protrusion", "lip_rounding", "lip_retraction",
@@ -135,6 +193,34 @@ TEST(ParameterSet, BaselineIsPhoneticallySensible) {
   EXPECT_GT(target(Phoneme::TH, "tongue_tip_advance"), 10);
   EXPECT_GT(target(Phoneme::L, "tongue_tip_height"), 10);
   EXPECT_GT(target(Phoneme::K, "tongue_body_height"), 8);
+}
+
+// Vowel height, /er/ and /w/ in both bundled sets: each check fails on the tables as they were.
+TEST(ParameterSet, BundledTongueShapesFollowThePhonetics) {
+  for (const char* name : {"baseline", "revised"}) {
+    ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
+    auto target = [&](Phoneme p, const char* param) { return set.definition(p, *set.index_of(param)).target; };
+    auto neutral = [&](const char* param) { return set.parameters()[*set.index_of(param)].neutral; };
+    // Front vowels from high to low: /iy/ > /ih/ > /eh/ > /ae/ (/ae/ is low, /eh/ mid).
+    EXPECT_GT(target(Phoneme::IY, "tongue_body_height"), target(Phoneme::IH, "tongue_body_height")) << name;
+    EXPECT_GT(target(Phoneme::IH, "tongue_body_height"), target(Phoneme::EH, "tongue_body_height")) << name;
+    EXPECT_GT(target(Phoneme::EH, "tongue_body_height"), target(Phoneme::AE, "tongue_body_height") + 2.0) << name;
+    EXPECT_GT(target(Phoneme::AE, "jaw_rotation"), target(Phoneme::EH, "jaw_rotation")) << name;
+    // /er/: a bunched, retroflex-like tongue: tip raised and drawn back, body raised.
+    EXPECT_GT(target(Phoneme::ER, "tongue_tip_height"), neutral("tongue_tip_height") + 4.0) << name;
+    EXPECT_LT(target(Phoneme::ER, "tongue_tip_advance"), neutral("tongue_tip_advance") - 1.0) << name;
+    EXPECT_GT(target(Phoneme::ER, "tongue_body_height"), neutral("tongue_body_height") + 3.0) << name;
+    // /w/ is labio-velar: rounded lips and the back of the tongue raised towards the velum, as /uw/.
+    EXPECT_GT(target(Phoneme::W, "tongue_body_height"), neutral("tongue_body_height") + 5.0) << name;
+    EXPECT_LT(target(Phoneme::W, "tongue_body_advance"), neutral("tongue_body_advance")) << name;
+    // Every diphthong has a moving target; no monophthong has one.
+    for (Phoneme p : all_phonemes()) {
+      const bool diphthong = p == Phoneme::AY || p == Phoneme::AW || p == Phoneme::OY || p == Phoneme::EY || p == Phoneme::OW;
+      EXPECT_EQ(set.offglide(p) != nullptr, diphthong) << name << " /" << arpabet(p) << "/";
+    }
+    // The generator writes the canonical form: what the loader writes back is the file's bytes.
+    EXPECT_EQ(set.to_json().dump(2) + "\n", read_file(set.source_path())) << name;
+  }
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 // fields from "defaults"; listed pairs with missing fields take them from "defaults".
 // An optional "context" section holds definitions conditional on the following phoneme, keyed
 // "s+uw" (definition of /s/ when /uw/ follows; seed section 7).
+// A phoneme may carry an optional "offglide" block (diphthongs /ay aw oy ey ow/): a second
+// target for some parameters with its own dominance, peaking late in the segment, so that the
+// segment moves from its onset to its offglide (see Offglide and coarticulation.hpp).
 //
 //   vl::ParameterSet set = vl::ParameterSet::load("data/parameter_sets/baseline.json");
 //   std::size_t p = set.index_of("lip_protrusion").value();
@@ -52,6 +55,18 @@ struct DefinitionDefaults {
   double alpha = 1.0, theta_anticipatory = 12.0, theta_carryover = 12.0, c = 1.0, peak_offset_s = 0.0;
 };
 
+/// The moving target of a diphthong: for each parameter it lists, the segment is two dominance
+/// sources, the onset (the phoneme's ordinary definition, anchored at onset_peak_fraction of the
+/// segment) and the offglide (its own definition, anchored at peak_fraction); each source's
+/// peak is its anchor plus its own peak_offset_s. Parameters it does not list keep the single
+/// source at the segment centre. JSON: segments.<phoneme>.offglide (docs/formats.md).
+struct Offglide {
+  double onset_peak_fraction = 0.3;  ///< of the segment's duration from its start, in [0, 1)
+  double peak_fraction = 0.8;        ///< > onset_peak_fraction, <= 1
+  std::vector<std::optional<Definition>> definitions;  ///< per parameter; empty = not listed
+  bool lists(std::size_t k) const { return k < definitions.size() && definitions[k].has_value(); }
+};
+
 class ParameterSet {
  public:
   /// Reads and validates a file. Throws InputError("<file>", "<json.path>: <problem>").
@@ -87,6 +102,17 @@ class ParameterSet {
   bool has_context() const { return !context_.empty(); }
   std::size_t context_pair_count() const;
 
+  /// The phoneme's offglide block, if it has one (its definitions are resolved: fields missing
+  /// in the file come from the phoneme's own definition of that parameter).
+  const Offglide* offglide(Phoneme p) const;
+  /// The offglide definition of phoneme p for parameter k, if the block lists it.
+  const Definition* offglide_definition(Phoneme p, std::size_t k) const;
+  /// Creates the block with the given timing if needed (throws std::invalid_argument unless
+  /// 0 <= onset < peak <= 1) and sets (training writes through this) one definition.
+  void set_offglide_timing(Phoneme p, double onset_peak_fraction, double peak_fraction);
+  void set_offglide_definition(Phoneme p, std::size_t k, const Definition& d);
+  bool has_offglides() const;
+
   /// SHA-256 of the file it was loaded from; for a set built or changed in memory, of what
   /// save() would write.
   std::string sha256() const;
@@ -102,6 +128,7 @@ class ParameterSet {
   std::array<std::vector<bool>, kPhonemeCount> listed_;
   // (phoneme, next) -> per-parameter optional definition
   std::map<std::pair<Phoneme, Phoneme>, std::vector<std::optional<Definition>>> context_;
+  std::array<std::optional<Offglide>, kPhonemeCount> offglide_;
   std::filesystem::path source_path_;
   std::string file_sha256_;  // empty once modified in memory
 };
