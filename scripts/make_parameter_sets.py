@@ -57,7 +57,7 @@ JAW = {  # degrees of jaw rotation per phoneme
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
     "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
     "aa": 14.0, "ae": 12.0, "ah": 9.0, "ao": 11.5, "aw": 12.0, "ay": 12.0, "eh": 8.0,
-    "er": 5.0, "ey": 7.0, "ih": 4.5, "iy": 3.0, "ow": 7.5, "oy": 9.0, "uh": 5.0, "uw": 3.0,
+    "er": 5.0, "ey": 7.0, "ih": 4.5, "iy": 3.0, "ow": 7.5, "oy": 9.0, "uh": 5.0, "uw": 1.5,
 }
 
 # (parameter, {phoneme: target}) rows; a phoneme absent from a row keeps the neutral value.
@@ -74,9 +74,9 @@ TARGETS = {
                      "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
     "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
                        "z": 0.4, "y": 0.6},
-    "upper_lip_raise": {"f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
+    "upper_lip_raise": {"uw": -1.0, "w": -1.0, "f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
                         "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
-    "lower_lip_raise": {"p": 4.0, "b": 4.0, "m": 4.0, "f": 1.5, "v": 1.5, "aa": 1.5, "ae": 1.5,
+    "lower_lip_raise": {"uw": 2.0, "w": 1.5, "p": 4.0, "b": 4.0, "m": 4.0, "f": 3.0, "v": 3.0, "aa": 1.5, "ae": 1.5,
                         "ao": 1.5},
     "lower_lip_tuck": {"f": 0.9, "v": 0.9},
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
@@ -135,9 +135,13 @@ WEAK_FOR_LIPS = ["s", "z", "t", "d", "n", "l", "k", "g", "ng", "hh", "th", "dh",
 DOMINANCE = [
     (WEAK_FOR_LIPS, LIP_SHAPE, 0.3),
     (["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width", "cheek_hollow"], 2.0),
+    # The small opening of /uw w/: the lips close in round the protrusion (no incisors in view).
+    (["uw", "w"], ["lower_lip_raise", "upper_lip_raise"], 2.0),
     (["iy", "ih", "ey"], ["lip_retraction", "mouth_width"], 2.0),
     (["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise", "lower_lip_roll", "jaw_rotation"], 6.0),
     (["f", "v"], ["lower_lip_tuck", "lower_lip_raise", "lower_lip_roll", "upper_lip_raise"], 5.0),
+    # The jaw holds the lower lip up against the upper incisors (an open vowel next must not pull it away).
+    (["f", "v"], ["jaw_rotation"], 8.0),
     # An open jaw is the visible goal of the open vowels (a lipreader sees it first).
     (["aa", "ae", "ao", "aw", "ay"], ["jaw_rotation"], 2.5),
     (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
@@ -214,6 +218,9 @@ def revised_tables():
         g[ph]["mouth_width"] = max(-20.0, g[ph]["mouth_width"] * 1.2)
     t["tongue_tip_advance"]["th"] = t["tongue_tip_advance"]["dh"] = 14.0
     t["lower_lip_tuck"]["f"] = t["lower_lip_tuck"]["v"] = 1.0
+    # The fuller tuck carries the lip higher; raised the full 3 mm as well it would press the
+    # upper incisal edges into the lip (synthesis/head teeth test), so it keeps 1.5 mm.
+    t["lower_lip_raise"]["f"] = t["lower_lip_raise"]["v"] = 1.5
     t["jaw_rotation"]["aa"] = 16.0
     t["jaw_rotation"]["ae"] = 13.5
     dom = list(DOMINANCE) + [(["p", "b", "m"], ["lower_lip_raise", "upper_lip_raise"], 8.0)]

@@ -33,6 +33,15 @@ std::vector<double> targets(Phoneme p) {
   for (std::size_t k = 0; k < baseline().parameter_count(); ++k) v.push_back(baseline().definition(p, k).target);
   return v;
 }
+// A diphthong's offglide: its onset targets with the offglide's where the block lists them.
+std::vector<double> offglide_targets(const ParameterSet& set, Phoneme p) {
+  std::vector<double> v;
+  for (std::size_t k = 0; k < set.parameter_count(); ++k) {
+    const Definition* g = set.offglide_definition(p, k);
+    v.push_back(g ? g->target : set.definition(p, k).target);
+  }
+  return v;
+}
 std::vector<double> neutral_with(const std::string& name, double value) {
   std::vector<double> v = head().impl().neutral_values;
   v[baseline().index_of(name).value()] = value;
@@ -426,6 +435,10 @@ TEST(head_teeth, never_poke_through_the_lips_at_any_target) {
   for (std::size_t k = 0; k < kPhonemeCount; ++k) {
     cases.push_back(targets(static_cast<Phoneme>(k)));
     names.push_back(std::string(arpabet(static_cast<Phoneme>(k))));
+    if (baseline().offglide(static_cast<Phoneme>(k))) {
+      cases.push_back(offglide_targets(baseline(), static_cast<Phoneme>(k)));
+      names.push_back(std::string(arpabet(static_cast<Phoneme>(k))) + " offglide");
+    }
   }
   for (std::size_t c = 0; c < cases.size(); ++c) {
     std::string where;
@@ -437,12 +450,17 @@ TEST(head_teeth, never_poke_through_the_lips_with_the_revised_set) {
   const ParameterSet revised = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/revised.json");
   const Head h(revised);
   for (std::size_t k = 0; k < kPhonemeCount; ++k) {
+    const Phoneme p = static_cast<Phoneme>(k);
     std::vector<double> v;
-    for (std::size_t j = 0; j < revised.parameter_count(); ++j) v.push_back(revised.definition(static_cast<Phoneme>(k), j).target);
-    HeadMesh m = h.neutral();
-    h.deform(v, m);
-    std::string where;
-    EXPECT_EQ(teeth_inside_skin(m, &where), 0u) << arpabet(static_cast<Phoneme>(k)) << " first at " << where;
+    for (std::size_t j = 0; j < revised.parameter_count(); ++j) v.push_back(revised.definition(p, j).target);
+    std::vector<std::vector<double>> cases{v};
+    if (revised.offglide(p)) cases.push_back(offglide_targets(revised, p));
+    for (const auto& values : cases) {
+      HeadMesh m = h.neutral();
+      h.deform(values, m);
+      std::string where;
+      EXPECT_EQ(teeth_inside_skin(m, &where), 0u) << arpabet(p) << (&values == &cases[0] ? "" : " offglide") << " first at " << where;
+    }
   }
 }
 
@@ -453,21 +471,51 @@ TEST(head_teeth, inside_skin_check_detects_a_tooth_in_the_lip) {
   EXPECT_GT(teeth_inside_skin(m, nullptr), 50u);
 }
 
-TEST(head_lips, f_tucks_lower_lip_under_upper_incisors) {
-  const HeadMesh m = deformed(targets(Phoneme::F));
+struct FTuck {
+  float closest_mm, lip_top_mm, edge_mm;
+};
+// How the lower lip (within 8 mm of the midline) meets the upper central incisors.
+FTuck f_tuck(const HeadMesh& m) {
   const auto lower = lip_points(m, false, 8.0f, false);
-  float closest = 1e9f, lip_top = -1e9f, edge = 1e9f;
+  FTuck r{1e9f, -1e9f, 1e9f};
   for (std::uint32_t v = part(Part::UpperTeeth).begin; v < part(Part::UpperTeeth).end; ++v)
-    if (std::abs(m.positions_mm[v].x) <= 8.0f) edge = std::min(edge, m.positions_mm[v].y);
+    if (std::abs(m.positions_mm[v].x) <= 8.0f) r.edge_mm = std::min(r.edge_mm, m.positions_mm[v].y);
   const Range tr = part_tris(Part::UpperTeeth);
   for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
     const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
     if (std::abs(a.x) > 9.0f) continue;  // the central incisors
-    for (const auto& l : lower) closest = std::min(closest, point_triangle_distance(l, a, b, c));
+    for (const auto& l : lower) r.closest_mm = std::min(r.closest_mm, point_triangle_distance(l, a, b, c));
   }
-  for (const auto& l : lower) lip_top = std::max(lip_top, l.y);
-  EXPECT_LE(closest, 1.0f);         // the lower lip touches the upper incisors
-  EXPECT_GE(lip_top, edge - 1.0f);  // and reaches up to (or above) their incisal edge
+  for (const auto& l : lower) r.lip_top_mm = std::max(r.lip_top_mm, l.y);
+  return r;
+}
+
+TEST(head_lips, f_tucks_lower_lip_under_upper_incisors) {
+  const FTuck f = f_tuck(deformed(targets(Phoneme::F)));
+  EXPECT_LE(f.closest_mm, 1.0f);               // the lower lip touches the upper incisors
+  EXPECT_GE(f.lip_top_mm, f.edge_mm - 1.0f);   // and reaches up to (or above) their incisal edge
+}
+
+// Running speech: at the /f/ peak of "fin" and the /v/ peak of "vat" (coarticulated, short of
+// the targets) the lower lip still reaches the upper incisors and covers their incisal edge, so
+// that the front view shows lip directly below the incisors (render_articulation_test checks
+// the picture). Within 1.5 mm rather than pressed: the head has no lip-incisor contact
+// constraint, so a target that pressed in running speech would push the incisal edges into the
+// lip at the full target (head_teeth.never_poke_through_the_lips_*). Measured: /f/ 1.25 mm,
+// covering the edge by 0.96 mm; /v/ 1.43 mm, 0.49 mm (they were 1.72 mm and 4.06 mm from the
+// incisors, 0.62 and 3.55 mm below the edge, before the /f v/ jaw and lip raise were changed).
+TEST(head_lips, f_and_v_in_words_meet_the_upper_incisors) {
+  const std::vector<Segments> words{
+      {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::F, 0.15, 0.25}, {Phoneme::IH, 0.25, 0.37}, {Phoneme::N, 0.37, 0.47}, {Phoneme::SIL, 0.47, 0.62}},
+      {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::V, 0.15, 0.23}, {Phoneme::AE, 0.23, 0.43}, {Phoneme::T, 0.43, 0.51}, {Phoneme::SIL, 0.51, 0.66}}};
+  for (const Segments& segs : words) {
+    const Tracks tr = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), segs, std::vector<double>{segs[1].centre_s()});
+    const FTuck f = f_tuck(deformed(tr.values));
+    std::printf("/%s/ peak: lower lip %.2f mm from the upper incisors, lip top %.2f mm, incisal edge %.2f mm\n",
+                std::string(arpabet(segs[1].phoneme)).c_str(), f.closest_mm, f.lip_top_mm, f.edge_mm);
+    EXPECT_LE(f.closest_mm, 1.5f) << arpabet(segs[1].phoneme);
+    EXPECT_GE(f.lip_top_mm, f.edge_mm + 0.4f) << arpabet(segs[1].phoneme) << ": the lip must cover the incisal edge";
+  }
 }
 
 TEST(head_tongue, th_puts_tip_between_the_incisors) {
