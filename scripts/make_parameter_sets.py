@@ -13,6 +13,10 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
   6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
+- What the front view shows was checked on rendered frames (render/src/render_articulation_test):
+  /uw w/ close the lips round the protrusion (jaw 1.5 deg, lower lip +2, upper lip -1, dominant)
+  so the incisors hide; /f v/ raise the lower lip 3 mm with a dominant jaw (alpha 8) so that in
+  running speech it covers the upper incisal edge.
 - Diphthongs /ay aw oy ey ow/ are moving targets: the ordinary definition is the onset and an
   "offglide" block (docs/formats.md) holds the second target, peaking late in the segment:
   /ay/ open to spread and high-front, /aw/ open and unrounded to rounded, /oy/ rounded to spread,
@@ -236,7 +240,7 @@ def main():
                           "see data/parameter_sets/README.md.", TARGETS, DOMINANCE, ANTICIPATORY, OFFGLIDES),
         "revised": build("revised", "baseline with stronger /uw w ow/ protrusion and narrowing (x1.25, x1.2), "
                          "and of the /ow aw/ offglides, earlier rounding anticipation (theta 8), /th dh/ tip fully between the teeth, "
-                         "full /f v/ tuck, wider /aa ae/ jaw, more dominant /p b m/ closure (alpha 8).",
+                         "full /f v/ tuck (lower-lip raise kept at 1.5 mm), wider /aa ae/ jaw, more dominant /p b m/ closure (alpha 8).",
                          *revised_tables()),
     }
     for name, doc in sets.items():
