@@ -41,6 +41,9 @@ if(TARGET vl_head AND TARGET vl_speech)
   vl_add_test(NAME render_clip_test
     SOURCES src/render_clip_test.cpp src/video_reader_for_tests.cpp
     LIBS vl_render PkgConfig::FFMPEG nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+  vl_add_test(NAME render_articulation_test
+    SOURCES src/render_articulation_test.cpp
+    LIBS vl_render)
   vl_add_test(NAME render_cli_test TIMEOUT 600
     SOURCES src/render_cli_test.cpp src/video_reader_for_tests.cpp
     LIBS vl_render PkgConfig::FFMPEG nlohmann_json::nlohmann_json)

@@ -14,9 +14,9 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
 - What the front view shows was checked on rendered frames (render/src/render_articulation_test):
-  /uw w/ close the lips round the protrusion (jaw 1.5 deg, lower lip +2, upper lip -1, dominant)
-  so the incisors hide; /f v/ raise the lower lip 3 mm with a dominant jaw (alpha 8) so that in
-  running speech it covers the upper incisal edge.
+  /uw w/ close the lips round the protrusion (jaw 1.5 deg, lower lip +5 / +3.5, upper lip -1.5,
+  dominant) so the incisors hide; /f v/ raise the lower lip 4 mm with a dominant jaw (alpha 8)
+  so that in running speech it covers the upper incisal edge.
 - Diphthongs /ay aw oy ey ow/ are moving targets: the ordinary definition is the onset and an
   "offglide" block (docs/formats.md) holds the second target, peaking late in the segment:
   /ay/ open to spread and high-front, /aw/ open and unrounded to rounded, /oy/ rounded to spread,
@@ -78,9 +78,9 @@ TARGETS = {
                      "r": 0.4, "er": 0.3, "sh": 0.5, "zh": 0.5, "ch": 0.5, "jh": 0.5},
     "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
                        "z": 0.4, "y": 0.6},
-    "upper_lip_raise": {"uw": -1.0, "w": -1.0, "f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
+    "upper_lip_raise": {"uw": -1.5, "w": -1.5, "f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
                         "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
-    "lower_lip_raise": {"uw": 2.0, "w": 1.5, "p": 4.0, "b": 4.0, "m": 4.0, "f": 3.0, "v": 3.0, "aa": 1.5, "ae": 1.5,
+    "lower_lip_raise": {"uw": 5.0, "w": 3.5, "p": 4.0, "b": 4.0, "m": 4.0, "f": 4.0, "v": 4.0, "aa": 1.5, "ae": 1.5,
                         "ao": 1.5},
     "lower_lip_tuck": {"f": 0.9, "v": 0.9},
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
@@ -222,7 +222,7 @@ def revised_tables():
         g[ph]["mouth_width"] = max(-20.0, g[ph]["mouth_width"] * 1.2)
     t["tongue_tip_advance"]["th"] = t["tongue_tip_advance"]["dh"] = 14.0
     t["lower_lip_tuck"]["f"] = t["lower_lip_tuck"]["v"] = 1.0
-    # The fuller tuck carries the lip higher; raised the full 3 mm as well it would press the
+    # The fuller tuck carries the lip higher; raised the full 4 mm as well it would press the
     # upper incisal edges into the lip (synthesis/head teeth test), so it keeps 1.5 mm.
     t["lower_lip_raise"]["f"] = t["lower_lip_raise"]["v"] = 1.5
     t["jaw_rotation"]["aa"] = 16.0
