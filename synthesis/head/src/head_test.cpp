@@ -501,8 +501,8 @@ TEST(head_lips, f_tucks_lower_lip_under_upper_incisors) {
 // that the front view shows lip directly below the incisors (render_articulation_test checks
 // the picture). Within 1.5 mm rather than pressed: the head has no lip-incisor contact
 // constraint, so a target that pressed in running speech would push the incisal edges into the
-// lip at the full target (head_teeth.never_poke_through_the_lips_*). Measured: /f/ 1.25 mm,
-// covering the edge by 0.96 mm; /v/ 1.43 mm, 0.49 mm (they were 1.72 mm and 4.06 mm from the
+// lip at the full target (head_teeth.never_poke_through_the_lips_*). Measured: /f/ 1.15 mm,
+// covering the edge by 1.76 mm; /v/ 1.12 mm, 1.30 mm (they were 1.72 mm and 4.06 mm from the
 // incisors, 0.62 and 3.55 mm below the edge, before the /f v/ jaw and lip raise were changed).
 TEST(head_lips, f_and_v_in_words_meet_the_upper_incisors) {
   const std::vector<Segments> words{
