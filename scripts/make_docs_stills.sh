@@ -1,15 +1,39 @@
 #!/usr/bin/env bash
-# Regenerates the head stills in docs/ (each phoneme at its Cohen-Massaro peak, baseline set,
-# front view, 640x480) with the built renderer. Run after changing the head or the sets.
+# Regenerates the head stills in docs/ (baseline set, front view, 640x480) with the built
+# renderer. Run after changing the head or the sets.
+#   head-WORD-PH.png                 PH at its Cohen-Massaro peak in WORD (`render --still PH`)
+#   head-WORD-PH-onset.png, -offglide.png
+#                                    a diphthong's two targets: the frames nearest its onset and
+#                                    offglide peaks (the fractions of the set's offglide block),
+#                                    from a clip rendered at 100 frames/s
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 vl="$here/build/app/visemelab"
+set_json="$here/data/parameter_sets/baseline.json"
 tmp="$(mktemp -d)"
-for w in bin:b father:aa stew:uw fin:f thin:th; do
+trap 'rm -rf "$tmp"' EXIT
+for w in bin:b father:aa stew:uw fin:f vat:v thin:th; do
   word=${w%%:*} ph=${w##*:}
   "$vl" render --text "$word" --still "$ph" --still neutral --no-frames -o "$tmp/$word" >/dev/null 2>&1
   cp "$tmp/$word/still-$ph.png" "$here/docs/head-$word-$ph.png"
 done
 cp "$tmp/bin/still-neutral.png" "$here/docs/head-neutral.png"
-rm -rf "$tmp"
+for w in bite:ay bout:aw; do
+  word=${w%%:*} ph=${w##*:}
+  "$vl" render --text "$word" --fps 100 -o "$tmp/$word" >/dev/null 2>&1
+  # Frame k shows time k / fps; the peaks are the offglide block's fractions of the segment.
+  python3 - "$tmp/$word" "$ph" "$set_json" <<'EOF'
+import json, shutil, sys
+folder, ph, set_path = sys.argv[1:4]
+clip = json.load(open(folder + "/clip.json"))
+block = json.load(open(set_path))["segments"][ph]["offglide"]
+seg = next(s for s in clip["segments"] if s["phoneme"] == ph)
+for label, fraction in (("onset", block["onset_peak_fraction"]), ("offglide", block["peak_fraction"])):
+    t = seg["start_s"] + fraction * (seg["end_s"] - seg["start_s"])
+    frame = round(t * clip["fps"])
+    shutil.copy(f"{folder}/frames/{frame:05d}.png", f"{folder}/{label}.png")
+EOF
+  cp "$tmp/$word/onset.png" "$here/docs/head-$word-$ph-onset.png"
+  cp "$tmp/$word/offglide.png" "$here/docs/head-$word-$ph-offglide.png"
+done
 echo "stills written to $here/docs/head-*.png"

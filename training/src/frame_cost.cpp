@@ -35,10 +35,10 @@ double scalar_part(const ceres::Jet<T, N>& x) { return x.a; }
 
 // log D of one segment from its block: the pinned formula of dominance.hpp, for any T.
 template <typename T>
-T term_log_dominance(const T* b, double centre_s, double t_s) {
+T term_log_dominance(const T* b, double anchor_s, double t_s) {
   using std::exp;
   return log_dominance<T>(exp(b[kLogAlpha]), exp(b[kLogThetaAnticipatory]), exp(b[kLogThetaCarryover]), exp(b[kLogC]),
-                          T(centre_s) + b[kPeakOffset], t_s);
+                          T(anchor_s) + b[kPeakOffset], t_s);
 }
 
 // Weighted mean F(t) for any T. The maximum log D (a constant, not differentiated: it cancels
@@ -49,7 +49,7 @@ T weighted_mean(const UtteranceTerms& u, const T* const* blocks, double t_s) {
   log_d.resize(u.terms.size());
   double max_log = -std::numeric_limits<double>::infinity();
   for (std::size_t s = 0; s < u.terms.size(); ++s) {
-    log_d[s] = term_log_dominance<T>(blocks[u.terms[s].block], u.terms[s].centre_s, t_s);
+    log_d[s] = term_log_dominance<T>(blocks[u.terms[s].block], u.terms[s].anchor_s, t_s);
     max_log = std::max(max_log, scalar_part(log_d[s]));
   }
   T num(0.0), den(0.0);
@@ -85,11 +85,11 @@ class FrameCost final : public ceres::CostFunction {
       if (jacobians) {
         Jet x[kBlockSize];
         for (int i = 0; i < kBlockSize; ++i) x[i] = Jet(b[i], i);
-        const Jet ld = term_log_dominance<Jet>(x, term.centre_s, obs_.t_s);
+        const Jet ld = term_log_dominance<Jet>(x, term.anchor_s, obs_.t_s);
         log_d[s] = ld.a;
         for (int i = 0; i < kBlockSize; ++i) dlog_d[s][static_cast<std::size_t>(i)] = ld.v[i];
       } else {
-        log_d[s] = term_log_dominance<double>(b, term.centre_s, obs_.t_s);
+        log_d[s] = term_log_dominance<double>(b, term.anchor_s, obs_.t_s);
       }
       max_log = std::max(max_log, log_d[s]);
     }

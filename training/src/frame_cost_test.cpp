@@ -34,11 +34,12 @@ struct Fixture {
 
 TEST(TrainingFrameCost, ValueMatchesSynthesisEngine) {
   Fixture fx;
-  std::vector<std::vector<Definition>> resolved;
-  for (std::size_t i = 0; i < fx.segs.size(); ++i) resolved.push_back({fx.defs[static_cast<std::size_t>(fx.slot_of[i])]});
+  std::vector<DominanceSource> sources;
+  for (std::size_t i = 0; i < fx.segs.size(); ++i)
+    sources.push_back({fx.defs[static_cast<std::size_t>(fx.slot_of[i])], fx.segs[i].centre_s()});
   const auto p = fx.pointers();
   for (double t = 0.0; t <= 0.8; t += 0.013) {
-    EXPECT_NEAR(frame_value(*fx.terms, p.data(), t), cohen_massaro_value(resolved, fx.segs, 0, t), 1e-12) << t;
+    EXPECT_NEAR(frame_value(*fx.terms, p.data(), t), cohen_massaro_value(sources, t), 1e-12) << t;
   }
 }
 

@@ -62,17 +62,22 @@ ParameterSet perturbed_set(const ParameterSet& set, std::uint64_t seed, double t
   ParameterSet out = set;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> sym(-1.0, 1.0);
+  auto perturb = [&](Definition d, const ParameterSpec& spec) {
+    d.target = std::clamp(d.target + target_fraction * spec.range() * sym(rng), spec.min, spec.max);
+    d.alpha *= std::exp(log_spread * sym(rng));
+    d.theta_anticipatory *= std::exp(log_spread * sym(rng));
+    d.theta_carryover *= std::exp(log_spread * sym(rng));
+    d.peak_offset_s += offset_s * sym(rng);
+    return d;
+  };
   for (Phoneme p : all_phonemes())
-    for (std::size_t k = 0; k < set.parameter_count(); ++k) {
-      Definition d = set.definition(p, k);
-      const ParameterSpec& spec = set.parameters()[k];
-      d.target = std::clamp(d.target + target_fraction * spec.range() * sym(rng), spec.min, spec.max);
-      d.alpha *= std::exp(log_spread * sym(rng));
-      d.theta_anticipatory *= std::exp(log_spread * sym(rng));
-      d.theta_carryover *= std::exp(log_spread * sym(rng));
-      d.peak_offset_s += offset_s * sym(rng);
-      out.set_definition(p, k, d);
-    }
+    for (std::size_t k = 0; k < set.parameter_count(); ++k)
+      out.set_definition(p, k, perturb(set.definition(p, k), set.parameters()[k]));
+  // Offglides after every phoneme definition, so that sets without them draw the same numbers
+  // as before the block existed.
+  for (Phoneme p : all_phonemes())
+    for (std::size_t k = 0; k < set.parameter_count(); ++k)
+      if (const Definition* g = set.offglide_definition(p, k)) out.set_offglide_definition(p, k, perturb(*g, set.parameters()[k]));
   out.set_name(set.name() + "-perturbed");
   return out;
 }

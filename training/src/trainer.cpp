@@ -16,6 +16,7 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/version.hpp"
+#include "visemelab/synthesis/coarticulation.hpp"
 #include "visemelab/training/frame_cost.hpp"
 
 namespace vl::training {
@@ -88,7 +89,15 @@ const LogBounds kCBounds{std::log(0.25), std::log(4.0)};
 struct SlotKey {
   Phoneme phoneme = Phoneme::SIL;
   std::optional<Phoneme> next;  ///< set for a context slot "phoneme+next"
+  bool offglide = false;        ///< the phoneme's offglide definition (a diphthong's second source)
   auto operator<=>(const SlotKey&) const = default;
+};
+
+// One dominance source of a segment for the solver: its slot and where in the segment it is
+// anchored (the fraction of the duration; 0.5 = the centre, as vl::dominance_sources places it).
+struct SourceSlot {
+  SlotKey key;
+  double fraction = 0.5;
 };
 
 using PairCounts = std::map<std::pair<Phoneme, Phoneme>, int>;
@@ -128,24 +137,36 @@ class ParameterSolver {
 
   using KeyOf = std::function<SlotKey(const Segments&, std::size_t)>;
 
+  /// The sources of segment i: its (onset or only) slot from key_of, and for a phoneme whose
+  /// offglide lists this parameter the offglide slot too (coarticulation.hpp).
+  std::vector<SourceSlot> sources_of(const KeyOf& key_of, const Segments& segs, std::size_t i) const {
+    const Offglide* g = sh_.init.offglide(segs[i].phoneme);
+    if (!g || !g->lists(k_)) return {SourceSlot{key_of(segs, i), 0.5}};
+    return {SourceSlot{key_of(segs, i), g->onset_peak_fraction},
+            SourceSlot{SlotKey{segs[i].phoneme, std::nullopt, true}, g->peak_fraction}};
+  }
+
   /// Solves with segments assigned to slots by key_of; returns false if interrupted.
   bool solve(const KeyOf& key_of, const std::string& stage, ParameterFit& fit) {
-    // Pass 1: the slots and the shortest duration of their segments (peak-offset bounds).
+    // Pass 1: the slots, their anchor fraction and the shortest duration of their segments
+    // (peak-offset bounds).
     std::map<SlotKey, int> index;
     std::vector<SlotKey> keys;
-    std::vector<double> shortest_s;
+    std::vector<double> shortest_s, fraction;
     for (std::size_t u : sh_.training) {
       const Utterance& utt = sh_.corpus.utterances[u];
       if (!utt.tracks.column_of(spec_.name)) continue;
       for (std::size_t i = 0; i < utt.segments.size(); ++i) {
-        const SlotKey key = key_of(utt.segments, i);
-        auto [it, inserted] = index.emplace(key, static_cast<int>(keys.size()));
-        if (inserted) {
-          keys.push_back(key);
-          shortest_s.push_back(std::numeric_limits<double>::infinity());
+        for (const SourceSlot& src : sources_of(key_of, utt.segments, i)) {
+          auto [it, inserted] = index.emplace(src.key, static_cast<int>(keys.size()));
+          if (inserted) {
+            keys.push_back(src.key);
+            shortest_s.push_back(std::numeric_limits<double>::infinity());
+            fraction.push_back(src.fraction);
+          }
+          double& d = shortest_s[static_cast<std::size_t>(it->second)];
+          d = std::min(d, utt.segments[i].duration_s());
         }
-        double& d = shortest_s[static_cast<std::size_t>(it->second)];
-        d = std::min(d, utt.segments[i].duration_s());
       }
     }
     std::vector<SlotBlock> blocks(keys.size());
@@ -167,10 +188,12 @@ class ParameterSolver {
       std::map<int, int> local;  // slot -> block position in this utterance's cost functions
       std::vector<double*> pointers;
       for (std::size_t i = 0; i < utt.segments.size(); ++i) {
-        const int slot = index.at(key_of(utt.segments, i));
-        auto [it, inserted] = local.emplace(slot, static_cast<int>(pointers.size()));
-        if (inserted) pointers.push_back(blocks[static_cast<std::size_t>(slot)].data());
-        terms->terms.push_back(FrameTerm{it->second, utt.segments[i].centre_s()});
+        for (const SourceSlot& src : sources_of(key_of, utt.segments, i)) {
+          const int slot = index.at(src.key);
+          auto [it, inserted] = local.emplace(slot, static_cast<int>(pointers.size()));
+          if (inserted) pointers.push_back(blocks[static_cast<std::size_t>(slot)].data());
+          terms->terms.push_back(FrameTerm{it->second, time_at_fraction_s(utt.segments[i], src.fraction)});
+        }
       }
       terms->block_count = static_cast<int>(pointers.size());
       for (std::size_t f = 0; f < utt.tracks.frames(); ++f) {
@@ -182,7 +205,7 @@ class ParameterSolver {
       }
     }
     if (residuals == 0) return true;
-    constrain(problem, blocks, shortest_s);
+    constrain(problem, blocks, shortest_s, fraction);
 
     ceres::Solver::Options so;
     so.minimizer_type = ceres::TRUST_REGION;
@@ -256,7 +279,8 @@ class ParameterSolver {
 
   void write_into(ParameterSet& set) const {
     for (const auto& [key, d] : fitted_) {
-      if (key.next) set.set_context_definition(key.phoneme, *key.next, k_, d);
+      if (key.offglide) set.set_offglide_definition(key.phoneme, k_, d);  // the block came with init
+      else if (key.next) set.set_context_definition(key.phoneme, *key.next, k_, d);
       else set.set_definition(key.phoneme, k_, d);
     }
   }
@@ -264,9 +288,10 @@ class ParameterSolver {
 
  private:
   // A context slot starts from the initial set's context definition, else from the phoneme's
-  // (already fitted) definition; a phoneme slot from its latest definition.
+  // (already fitted) definition; a phoneme or offglide slot from its latest definition.
   Definition initial_definition(const SlotKey& key) const {
     if (auto it = fitted_.find(key); it != fitted_.end()) return it->second;
+    if (key.offglide) return *sh_.init.offglide_definition(key.phoneme, k_);
     if (key.next) {
       if (const Definition* d = sh_.init.context_definition(key.phoneme, *key.next, k_)) return *d;
       if (auto it = fitted_.find(SlotKey{key.phoneme, std::nullopt}); it != fitted_.end()) return it->second;
@@ -290,7 +315,11 @@ class ParameterSolver {
     return d;
   }
 
-  void constrain(ceres::Problem& problem, std::vector<SlotBlock>& blocks, const std::vector<double>& shortest_s) const {
+  // The peak offset keeps each source's peak inside every one of its segments: a source
+  // anchored at fraction f of the segment may move f * shortest back and (1 - f) * shortest on
+  // (+-0.5 * shortest for the centre).
+  void constrain(ceres::Problem& problem, std::vector<SlotBlock>& blocks, const std::vector<double>& shortest_s,
+                 const std::vector<double>& fraction) const {
     const FitFields& f = sh_.options.fit;
     std::vector<int> constant;
     if (!f.target) constant.push_back(kTarget);
@@ -316,7 +345,7 @@ class ParameterSolver {
         bound(b, kLogThetaCarryover, kThetaBounds.lo, kThetaBounds.hi);
       }
       if (f.c) bound(b, kLogC, kCBounds.lo, kCBounds.hi);
-      if (f.peak_offset) bound(b, kPeakOffset, -0.5 * shortest_s[j], 0.5 * shortest_s[j]);
+      if (f.peak_offset) bound(b, kPeakOffset, -fraction[j] * shortest_s[j], (1.0 - fraction[j]) * shortest_s[j]);
     }
   }
 

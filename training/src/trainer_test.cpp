@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -33,10 +34,11 @@ ParameterSet baseline() { return ParameterSet::load(ParameterSet::bundled_path("
 const std::vector<std::string> kParams{"jaw_rotation", "lip_protrusion", "lower_lip_tuck", "tongue_tip_height"};
 constexpr double kNoise = 0.01;  // sigma / (max - min)
 
-Corpus synthetic_corpus(const ParameterSet& truth, std::size_t n, std::uint64_t seed, std::vector<Phoneme> phonemes = {}) {
+Corpus synthetic_corpus(const ParameterSet& truth, std::size_t n, std::uint64_t seed, std::vector<Phoneme> phonemes = {},
+                        const std::vector<std::string>& parameters = kParams) {
   SyntheticCorpusOptions o;
   o.utterances = n;
-  o.parameters = kParams;
+  o.parameters = parameters;
   o.noise_fraction = kNoise;
   o.seed = seed;
   o.phonemes = std::move(phonemes);
@@ -46,27 +48,31 @@ Corpus synthetic_corpus(const ParameterSet& truth, std::size_t n, std::uint64_t 
   return c;
 }
 
-// A phoneme is well covered for a parameter when it occurs often in training AND, under the
-// truth, its own dominance carries at least half of the weight at its segment centres on average
-// (a weak consonant between dominant vowels never shows its target; no fit can recover it).
-bool well_covered(const ParameterSet& truth, const Corpus& c, const std::vector<std::size_t>& utts, Phoneme p, std::size_t k) {
+// A phoneme's source (its only or onset definition; with `offglide` its diphthong offglide) is
+// well covered for a parameter when it occurs often in training AND, under the truth, its own
+// dominance carries at least half of the weight at its peak on average (a weak consonant
+// between dominant vowels never shows its target; no fit can recover it).
+bool well_covered(const ParameterSet& truth, const Corpus& c, const std::vector<std::size_t>& utts, Phoneme p, std::size_t k,
+                  bool offglide = false) {
   double share = 0.0;
   int n = 0;
   for (auto u : utts) {
     const auto& segs = c.utterances[u].segments;
-    const auto defs = resolve_definitions(truth, segs);
-    for (std::size_t i = 0; i < segs.size(); ++i) {
-      if (segs[i].phoneme != p) continue;
-      const double t = segs[i].centre_s() + defs[i][k].peak_offset_s;
-      double own = 0.0, all = 0.0;
-      for (std::size_t s = 0; s < segs.size(); ++s) {
-        const auto& d = defs[s][k];
-        const double peak = segs[s].centre_s() + d.peak_offset_s;
+    const auto sources = dominance_sources(truth, segs, resolve_definitions(truth, segs), k);
+    std::size_t j = 0;  // first source of segment i
+    for (std::size_t i = 0; i < segs.size(); j += truth.offglide_definition(segs[i].phoneme, k) ? 2 : 1, ++i) {
+      if (segs[i].phoneme != p || (offglide && !truth.offglide_definition(p, k))) continue;
+      const std::size_t own = offglide ? j + 1 : j;
+      const double t = sources[own].peak_s();
+      double own_w = 0.0, all = 0.0;
+      for (std::size_t s = 0; s < sources.size(); ++s) {
+        const auto& d = sources[s].definition;
+        const double peak = sources[s].peak_s();
         const double w = d.alpha * std::exp(-(t < peak ? d.theta_anticipatory : d.theta_carryover) * std::pow(std::abs(peak - t), d.c));
         all += w;
-        if (s == i) own = w;
+        if (s == own) own_w = w;
       }
-      share += own / all;
+      share += own_w / all;
       ++n;
     }
   }
@@ -101,6 +107,49 @@ TEST(TrainingTrainer, RecoversTargetsAndReachesNoiseLevelOnHeldOutData) {
     }
   }
   EXPECT_GT(checked, 4 * 15) << "too few well-covered phoneme/parameter pairs to mean anything";
+}
+
+// Diphthongs: each offglide definition is a second slot of its phoneme, fitted like the onset
+// and recovered from tracks synthesised with the truth's moving targets.
+TEST(TrainingTrainer, RecoversDiphthongOffglideTargets) {
+  const ParameterSet truth = baseline();
+  ASSERT_TRUE(truth.offglide(Phoneme::AY) && truth.offglide(Phoneme::AW));
+  const ParameterSet init = perturbed_set(truth, 17);
+  const std::vector<std::string> params{"mouth_width", "lip_rounding", "jaw_rotation", "tongue_body_height"};
+  const std::vector<Phoneme> phonemes{Phoneme::AY, Phoneme::AW, Phoneme::OY, Phoneme::EY, Phoneme::OW,
+                                      Phoneme::T, Phoneme::M, Phoneme::S, Phoneme::IY, Phoneme::AA};
+  const Corpus corpus = synthetic_corpus(truth, 40, 23, phonemes, params);
+  TrainOptions o;
+  o.holdout_fraction = 0.2;
+  o.seed = 5;
+  const TrainResult r = train(init, corpus, o);
+  ASSERT_FALSE(r.interrupted);
+  const FitReport rep = evaluate_fit(init, corpus, r);
+  EXPECT_GT(rep.initial_held_out.overall, 3.0 * kNoise);
+  EXPECT_LT(rep.trained_held_out.overall, 1.2 * kNoise);
+  int checked = 0, moved = 0;
+  for (const auto& name : params) {
+    const std::size_t k = *truth.index_of(name);
+    const double range = truth.parameters()[k].range();
+    for (Phoneme p : phonemes) {
+      if (!truth.offglide_definition(p, k) || !well_covered(truth, corpus, r.split.training, p, k, true)) continue;
+      ++checked;
+      const double start = init.offglide_definition(p, k)->target, want = truth.offglide_definition(p, k)->target;
+      moved += std::abs(start - want) > 0.05 * range;
+      EXPECT_NEAR(r.trained.offglide_definition(p, k)->target, want, 0.05 * range)
+          << name << " /" << arpabet(p) << "/ offglide, initial " << start;
+      // The timing of the block is the initial set's.
+      EXPECT_EQ(r.trained.offglide(p)->peak_fraction, init.offglide(p)->peak_fraction);
+    }
+  }
+  std::printf("offglide targets checked %d, of which %d started clearly off\n", checked, moved);
+  EXPECT_GE(checked, 5) << "too few well-covered offglides to mean anything";  // measured 6
+  EXPECT_GE(moved, 3) << "the perturbed start must be clearly off for some of them";
+  // The trained set keeps its offglide blocks through a save/load round trip.
+  const auto dir = fresh_dir("offglide");
+  r.trained.save(dir / "t.json");
+  const ParameterSet back = ParameterSet::load(dir / "t.json");
+  EXPECT_EQ(back.to_json(), r.trained.to_json());
 }
 
 TEST(TrainingTrainer, HeldOutUtterancesAreNeverUsed) {

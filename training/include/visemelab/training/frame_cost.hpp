@@ -6,8 +6,9 @@
 // Logs keep alpha, theta and c positive without constraints (issue: alpha > 0, theta > 0).
 //
 // The residual of a frame at time t with measured value y is (F(t) - y) / (max - min), with
-//   F(t) = sum_s D_s(t) T_s / sum_s D_s(t)  over EVERY segment of the utterance (exact, no
-// window), D_s from vl::log_dominance (synthesis/dominance.hpp, the one pinned formula).
+//   F(t) = sum_s D_s(t) T_s / sum_s D_s(t)  over EVERY dominance source of the utterance (one
+// per segment, two for a diphthong's offglide parameters; exact, no window), D_s from
+// vl::log_dominance (synthesis/dominance.hpp, the one pinned formula).
 //
 // Two cost functions compute it:
 //   - make_frame_cost(): automatic derivatives per dominance term — log_dominance<ceres::Jet<
@@ -35,14 +36,16 @@ using SlotBlock = std::array<double, kBlockSize>;
 SlotBlock to_block(const Definition& d);
 Definition from_block(const SlotBlock& b);
 
-/// One segment of the utterance as a frame sees it: which of the cost's parameter blocks holds
-/// its definition, and its centre (peak = centre + peak_offset_s).
+/// One dominance source of the utterance as a frame sees it: which of the cost's parameter
+/// blocks holds its definition, and its anchor (peak = anchor + peak_offset_s): the segment's
+/// centre, or for a diphthong's onset and offglide their fractions of the segment
+/// (vl::dominance_sources, coarticulation.hpp).
 struct FrameTerm {
   int block = 0;
-  double centre_s = 0.0;
+  double anchor_s = 0.0;
 };
 
-/// The terms (all segments of an utterance) and the number of distinct blocks they use; shared
+/// The terms (all sources of an utterance) and the number of distinct blocks they use; shared
 /// by every frame of the utterance.
 struct UtteranceTerms {
   std::vector<FrameTerm> terms;

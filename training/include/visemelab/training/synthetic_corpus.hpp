@@ -29,7 +29,7 @@ struct SyntheticCorpusOptions {
 
 std::vector<Utterance> synthetic_utterances(const ParameterSet& truth, const SyntheticCorpusOptions& options);
 
-/// A different starting point: every listed definition of `set` with the target moved by a
+/// A different starting point: every definition of `set` (offglides too) with the target moved by a
 /// uniform draw of ±target_fraction of the range (clamped into it), alpha and both thetas
 /// multiplied by exp(±log_spread) and the peak offset moved by ±offset_s.
 ParameterSet perturbed_set(const ParameterSet& set, std::uint64_t seed, double target_fraction = 0.15,

@@ -7,9 +7,13 @@
 // measured frame. Constraints:
 //   - alpha, theta (both sides), c > 0: fitted as logs, with generous bounds (trainer.cpp);
 //   - c fixed unless asked (FitFields::c);
-//   - peak_offset_s within ± half the shortest duration of that slot's segments in the
-//     training utterances (so the peak stays inside every segment of that phoneme);
+//   - peak_offset_s keeps the peak inside every segment of that slot in the training
+//     utterances: ± half the shortest duration for a source at the centre, [-f, 1 - f] times
+//     it for one anchored at fraction f;
 //   - targets within the parameter's [min, max] (Ceres parameter bounds).
+// A diphthong whose offglide block lists the parameter (parameter_set.hpp) has a second slot,
+// its offglide definition, fitted with the same fields as the onset (the segment's two
+// dominance sources, coarticulation.hpp); the block's timing fractions are kept.
 // Phonemes (and pairs) never seen in training keep their initial definitions; parameters
 // without tracks keep theirs. Held-out utterances are never used in fitting.
 //
