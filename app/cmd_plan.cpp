@@ -15,6 +15,7 @@ namespace {
 struct Options {
   vl::PlanOptions plan;
   std::string talkers = "natural,synthetic";
+  std::string order = "rotation";
   std::string output;
   bool force = false;
 };
@@ -46,15 +47,24 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--sessions", o->plan.sessions, "Sessions per participant (the seed: 4)")->capture_default_str();
   cmd.add_option("--practice-per-session", o->plan.practice_per_session, "Unscored practice trials opening each session")
       ->capture_default_str();
+  cmd.add_option("--order", o->order,
+                 "Which session shows a word with which talker: rotation (chunks rotate over the sessions) or "
+                 "balanced (also balances, within each group, the talker a word is seen with first); "
+                 "docs/formats.md")
+      ->capture_default_str();
   cmd.add_option("-o,--output", o->output, "Plan folder to write (plan.json + <participant>.csv)")->required();
   cmd.add_flag("--force", o->force, "Overwrite an existing, different plan in the folder");
   cmd.footer(
       "Example:\n"
       "  visemelab plan --words wordlists/test_words.txt --practice wordlists/practice_words.txt \\\n"
-      "                 --talkers natural,synthetic --participants 12 --seed 7 -o PLAN");
+      "                 --talkers natural,synthetic --participants 12 --seed 7 --order balanced -o PLAN\n"
+      "A participant count that is not a multiple of the number of talkers is allowed (pilots) but\n"
+      "warned about: the groups are then unequal.");
   return [o] {
     o->plan.talkers = split_commas(o->talkers);
+    o->plan.order = vl::parse_plan_order(o->order, "--order");
     vl::Plan plan = vl::make_plan(o->plan);
+    if (const std::string w = vl::unequal_groups_warning(plan); !w.empty()) std::cerr << "warning: " << w << "\n";
     const std::filesystem::path existing = std::filesystem::path(o->output) / "plan.json";
     if (!o->force && std::filesystem::exists(existing)) {
       // Sessions may already have run from the plan here (their stores record its hash), so it
@@ -71,7 +81,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     std::cerr << "wrote " << o->output << ": " << plan.participants().size() << " participants in groups";
     for (const auto& g : plan.groups()) std::cerr << " " << g;
     std::cerr << ", " << plan.sessions() << " sessions x (" << plan.practice_per_session() << " practice + "
-              << plan.test_trials_per_session() << " test) trials, seed " << plan.seed() << "\n";
+              << plan.test_trials_per_session() << " test) trials, " << vl::plan_order_name(plan.order())
+              << " order, seed " << plan.seed() << "\n";
     return 0;
   };
 }

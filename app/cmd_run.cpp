@@ -50,8 +50,11 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--closing-timeout-s", s.closing_timeout_s, "Closing screen closes itself after, seconds")
       ->capture_default_str();
   cmd.footer(
-      "Exit codes: 0 session complete, 2 refused (bad input, preflight problems, complete session),\n"
-      "3 ended early with Escape + Y (rerun the same command to resume), 1 other failure.\n"
+      "Exit codes: 0 session complete (also a rerun that only ended a session whose answers were all\n"
+      "in: the last run stopped after its last answer), 2 refused (bad input, preflight problems,\n"
+      "complete session), 3 ended early with Escape + Y (rerun the same command to resume), 1 other failure.\n"
+      "--ready-cue-s, --inter-trial-s, --closing-timeout-s: 0-60 s; --window: 320x240 to 16384x16384. The\n"
+      "settings that shape what the participant sees are recorded with every answer (visemelab export).\n"
       "Example:\n"
       "  visemelab run --plan PLAN --participant P03 --session 2 --stimuli sets/natural,sets/synthetic \\\n"
       "                --store P03.sqlite --fullscreen --events -");

@@ -1,6 +1,7 @@
 #include "visemelab/experiment/plan.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <set>
 #include <sstream>
 
@@ -39,11 +40,24 @@ constexpr const char* kAssignment =
     "All groups share one random order of (word, talker slot) items; group g (A=0, B=1, ...) "
     "shows slot s with talkers[(s + g) mod k] (Latin square; with two talkers group B is group A "
     "with every talker swapped). Participant i (1-based) is in group (i - 1) mod k.";
-constexpr const char* kTestOrder =
-    "The test words are shuffled once and cut into `sessions` equal chunks; session j (0-based) "
-    "shows chunk (j + s) mod sessions with slot s, so each word appears once per slot, each "
-    "session has the same number of trials of every talker, and (when talkers <= sessions) a "
+constexpr const char* kTestOrderRotation =
+    "rotation: the test words are shuffled once and cut into `sessions` equal chunks; session j "
+    "(0-based) shows chunk (j + s) mod sessions with slot s, so each word appears once per slot, "
+    "each session has the same number of trials of every talker, and (when talkers <= sessions) a "
     "word never appears twice in one session. The items of each session are then shuffled.";
+constexpr const char* kTestOrderBalanced =
+    "balanced: the test words are shuffled once and read as a circle of n words; slot s starts "
+    "reading at position floor(s * n / k) and session j (0-based) takes positions j*m to j*m+m-1 "
+    "of that reading (m = n / sessions). So each word appears once per slot, each session has m "
+    "trials of every talker, a word never appears twice in one session (talkers <= sessions), and "
+    "within every group the talker a word is seen with first is each talker for floor(n/k) or "
+    "ceil(n/k) words. The items of each session are then shuffled.";
+
+/// Where slot s starts reading the circle of shuffled test words (PlanOrder, plan.hpp).
+int slot_offset(PlanOrder order, int slot, int n_words, int chunk, int talkers) {
+  if (order == PlanOrder::rotation) return slot * chunk;
+  return static_cast<int>(static_cast<long long>(slot) * n_words / talkers);
+}
 constexpr const char* kPracticeSelection =
     "The practice words are shuffled once; practice trial p (0-based) of session j takes word "
     "(j * practice_per_session + p) mod (practice words) and talker slot of the same index mod "
@@ -51,6 +65,14 @@ constexpr const char* kPracticeSelection =
     "trials). Practice trials come first in every session and are not scored.";
 
 }  // namespace
+
+const char* plan_order_name(PlanOrder order) { return order == PlanOrder::balanced ? "balanced" : "rotation"; }
+
+PlanOrder parse_plan_order(const std::string& name, const std::string& source) {
+  if (name == "rotation") return PlanOrder::rotation;
+  if (name == "balanced") return PlanOrder::balanced;
+  throw InputError(source, "order '" + name + "' is not one of: rotation, balanced");
+}
 
 std::string participant_id(int number, int participant_count) {
   int width = 2;
@@ -74,6 +96,10 @@ Plan make_plan(const PlanOptions& o) {
   if (o.participants < 1) throw InputError("--participants", "must be at least 1");
   if (o.sessions < 1) throw InputError("--sessions", "must be at least 1");
   if (o.practice_per_session < 0) throw InputError("--practice-per-session", "must be >= 0");
+  if (o.order == PlanOrder::balanced && k > o.sessions)
+    throw InputError("--order", "balanced needs at least as many sessions as talkers (" + std::to_string(k) +
+                                    " talkers, " + std::to_string(o.sessions) +
+                                    " sessions): with fewer, a word is shown twice in one session");
 
   const std::vector<std::string> words = load_word_list(o.words);
   const std::vector<std::string> practice = load_word_list(o.practice);
@@ -109,8 +135,8 @@ Plan make_plan(const PlanOptions& o) {
   for (int j = 0; j < o.sessions; ++j) {
     std::vector<Item> test;
     for (int s = 0; s < k; ++s) {
-      const int c = (j + s) % o.sessions;
-      for (int i = 0; i < chunk; ++i) test.push_back({order[c * chunk + i], s, false});
+      const int offset = slot_offset(o.order, s, n_words, chunk, k);
+      for (int i = 0; i < chunk; ++i) test.push_back({order[(j * chunk + i + offset) % n_words], s, false});
     }
     rng.shuffle(test);
     for (int p = 0; p < o.practice_per_session; ++p) {
@@ -125,6 +151,7 @@ Plan make_plan(const PlanOptions& o) {
   plan.sessions_ = o.sessions;
   plan.practice_per_session_ = o.practice_per_session;
   plan.test_per_session_ = chunk * k;
+  plan.order_ = o.order;
   plan.seed_ = o.seed;
   plan.words_ = {words_src, sha256_file(o.words), n_words};
   plan.practice_ = {practice_src, sha256_file(o.practice), n_practice};
@@ -154,6 +181,27 @@ std::size_t Plan::index_of(const std::string& participant) const {
     throw InputError("--participant", "'" + participant + "' is not in the plan (participants " + known + ")");
   }
   return static_cast<std::size_t>(it - participants_.begin());
+}
+
+std::vector<int> Plan::group_sizes() const {
+  std::vector<int> sizes(groups_.size(), 0);
+  for (const auto& g : participant_group_)
+    sizes[static_cast<std::size_t>(std::find(groups_.begin(), groups_.end(), g) - groups_.begin())] += 1;
+  return sizes;
+}
+
+std::string unequal_groups_warning(const Plan& plan) {
+  const std::vector<int> sizes = plan.group_sizes();
+  if (std::adjacent_find(sizes.begin(), sizes.end(), std::not_equal_to<>()) == sizes.end()) return "";
+  const int k = static_cast<int>(sizes.size());
+  const int n = static_cast<int>(plan.participants().size());
+  std::string split;
+  for (int g = 0; g < k; ++g) split += (g ? ", " : "") + plan.groups()[g] + " " + std::to_string(sizes[g]);
+  const int below = n - n % k;
+  std::string fill = std::to_string(below + k);
+  if (below > 0) fill = std::to_string(below) + " or " + fill;
+  return std::to_string(n) + " participants do not fill the " + std::to_string(k) + " groups equally (" + split +
+         "), so the talkers are not counterbalanced across participants; " + fill + " participants would";
 }
 
 const std::string& Plan::group_of(const std::string& participant) const {
@@ -214,7 +262,8 @@ std::string Plan::json_text() const {
         {"test_trials_per_participant", test_per_session_ * sessions_},
         {"groups", groups},
         {"assignment", kAssignment},
-        {"test_order", kTestOrder},
+        {"order", plan_order_name(order_)},
+        {"test_order", order_ == PlanOrder::balanced ? kTestOrderBalanced : kTestOrderRotation},
         {"practice_selection", kPracticeSelection}}},
       {"participants", people}};
   return j.dump(2) + "\n";
@@ -255,6 +304,7 @@ Plan Plan::load(const std::filesystem::path& dir) {
     plan.sessions_ = d.at("sessions").get<int>();
     plan.practice_per_session_ = d.at("practice_trials_per_session").get<int>();
     plan.test_per_session_ = d.at("test_trials_per_session").get<int>();
+    plan.order_ = parse_plan_order(d.value("order", "rotation"), src);  // plans made before the choice: rotation
     for (const auto& g : d.at("groups")) plan.groups_.push_back(g.at("name").get<std::string>());
     for (const auto& p : j.at("participants")) {
       const std::string id = p.at("id").get<std::string>();

@@ -110,6 +110,128 @@ TEST_F(PlanFixture, ThreeTalkersRotateAsALatinSquare) {
   EXPECT_EQ(seen.size(), 36u);
 }
 
+/// For each talker, how many test words the participant sees with it first (sessions in
+/// order, trials in trial_index order).
+std::map<std::string, int> first_talker_counts(const Plan& plan, const std::string& participant) {
+  std::map<std::string, int> counts;
+  std::set<std::string> seen;
+  for (const PlanTrial& t : plan.trials(participant))
+    if (!t.practice && seen.insert(t.word).second) ++counts[t.talker];
+  return counts;
+}
+
+/// The invariants both orders keep: every word once per talker, each session with the same
+/// number of trials per talker, a word at most once per session.
+void expect_design_invariants(const Plan& plan, const std::string& participant, int words) {
+  SCOPED_TRACE(participant);
+  const int k = static_cast<int>(plan.talkers().size());
+  std::map<std::pair<std::string, std::string>, int> seen;
+  for (int s = 1; s <= plan.sessions(); ++s) {
+    std::map<std::string, int> per_talker;
+    std::set<std::string> in_session;
+    for (const PlanTrial& t : plan.session_trials(participant, s)) {
+      if (t.practice) continue;
+      ++seen[{t.word, t.talker}];
+      ++per_talker[t.talker];
+      EXPECT_TRUE(in_session.insert(t.word).second) << t.word << " twice in session " << s;
+    }
+    for (const auto& talker : plan.talkers()) EXPECT_EQ(per_talker[talker], words / plan.sessions()) << talker;
+  }
+  EXPECT_EQ(seen.size(), static_cast<std::size_t>(words * k));
+  for (const auto& [key, n] : seen) EXPECT_EQ(n, 1) << key.first << "/" << key.second;
+}
+
+// The default (rotation) order shows, within a group, the second talker first for 3 of the 4
+// chunks of words; `balanced` makes each talker the first for half the words, in every group.
+TEST_F(PlanFixture, BalancedOrderBalancesTheFirstTalkerWithinEachGroup) {
+  PlanOptions o = options(264, 20);
+  const Plan rotation = make_plan(o);
+  EXPECT_EQ(rotation.order(), PlanOrder::rotation);
+  EXPECT_EQ(first_talker_counts(rotation, "P01"), (std::map<std::string, int>{{"natural", 66}, {"synthetic", 198}}));
+  EXPECT_EQ(first_talker_counts(rotation, "P02"), (std::map<std::string, int>{{"natural", 198}, {"synthetic", 66}}));
+  o.order = PlanOrder::balanced;
+  const Plan balanced = make_plan(o);
+  for (const std::string p : {"P01", "P02", "P11", "P12"}) {
+    EXPECT_EQ(first_talker_counts(balanced, p), (std::map<std::string, int>{{"natural", 132}, {"synthetic", 132}})) << p;
+    expect_design_invariants(balanced, p, 264);
+  }
+  // Groups still see the same words in the same order, every talker swapped.
+  const auto& a = balanced.trials("P01");
+  const auto& b = balanced.trials("P02");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].word, b[i].word);
+    EXPECT_NE(a[i].talker, b[i].talker);
+  }
+  // The same shuffles: only which session shows a word with which talker differs.
+  EXPECT_EQ(balanced.trials("P01").size(), rotation.trials("P01").size());
+
+  // Counts that do not divide evenly differ by at most one: 3 talkers over 5 sessions of 20
+  // words (6/7/7), 2 talkers over 3 sessions of 9 words (4/5).
+  struct Case {
+    int words, sessions;
+    std::vector<std::string> talkers;
+  };
+  for (const Case& c : {Case{20, 5, {"natural", "baseline", "revised"}}, Case{9, 3, {"natural", "synthetic"}}}) {
+    PlanOptions u = options(c.words, 20, c.talkers);
+    u.sessions = c.sessions;
+    u.participants = static_cast<int>(c.talkers.size());
+    u.order = PlanOrder::balanced;
+    const Plan plan = make_plan(u);
+    for (const auto& p : plan.participants()) {
+      const auto counts = first_talker_counts(plan, p);
+      ASSERT_EQ(counts.size(), c.talkers.size()) << p;
+      int lo = c.words, hi = 0;
+      for (const auto& [talker, n] : counts) lo = std::min(lo, n), hi = std::max(hi, n);
+      EXPECT_LE(hi - lo, 1) << p << " with " << c.words << " words, " << c.sessions << " sessions";
+      expect_design_invariants(plan, p, c.words);
+    }
+  }
+}
+
+TEST_F(PlanFixture, BalancedOrderIsRecordedAndNeedsAsManySessionsAsTalkers) {
+  PlanOptions o = options(264, 20);
+  o.order = PlanOrder::balanced;
+  make_plan(o).write(dir / "balanced");
+  const Plan loaded = Plan::load(dir / "balanced");
+  EXPECT_EQ(loaded.order(), PlanOrder::balanced);
+  EXPECT_NE(read_file(dir / "balanced" / "plan.json").find("\"order\": \"balanced\""), std::string::npos);
+  o.sessions = 1;
+  o.words = test::write_word_list(dir / "few.txt", test::letter_words(10, "t"));
+  try {
+    make_plan(o);
+    FAIL() << "balanced order with 2 talkers in 1 session";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--order: balanced needs at least as many sessions as talkers"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_plan_order("random", "--order"), InputError);
+}
+
+TEST_F(PlanFixture, UnequalGroupsAreWarnedAbout) {
+  PlanOptions o = options(264, 20);
+  EXPECT_EQ(unequal_groups_warning(make_plan(o)), "");
+  o.participants = 5;
+  const Plan five = make_plan(o);
+  EXPECT_EQ(five.group_sizes(), (std::vector<int>{3, 2}));
+  EXPECT_EQ(unequal_groups_warning(five),
+            "5 participants do not fill the 2 groups equally (A 3, B 2), so the talkers are not counterbalanced "
+            "across participants; 4 or 6 participants would");
+  o.participants = 1;
+  EXPECT_NE(unequal_groups_warning(make_plan(o)).find("(A 1, B 0)"), std::string::npos);
+  // The CLI writes the plan and prints the warning.
+  const std::string cmd = std::string(VISEMELAB_CLI) + " plan --words " + o.words.string() + " --practice " +
+                          o.practice.string() + " --participants 5 --order balanced -o " + (dir / "five").string() +
+                          " 2>" + (dir / "stderr.txt").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_NE(read_file(dir / "stderr.txt").find("warning: 5 participants do not fill the 2 groups equally"),
+            std::string::npos) << read_file(dir / "stderr.txt");
+  EXPECT_EQ(Plan::load(dir / "five").order(), PlanOrder::balanced);
+  const std::string bad = std::string(VISEMELAB_CLI) + " plan --words " + o.words.string() + " --practice " +
+                          o.practice.string() + " --order shuffled -o " + (dir / "bad").string() + " 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "plan.json"));
+}
+
 TEST_F(PlanFixture, SameInputsAndSeedGiveByteIdenticalFiles) {
   const PlanOptions o = options(264, 20);
   make_plan(o).write(dir / "one");

@@ -145,9 +145,15 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
   const std::string csv = read_file(dir / "sim.csv");
   EXPECT_EQ(test::mask_version(csv), test::mask_version(trials_csv_text(p03)));
   const auto back = read_trials_csv(dir / "sim.csv");
-  for (const auto& r : back) EXPECT_TRUE(r.response && r.response->simulated);
-  EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");
-  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 2, 2), ",1");
+  for (const auto& r : back) {
+    EXPECT_TRUE(r.response && r.response->simulated);
+    EXPECT_FALSE(r.response && r.response->presentation) << "no runner: presentation columns empty";
+  }
+  std::string header;
+  for (const auto& c : trials_csv_columns()) header += (header.empty() ? "" : ",") + c;
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header);
+  const std::string row1 = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
+  EXPECT_EQ(row1.substr(row1.size() - 8), ",1,,,,,,") << row1;  // simulated = 1, then no presentation
 }
 
 TEST_F(SimulateFixture, ObserverFilesAreValidatedWithJsonPaths) {

@@ -14,7 +14,9 @@ using detail::exec;
 using detail::Stmt;
 using detail::Transaction;
 
-constexpr int kSchemaVersion = 1;
+// Version 2 added the runs table and responses.run_id (a version-1 store is upgraded in place
+// when opened for writing, and read as it is for export).
+constexpr int kSchemaVersion = 2;
 constexpr const char* kStoreFormat = "visemelab.trial-store";
 
 // The schema (docs/formats.md). UNIQUE(trial_id) on responses is what makes an
@@ -58,7 +60,20 @@ CREATE TABLE IF NOT EXISTS responses(
   frames_dropped INTEGER,
   simulated INTEGER NOT NULL CHECK(simulated IN (0, 1)),
   recorded_utc TEXT NOT NULL,
-  recorded_monotonic_s REAL NOT NULL);
+  recorded_monotonic_s REAL NOT NULL,
+  run_id INTEGER REFERENCES runs(id));
+CREATE TABLE IF NOT EXISTS runs(
+  id INTEGER PRIMARY KEY,
+  session_id INTEGER NOT NULL REFERENCES sessions(id),
+  started_utc TEXT NOT NULL,
+  software_version TEXT NOT NULL,
+  ready_cue_s REAL NOT NULL,
+  inter_trial_s REAL NOT NULL,
+  fullscreen INTEGER NOT NULL CHECK(fullscreen IN (0, 1)),
+  monitor INTEGER NOT NULL,
+  window_width_px INTEGER NOT NULL,
+  window_height_px INTEGER NOT NULL,
+  extra_json TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS refused_entries(
   id INTEGER PRIMARY KEY,
   trial_id INTEGER NOT NULL REFERENCES trials(id),
@@ -90,18 +105,30 @@ sqlite3* open_db(const std::filesystem::path& path, bool read_only) {
   return db;
 }
 
+/// 1 or 2; a newer (or missing) version throws InputError naming the file.
+int read_schema_version(sqlite3* db, const std::filesystem::path& path) {
+  Stmt ver(db, "SELECT value FROM meta WHERE key = 'schema_version'");
+  const std::string v = ver.step() ? ver.text(0) : std::string("(none)");
+  if (v == "1") return 1;
+  if (v == std::to_string(kSchemaVersion)) return kSchemaVersion;
+  throw InputError(path.string(), "trial store schema version " + v + " is not supported (expected 1 or " +
+                                      std::to_string(kSchemaVersion) + ")");
+}
+
 }  // namespace
 
 TrialStore::TrialStore(sqlite3* db, std::filesystem::path path) : db_(db), path_(std::move(path)) {}
 TrialStore::~TrialStore() {
   if (db_) sqlite3_close(db_);
 }
-TrialStore::TrialStore(TrialStore&& o) noexcept : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)) {}
+TrialStore::TrialStore(TrialStore&& o) noexcept
+    : db_(std::exchange(o.db_, nullptr)), path_(std::move(o.path_)), schema_version_(o.schema_version_) {}
 TrialStore& TrialStore::operator=(TrialStore&& o) noexcept {
   if (this != &o) {
     if (db_) sqlite3_close(db_);
     db_ = std::exchange(o.db_, nullptr);
     path_ = std::move(o.path_);
+    schema_version_ = o.schema_version_;
   }
   return *this;
 }
@@ -127,10 +154,12 @@ TrialStore TrialStore::open(const std::filesystem::path& path) {
       put.reset();
       put.bind(1, "schema_version").bind(2, std::to_string(kSchemaVersion)).step();
     }
-    Stmt ver(db, "SELECT value FROM meta WHERE key = 'schema_version'");
-    if (!ver.step() || ver.text(0) != std::to_string(kSchemaVersion))
-      throw InputError(path.string(), "trial store schema version " + ver.text(0) + " is not supported (expected " +
-                                          std::to_string(kSchemaVersion) + ")");
+    if (read_schema_version(db, path) == 1) {
+      // Upgrade in place: the runs table was created above; existing responses have no run.
+      exec(db, "ALTER TABLE responses ADD COLUMN run_id INTEGER REFERENCES runs(id)");
+      exec(db, "UPDATE meta SET value = '2' WHERE key = 'schema_version'");
+    }
+    store.schema_version_ = kSchemaVersion;
     tx.commit();
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;
@@ -144,6 +173,7 @@ TrialStore TrialStore::open_read_only(const std::filesystem::path& path) {
   try {
     Stmt get(store.db_, "SELECT value FROM meta WHERE key = 'format'");
     if (!get.step() || get.text(0) != kStoreFormat) throw InputError(path.string(), "not a visemelab trial store");
+    store.schema_version_ = read_schema_version(store.db_, path);
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;
     throw InputError(path.string(), std::string("not a visemelab trial store: ") + e.what());
@@ -199,7 +229,36 @@ std::int64_t insert_session(sqlite3* db, const SessionSpec& spec, int attempt, c
   return id;
 }
 
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+void insert_run(sqlite3* db, std::int64_t session_id, const SessionSpec& spec) {
+  const PresentationSettings& p = *spec.presentation;
+  Stmt ins(db,
+           "INSERT INTO runs(session_id, started_utc, software_version, ready_cue_s, inter_trial_s, fullscreen, "
+           "monitor, window_width_px, window_height_px, extra_json) VALUES (?,?,?,?,?,?,?,?,?,?)");
+  ins.bind(1, session_id).bind(2, utc_now_iso8601()).bind(3, spec.software_version).bind(4, p.ready_cue_s);
+  ins.bind(5, p.inter_trial_s).bind(6, p.fullscreen ? 1 : 0).bind(7, p.monitor).bind(8, p.window_width_px);
+  ins.bind(9, p.window_height_px).bind(10, spec.extra.dump());
+  ins.step();
+}
+
 }  // namespace
+
+nlohmann::json TrialStore::event_line(SessionId id, std::int64_t seq, std::string_view type,
+                                      const nlohmann::json& payload, double monotonic_s, const std::string& utc) const {
+  Stmt who(db_, "SELECT participant, session FROM sessions WHERE id = ?");
+  who.bind(1, id.value);
+  if (!who.step()) throw InputError(path_.string(), "no session " + std::to_string(id.value));
+  nlohmann::json line = payload.is_object() ? payload : nlohmann::json{{"payload", payload}};
+  line["seq"] = seq;
+  line["type"] = type;
+  line["monotonic_s"] = monotonic_s;
+  line["utc"] = utc;
+  line["session_id"] = id.value;
+  line["participant"] = who.text(0);
+  line["session"] = who.integer(1);
+  return line;
+}
 
 SessionStart TrialStore::begin_session(const SessionSpec& spec, const std::vector<PlanTrial>& trials,
                                        RerunPolicy policy) {
@@ -211,8 +270,8 @@ SessionStart TrialStore::begin_session(const SessionSpec& spec, const std::vecto
                                 " session " + std::to_string(t.session) + ", not the session being begun");
   Transaction tx(db_);
   Stmt latest(db_,
-              "SELECT id, attempt, plan_sha256, participant_group FROM sessions WHERE participant = ? AND session = ? "
-              "ORDER BY attempt DESC LIMIT 1");
+              "SELECT id, attempt, plan_sha256, participant_group, status FROM sessions "
+              "WHERE participant = ? AND session = ? ORDER BY attempt DESC LIMIT 1");
   latest.bind(1, spec.participant).bind(2, spec.session);
   SessionStart start;
   start.total = static_cast<int>(trials.size());
@@ -231,7 +290,9 @@ SessionStart TrialStore::begin_session(const SessionSpec& spec, const std::vecto
     if (load_plan_trials(db_, id) != sorted)
       throw InputError(src, "already holds " + who + " with different trials than the plan gives now");
     const int answered = count_answered(db_, id);
-    if (answered == start.total) {
+    // Only a session marked complete is finished: one killed after its last answer was
+    // committed (answered == total, status still "open" or "paused") is resumed to be ended.
+    if (latest.text(4) == "complete") {
       if (policy == RerunPolicy::RefuseComplete)
         throw InputError(src, who + " is complete (" + std::to_string(answered) + "/" + std::to_string(start.total) +
                                   " trials answered); rerun with --force to start a new attempt (the old one is kept)");
@@ -244,7 +305,9 @@ SessionStart TrialStore::begin_session(const SessionSpec& spec, const std::vecto
       start.attempt = attempt;
       start.resumed = true;
       start.answered = answered;
+      start.previous_status = latest.text(4);
       begin_payload["answered"] = answered;
+      begin_payload["previous_status"] = start.previous_status;
       insert_event(db_, id, "session_resume", begin_payload, now, utc);
       Stmt st(db_, "UPDATE sessions SET status = 'open' WHERE id = ?");
       st.bind(1, id).step();
@@ -253,6 +316,7 @@ SessionStart TrialStore::begin_session(const SessionSpec& spec, const std::vecto
     start.id = SessionId{insert_session(db_, spec, 1, trials)};
     insert_event(db_, start.id.value, "session_begin", begin_payload, now, utc);
   }
+  if (spec.presentation) insert_run(db_, start.id.value, spec);
   tx.commit();
   return start;
 }
@@ -268,7 +332,7 @@ std::optional<PlanTrial> TrialStore::next_unanswered_trial(SessionId id) const {
   return PlanTrial{q.text(0), q.text(1), q.integer(2), q.integer(3), q.integer(4) != 0, q.text(5), q.text(6)};
 }
 
-RecordOutcome TrialStore::record_response(SessionId id, int trial_index, const TrialResponse& r) {
+RecordResult TrialStore::record_response(SessionId id, int trial_index, const TrialResponse& r) {
   Transaction tx(db_);
   Stmt find(db_, "SELECT t.id, EXISTS(SELECT 1 FROM responses r WHERE r.trial_id = t.id) FROM trials t "
                  "WHERE t.session_id = ? AND t.trial_index = ?");
@@ -276,18 +340,19 @@ RecordOutcome TrialStore::record_response(SessionId id, int trial_index, const T
   if (!find.step())
     throw InputError(path_.string(), "session " + std::to_string(id.value) + " has no trial " + std::to_string(trial_index));
   const std::int64_t trial_id = find.int64(0);
-  if (find.integer(1) != 0) return RecordOutcome::AlreadyAnswered;  // tx rolls back: nothing changed
+  if (find.integer(1) != 0) return {RecordOutcome::AlreadyAnswered, nullptr};  // tx rolls back: nothing changed
   const double now = monotonic_now_s();
   const std::string utc = utc_now_iso8601();
   Stmt ins(db_,
            "INSERT INTO responses(trial_id, response, rt_first_key_s, rt_enter_s, presented_at_utc, stimulus_sha256, "
-           "parameter_set_sha256, frames_shown, frames_dropped, simulated, recorded_utc, recorded_monotonic_s) "
-           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
+           "parameter_set_sha256, frames_shown, frames_dropped, simulated, recorded_utc, recorded_monotonic_s, run_id) "
+           "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,(SELECT MAX(id) FROM runs WHERE session_id = ?))");
   ins.bind(1, trial_id).bind(2, r.response).bind(3, r.rt_first_key_s).bind(4, r.rt_enter_s);
   ins.bind(5, r.presented_at_utc).bind(6, r.stimulus_sha256).bind(7, r.parameter_set_sha256);
   ins.bind(8, r.frames_shown).bind(9, r.frames_dropped).bind(10, r.simulated ? 1 : 0).bind(11, utc).bind(12, now);
+  ins.bind(13, id.value);
   const int rc = ins.step_rc();
-  if (rc == SQLITE_CONSTRAINT) return RecordOutcome::AlreadyAnswered;  // UNIQUE(trial_id) backstop
+  if (rc == SQLITE_CONSTRAINT) return {RecordOutcome::AlreadyAnswered, nullptr};  // UNIQUE(trial_id) backstop
   if (rc != SQLITE_DONE) detail::throw_sqlite(db_, "insert response");
   Stmt ref(db_, "INSERT INTO refused_entries(trial_id, position, entry) VALUES (?,?,?)");
   for (std::size_t i = 0; i < r.refused_entries.size(); ++i) {
@@ -295,51 +360,56 @@ RecordOutcome TrialStore::record_response(SessionId id, int trial_index, const T
     ref.bind(1, trial_id).bind(2, static_cast<int>(i + 1)).bind(3, r.refused_entries[i]);
     ref.step();
   }
-  insert_event(db_, id.value, "response_accepted",
-               {{"trial_index", trial_index}, {"response", r.response}, {"refused_entries", r.refused_entries}}, now, utc);
+  const nlohmann::json payload = {{"trial_index", trial_index},        {"response", r.response},
+                                  {"refused_entries", r.refused_entries}, {"rt_first_key_s", optional_json(r.rt_first_key_s)},
+                                  {"rt_enter_s", optional_json(r.rt_enter_s)}};
+  const std::int64_t seq = insert_event(db_, id.value, "response_accepted", payload, now, utc);
+  nlohmann::json line = event_line(id, seq, "response_accepted", payload, now, utc);
   tx.commit();
-  return RecordOutcome::Recorded;
+  return {RecordOutcome::Recorded, std::move(line)};
 }
 
 nlohmann::json TrialStore::log_event(SessionId id, std::string_view type, const nlohmann::json& payload,
                                      std::optional<double> monotonic_s) {
   const double t = monotonic_s.value_or(monotonic_now_s());
   const std::string utc = utc_now_iso8601();
-  Stmt who(db_, "SELECT participant, session FROM sessions WHERE id = ?");
-  who.bind(1, id.value);
-  if (!who.step()) throw InputError(path_.string(), "no session " + std::to_string(id.value));
+  nlohmann::json line = event_line(id, 0, type, payload, t, utc);  // throws InputError for an unknown session
   Transaction tx(db_);
-  const std::int64_t seq = insert_event(db_, id.value, type, payload, t, utc);
+  line["seq"] = insert_event(db_, id.value, type, payload, t, utc);
   tx.commit();
-  nlohmann::json line = payload.is_object() ? payload : nlohmann::json{{"payload", payload}};
-  line["seq"] = seq;
-  line["type"] = type;
-  line["monotonic_s"] = t;
-  line["utc"] = utc;
-  line["session_id"] = id.value;
-  line["participant"] = who.text(0);
-  line["session"] = who.integer(1);
   return line;
 }
 
-void TrialStore::end_session(SessionId id, std::string_view status) {
+nlohmann::json TrialStore::end_session(SessionId id, std::string_view status) {
   Transaction tx(db_);
   Stmt up(db_, "UPDATE sessions SET status = ? WHERE id = ?");
   up.bind(1, status).bind(2, id.value).step();
-  insert_event(db_, id.value, "session_end", {{"status", status}, {"answered", count_answered(db_, id.value)}},
-               monotonic_now_s(), utc_now_iso8601());
+  const double t = monotonic_now_s();
+  const std::string utc = utc_now_iso8601();
+  const nlohmann::json payload = {{"status", status}, {"answered", count_answered(db_, id.value)}};
+  const std::int64_t seq = insert_event(db_, id.value, "session_end", payload, t, utc);
+  nlohmann::json line = event_line(id, seq, "session_end", payload, t, utc);
   tx.commit();
+  return line;
 }
 
 bool TrialStore::is_complete(SessionId id) const { return !next_unanswered_trial(id).has_value(); }
 
 std::vector<StoredTrial> TrialStore::trials(SessionId id) const {
+  // A schema-1 store (read for export without upgrading it) has no runs.
+  const std::string run_columns =
+      schema_version_ >= 2 ? "u.id, u.ready_cue_s, u.inter_trial_s, u.fullscreen, u.monitor, u.window_width_px, "
+                             "u.window_height_px "
+                           : "NULL, NULL, NULL, NULL, NULL, NULL, NULL ";
+  const std::string run_join = schema_version_ >= 2 ? "LEFT JOIN runs u ON u.id = r.run_id " : "";
   Stmt q(db_,
-         "SELECT s.participant, s.participant_group, s.session, t.trial_index, t.practice, t.word, t.talker, "
-         "s.software_version, r.id, r.response, r.rt_first_key_s, r.rt_enter_s, r.presented_at_utc, "
-         "r.stimulus_sha256, r.parameter_set_sha256, r.frames_shown, r.frames_dropped, r.simulated, t.id "
-         "FROM trials t JOIN sessions s ON s.id = t.session_id LEFT JOIN responses r ON r.trial_id = t.id "
-         "WHERE t.session_id = ? ORDER BY t.trial_index");
+         ("SELECT s.participant, s.participant_group, s.session, t.trial_index, t.practice, t.word, t.talker, "
+          "s.software_version, r.id, r.response, r.rt_first_key_s, r.rt_enter_s, r.presented_at_utc, "
+          "r.stimulus_sha256, r.parameter_set_sha256, r.frames_shown, r.frames_dropped, r.simulated, t.id, " +
+          run_columns +
+          "FROM trials t JOIN sessions s ON s.id = t.session_id LEFT JOIN responses r ON r.trial_id = t.id " +
+          run_join + "WHERE t.session_id = ? ORDER BY t.trial_index")
+             .c_str());
   q.bind(1, id.value);
   Stmt ref(db_, "SELECT entry FROM refused_entries WHERE trial_id = ? ORDER BY position");
   std::vector<StoredTrial> out;
@@ -358,6 +428,9 @@ std::vector<StoredTrial> TrialStore::trials(SessionId id) const {
       r.frames_shown = q.opt_int(15);
       r.frames_dropped = q.opt_int(16);
       r.simulated = q.integer(17) != 0;
+      if (!q.is_null(19))
+        r.presentation = PresentationSettings{q.real(20),         q.real(21),        q.integer(22) != 0,
+                                              q.integer(23),      q.integer(24),     q.integer(25)};
       ref.reset();
       ref.bind(1, q.int64(18));
       while (ref.step()) r.refused_entries.push_back(ref.text(0));

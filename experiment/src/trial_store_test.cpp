@@ -77,9 +77,9 @@ TEST(TrialStore, ResponsesAreExactlyOnceAndResumeFindsTheFirstUnanswered) {
     EXPECT_EQ(store.next_unanswered_trial(id)->trial_index, 1);
     TrialResponse r = make_response("bin");
     r.refused_entries = {"bni", "bim"};
-    EXPECT_EQ(store.record_response(id, 1, r), RecordOutcome::Recorded);
-    EXPECT_EQ(store.record_response(id, 1, make_response("pin")), RecordOutcome::AlreadyAnswered);
-    EXPECT_EQ(store.record_response(id, 2, make_response("dip")), RecordOutcome::Recorded);
+    EXPECT_EQ(store.record_response(id, 1, r).outcome, RecordOutcome::Recorded);
+    EXPECT_EQ(store.record_response(id, 1, make_response("pin")).outcome, RecordOutcome::AlreadyAnswered);
+    EXPECT_EQ(store.record_response(id, 2, make_response("dip")).outcome, RecordOutcome::Recorded);
     EXPECT_EQ(store.next_unanswered_trial(id)->trial_index, 3);
     EXPECT_THROW((void)store.record_response(id, 99, make_response("x")), InputError);
     store.log_event(id, "keystroke", {{"key", "b"}}, 12.5);
@@ -96,7 +96,7 @@ TEST(TrialStore, ResponsesAreExactlyOnceAndResumeFindsTheFirstUnanswered) {
   EXPECT_EQ(again.id, id);
   EXPECT_EQ(again.answered, 2);
   EXPECT_EQ(store.next_unanswered_trial(id)->trial_index, 3);
-  EXPECT_EQ(store.record_response(id, 2, make_response("tip")), RecordOutcome::AlreadyAnswered);
+  EXPECT_EQ(store.record_response(id, 2, make_response("tip")).outcome, RecordOutcome::AlreadyAnswered);
   const auto stored = store.trials(id);
   ASSERT_EQ(stored.size(), 6u);
   ASSERT_TRUE(stored[0].response);
@@ -121,7 +121,8 @@ TEST(TrialStore, CompleteSessionRefusesUnlessANewAttemptIsAsked) {
   TrialStore store = TrialStore::open(dir / "s.sqlite");
   const auto trials = make_trials("P02", 3, 3);
   SessionId id = store.begin_session(make_spec("P02", 3), trials).id;
-  for (int i = 1; i <= 3; ++i) ASSERT_EQ(store.record_response(id, i, make_response("w")), RecordOutcome::Recorded);
+  for (int i = 1; i <= 3; ++i)
+    ASSERT_EQ(store.record_response(id, i, make_response("w")).outcome, RecordOutcome::Recorded);
   EXPECT_TRUE(store.is_complete(id));
   store.end_session(id, "complete");
   try {
@@ -147,6 +148,137 @@ TEST(TrialStore, CompleteSessionRefusesUnlessANewAttemptIsAsked) {
   auto changed = trials;
   changed[1].word = "other";
   EXPECT_THROW(store.begin_session(make_spec("P02", 3), changed), InputError);
+}
+
+// Killed after the last answer was committed but before end_session(): every trial is
+// answered, the status is still "open" (or "paused", Escape + Y in the last blank). Such a
+// session is resumed, not refused, so that the runner can end it; once ended it refuses.
+TEST(TrialStore, AllAnsweredButUnfinishedSessionResumesToBeEnded) {
+  for (const std::string status : {"open", "paused"}) {
+    SCOPED_TRACE(status);
+    test::ScratchDir dir("store_unfinished_" + status);
+    TrialStore store = TrialStore::open(dir / "s.sqlite");
+    const auto trials = make_trials("P01", 1, 3);
+    const SessionId id = store.begin_session(make_spec("P01", 1), trials).id;
+    for (int i = 1; i <= 3; ++i)
+      ASSERT_EQ(store.record_response(id, i, make_response("w" + std::to_string(i))).outcome, RecordOutcome::Recorded);
+    if (status == "paused") store.end_session(id, "paused");
+    for (const RerunPolicy policy : {RerunPolicy::RefuseComplete, RerunPolicy::NewAttempt}) {
+      const SessionStart again = store.begin_session(make_spec("P01", 1), trials, policy);
+      EXPECT_EQ(again.id, id) << "not a new attempt: the session was never finished";
+      EXPECT_TRUE(again.resumed);
+      EXPECT_TRUE(again.all_answered());
+      EXPECT_EQ(again.answered, 3);
+      EXPECT_EQ(again.previous_status, status);
+      if (status == "paused") store.end_session(id, "paused");  // as before the next rerun
+    }
+    EXPECT_FALSE(store.next_unanswered_trial(id));
+    const nlohmann::json end = store.end_session(id, "complete");
+    EXPECT_EQ(end["status"], "complete");
+    EXPECT_EQ(end["answered"], 3);
+    EXPECT_THROW(store.begin_session(make_spec("P01", 1), trials), InputError);
+    ASSERT_EQ(store.sessions().size(), 1u);
+    EXPECT_EQ(store.sessions()[0].status, "complete");
+    EXPECT_EQ(count_rows(dir / "s.sqlite", "SELECT COUNT(*) FROM responses"), 3);
+  }
+}
+
+// record_response() and end_session() return the event line they stored, with its seq, as
+// log_event() does: the runner prints it, so every printed line has a sequence number.
+TEST(TrialStore, RecordResponseAndEndSessionReturnTheirStoredEventLines) {
+  test::ScratchDir dir("store_lines");
+  TrialStore store = TrialStore::open(dir / "s.sqlite");
+  const SessionId id = store.begin_session(make_spec("P04", 2), make_trials("P04", 2, 2)).id;
+  TrialResponse r = make_response("bin");
+  r.refused_entries = {"bni"};
+  r.rt_first_key_s = std::nullopt;
+  const RecordResult rec = store.record_response(id, 1, r);
+  ASSERT_EQ(rec.outcome, RecordOutcome::Recorded);
+  const RecordResult twice = store.record_response(id, 1, r);
+  EXPECT_EQ(twice.outcome, RecordOutcome::AlreadyAnswered);
+  EXPECT_TRUE(twice.event.is_null());
+  const nlohmann::json end = store.end_session(id, "paused");
+  const auto events = store.events(id);
+  ASSERT_EQ(events.size(), 3u);  // session_begin, response_accepted, session_end
+  const std::pair<const nlohmann::json*, const StoredEvent*> pairs[] = {{&rec.event, &events[1]}, {&end, &events[2]}};
+  for (const auto& [line, stored] : pairs) {
+    SCOPED_TRACE(stored->type);
+    EXPECT_EQ((*line)["seq"], stored->seq);
+    EXPECT_EQ((*line)["type"], stored->type);
+    EXPECT_EQ((*line)["monotonic_s"], stored->monotonic_s);
+    EXPECT_EQ((*line)["utc"], stored->utc);
+    EXPECT_EQ((*line)["session_id"], id.value);
+    EXPECT_EQ((*line)["participant"], "P04");
+    EXPECT_EQ((*line)["session"], 2);
+    for (const auto& [k, v] : stored->payload.items()) EXPECT_EQ((*line)[k], v) << k;
+  }
+  EXPECT_EQ(rec.event["response"], "bin");
+  EXPECT_EQ(rec.event["refused_entries"], nlohmann::json::array({"bni"}));
+  EXPECT_TRUE(rec.event["rt_first_key_s"].is_null());
+  EXPECT_EQ(rec.event["rt_enter_s"], 1.25);
+  EXPECT_EQ(end["status"], "paused");
+  EXPECT_EQ(end["answered"], 1);
+}
+
+// Each begin_session() with presentation settings records a run; a response points to the
+// run in effect when it was recorded, so a session resumed with other options keeps both.
+TEST(TrialStore, ResponsesKeepThePresentationSettingsOfTheirRun) {
+  test::ScratchDir dir("store_runs");
+  TrialStore store = TrialStore::open(dir / "s.sqlite");
+  const auto trials = make_trials("P01", 1, 3);
+  SessionSpec spec = make_spec("P01", 1);
+  spec.presentation = PresentationSettings{1.0, 0.6, false, 0, 1280, 720};
+  const SessionId id = store.begin_session(spec, trials).id;
+  ASSERT_EQ(store.record_response(id, 1, make_response("a")).outcome, RecordOutcome::Recorded);
+  spec.presentation = PresentationSettings{0.25, 1.5, true, 1, 1920, 1080};
+  EXPECT_EQ(store.begin_session(spec, trials).id, id);
+  ASSERT_EQ(store.record_response(id, 2, make_response("b")).outcome, RecordOutcome::Recorded);
+  const auto stored = store.trials(id);
+  ASSERT_TRUE(stored[0].response && stored[0].response->presentation);
+  EXPECT_EQ(*stored[0].response->presentation, (PresentationSettings{1.0, 0.6, false, 0, 1280, 720}));
+  ASSERT_TRUE(stored[1].response && stored[1].response->presentation);
+  EXPECT_EQ(*stored[1].response->presentation, (PresentationSettings{0.25, 1.5, true, 1, 1920, 1080}));
+  EXPECT_FALSE(stored[2].response);
+  EXPECT_EQ(count_rows(dir / "s.sqlite", "SELECT COUNT(*) FROM runs"), 2);
+}
+
+// A schema-1 store (before runs) is read as it is by export and upgraded in place when opened
+// for writing; its responses have no presentation settings.
+TEST(TrialStore, SchemaOneStoreIsReadAndUpgraded) {
+  test::ScratchDir dir("store_v1");
+  const auto path = dir / "s.sqlite";
+  {
+    TrialStore store = TrialStore::open(path);
+    const SessionId id = store.begin_session(make_spec("P01", 1), make_trials("P01", 1, 2)).id;
+    ASSERT_EQ(store.record_response(id, 1, make_response("a")).outcome, RecordOutcome::Recorded);
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "ALTER TABLE responses DROP COLUMN run_id; DROP TABLE runs; "
+                         "UPDATE meta SET value = '1' WHERE key = 'schema_version'",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK)
+      << sqlite3_errmsg(db);
+  sqlite3_close(db);
+  {
+    const TrialStore old = TrialStore::open_read_only(path);
+    const auto stored = old.trials(old.sessions().at(0).id);
+    ASSERT_TRUE(stored[0].response);
+    EXPECT_EQ(stored[0].response->response, "a");
+    EXPECT_FALSE(stored[0].response->presentation);
+  }
+  EXPECT_EQ(count_rows(path, "SELECT value FROM meta WHERE key = 'schema_version'"), 1);
+  TrialStore store = TrialStore::open(path);
+  EXPECT_EQ(count_rows(path, "SELECT value FROM meta WHERE key = 'schema_version'"), 2);
+  SessionSpec spec = make_spec("P01", 1);
+  spec.presentation = PresentationSettings{0.5, 0.5, false, 0, 800, 600};
+  const SessionId id = store.begin_session(spec, make_trials("P01", 1, 2)).id;
+  ASSERT_EQ(store.record_response(id, 2, make_response("b")).outcome, RecordOutcome::Recorded);
+  const auto stored = store.trials(id);
+  EXPECT_FALSE(stored[0].response->presentation);
+  ASSERT_TRUE(stored[1].response->presentation);
+  EXPECT_EQ(stored[1].response->presentation->window_width_px, 800);
 }
 
 TEST(TrialStore, NotAStoreIsReportedByName) {
@@ -189,11 +321,11 @@ TEST(TrialStore, SurvivesSigkillAtRandomMomentsWithoutLossOrDuplication) {
         // Also re-send the last answered trial, as a runner that died between commit and
         // feedback might: it must be refused, never doubled.
         if (auto next = store.next_unanswered_trial(id); next && next->trial_index > 1)
-          if (store.record_response(id, next->trial_index - 1, make_response("again")) != RecordOutcome::AlreadyAnswered)
+          if (store.record_response(id, next->trial_index - 1, make_response("again")).outcome != RecordOutcome::AlreadyAnswered)
             _exit(3);
         while (auto t = store.next_unanswered_trial(id)) {
           store.log_event(id, "presentation_start", {{"trial_index", t->trial_index}});
-          if (store.record_response(id, t->trial_index, make_response("r" + std::to_string(t->trial_index))) !=
+          if (store.record_response(id, t->trial_index, make_response("r" + std::to_string(t->trial_index))).outcome !=
               RecordOutcome::Recorded)
             _exit(4);
           const int index = t->trial_index;

@@ -28,6 +28,15 @@ std::vector<std::string> split_entries(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& trials_csv_columns() {
+  static const std::vector<std::string> kColumns = [] {
+    std::vector<std::string> c = trials_csv_columns_v1();
+    c.insert(c.end(), {"ready_cue_s", "inter_trial_s", "fullscreen", "monitor", "window_width_px", "window_height_px"});
+    return c;
+  }();
+  return kColumns;
+}
+
+const std::vector<std::string>& trials_csv_columns_v1() {
   static const std::vector<std::string> kColumns = {
       "participant",     "group",          "session",          "trial_index",     "practice",
       "word",            "talker",         "response",         "refused_entries", "rt_first_key_s",
@@ -56,6 +65,14 @@ std::string trials_csv_text(const std::vector<StoredTrial>& rows) {
     }
     f.push_back(t.software_version);
     f.push_back(t.response && t.response->simulated ? "1" : "0");
+    if (t.response && t.response->presentation) {
+      const PresentationSettings& p = *t.response->presentation;
+      f.insert(f.end(), {format_number(p.ready_cue_s), format_number(p.inter_trial_s), p.fullscreen ? "1" : "0",
+                         std::to_string(p.monitor), std::to_string(p.window_width_px),
+                         std::to_string(p.window_height_px)});
+    } else {
+      f.insert(f.end(), 6, std::string());
+    }
     w.row(f);
   }
   return out.str();
@@ -67,7 +84,9 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Store
 
 std::vector<StoredTrial> read_trials_csv(const std::filesystem::path& path) {
   CsvTable t = read_csv(path);
-  t.require_exact_header(trials_csv_columns());
+  // Files written before the presentation columns existed are still read (they have none).
+  const bool v1 = t.header == trials_csv_columns_v1();
+  if (!v1) t.require_exact_header(trials_csv_columns());
   std::vector<StoredTrial> out;
   for (const auto& row : t.rows) {
     StoredTrial st;
@@ -100,6 +119,13 @@ std::vector<StoredTrial> read_trials_csv(const std::filesystem::path& path) {
       r.frames_shown = opt_i("frames_shown");
       r.frames_dropped = opt_i("frames_dropped");
       r.simulated = simulated;
+      if (!v1 && !t.text(row, "ready_cue_s").empty()) {
+        r.presentation = PresentationSettings{t.number(row, "ready_cue_s"), t.number(row, "inter_trial_s"),
+                                              flag("fullscreen"),
+                                              static_cast<int>(t.integer(row, "monitor")),
+                                              static_cast<int>(t.integer(row, "window_width_px")),
+                                              static_cast<int>(t.integer(row, "window_height_px"))};
+      }
       st.response = std::move(r);
     }
     out.push_back(std::move(st));

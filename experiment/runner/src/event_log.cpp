@@ -91,6 +91,11 @@ nlohmann::json EventLog::print_only(std::string_view type, const nlohmann::json&
   return print_unstored(type, payload, at);
 }
 
+void EventLog::print_stored(const nlohmann::json& line) {
+  drain();
+  print(line);
+}
+
 nlohmann::json EventLog::print_unstored(std::string_view type, const nlohmann::json& payload,
                                         std::optional<TimePoint> at) {
   nlohmann::json line = {{"type", type},

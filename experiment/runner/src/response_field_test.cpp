@@ -44,5 +44,25 @@ TEST(RunnerResponseField, JudgesAgainstTheLexiconCaseInsensitively) {
   EXPECT_EQ(judge_response("", lex).verdict, Judgement::Verdict::empty);
 }
 
+// rt_first_key_s starts with the first character or Backspace; Enter on the empty field and
+// Escape before it do not count (docs/formats.md §7).
+TEST(RunnerResponseTimes, FirstKeyIsACharacterOrBackspaceNeverEnterOrEscape) {
+  using K = KeyInput::Kind;
+  ResponseTimes t;
+  t.key(K::enter, 0.10);
+  t.key(K::escape, 0.20);
+  EXPECT_FALSE(t.first_key_s);
+  t.key(K::character, 0.35);
+  t.key(K::backspace, 0.50);
+  t.key(K::character, 0.60);
+  ASSERT_TRUE(t.first_key_s);
+  EXPECT_EQ(*t.first_key_s, 0.35);
+  ResponseTimes b;
+  b.key(K::enter, 0.1);
+  b.key(K::backspace, 0.25);  // Backspace on an empty field: the participant has started answering
+  b.key(K::character, 0.4);
+  EXPECT_EQ(*b.first_key_s, 0.25);
+}
+
 }  // namespace
 }  // namespace vl::runner

@@ -63,10 +63,13 @@ void confirm_end(Window& w, const Progress& p) {
   w.draw_text("Y = end (you can continue later)      N = go on", TextSize::medium, {0.5f, 0.56f});
 }
 
-void closing(Window& w, bool complete, int answered, int trials) {
+void closing(Window& w, bool complete, int answered, int trials, bool already_answered) {
   if (complete) {
     w.draw_text("The session is complete.", TextSize::large, {0.5f, 0.4f});
     w.draw_text("Thank you!", TextSize::large, {0.5f, 0.52f});
+    if (already_answered)
+      w.draw_text("All " + std::to_string(answered) + " answers had already been recorded.", TextSize::medium,
+                  {0.5f, 0.66f}, Align::centre, TextTone::dim);
   } else {
     w.draw_text("The session has been paused.", TextSize::large, {0.5f, 0.4f});
     w.draw_text(std::to_string(answered) + " of " + std::to_string(trials) + " trials done; it will continue from here.",

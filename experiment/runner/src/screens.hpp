@@ -29,6 +29,7 @@ void feedback_word(Window& w, const std::string& word, const media::DecodedClip&
 void blank(Window& w);
 /// Escape pressed: asks for y/n over a dimmed hint of where the session is.
 void confirm_end(Window& w, const Progress& p);
-void closing(Window& w, bool complete, int answered, int trials);
+/// `already_answered`: a rerun that found every answer in the store and only ended the session.
+void closing(Window& w, bool complete, int answered, int trials, bool already_answered = false);
 
 }  // namespace vl::runner::screens

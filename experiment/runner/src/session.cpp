@@ -1,7 +1,9 @@
 #include "visemelab/runner/session.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "screens.hpp"
 #include "visemelab/common/error.hpp"
@@ -74,12 +76,32 @@ class SessionRun {
   ExitCode run(bool resumed, int first_trial) {
     if (instructions(resumed, first_trial) == Flow::end_requested) return pause();
     while (auto trial = store_.next_unanswered_trial(id_)) {
-      if (run_trial(*trial) == Flow::end_requested) return pause();
+      // Ended in the blank after the last answer: nothing is left to ask, so it is complete.
+      if (run_trial(*trial) == Flow::end_requested) return store_.is_complete(id_) ? complete(false) : pause();
     }
+    return complete(false);
+  }
+
+  /// A session whose every answer was already in the store (the last run stopped after its
+  /// last commit, before marking it complete): nothing to ask, only to end it.
+  ExitCode finish_answered(const SessionStart& started) {
+    log_.emit("finishing_answered_session", {{"answered", started.answered},
+                                             {"total", started.total},
+                                             {"previous_status", started.previous_status}});
+    return complete(true);
+  }
+
+  ExitCode complete(bool already_answered) {
     log_.drain();
-    store_.end_session(id_, "complete");
-    log_.print_only("session_end", {{"status", "complete"}});
-    closing(true);
+    log_.print_stored(store_.end_session(id_, "complete"));
+    if (already_answered) {
+      const SessionInfo info = store_.session_info(id_);
+      std::cerr << "visemelab run: finished " << info.participant << " session " << info.session
+                << ", whose answers were all in the store (" << info.answered << " of " << info.total
+                << "): the last run stopped after its last answer was committed, before marking the session "
+                   "complete; nothing was asked again\n";
+    }
+    closing(true, already_answered);
     return ExitCode::complete;
   }
 
@@ -204,7 +226,7 @@ class SessionRun {
 
     // Typing.
     std::vector<std::string> refused;
-    std::optional<double> rt_first_key_s, rt_enter_s;
+    ResponseTimes rt;
     std::string accepted;
     while (accepted.empty()) {
       win_.wait_for_input(0.5);
@@ -216,7 +238,7 @@ class SessionRun {
           escape = true;
           continue;
         }
-        if (!rt_first_key_s) rt_first_key_s = rt_s;
+        rt.key(k.kind, rt_s);
         json key{{"trial_index", trial.trial_index}, {"key", key_name(k)}, {"rt_s", rt_s}};
         if (k.kind == KeyInput::Kind::character) {
           key["char"] = utf8(k.codepoint);
@@ -237,7 +259,7 @@ class SessionRun {
           field.clear();
         } else if (j.verdict == Judgement::Verdict::accepted) {
           accepted = j.word;
-          rt_enter_s = rt_s;
+          rt.enter_s = rt_s;
           break;  // keys after Enter belong to no answer
         }
       }
@@ -252,18 +274,21 @@ class SessionRun {
     TrialResponse response;
     response.response = accepted;
     response.refused_entries = refused;
-    response.rt_first_key_s = rt_first_key_s;
-    response.rt_enter_s = rt_enter_s;
+    response.rt_first_key_s = rt.first_key_s;
+    response.rt_enter_s = rt.enter_s;
     response.presented_at_utc = presented_at_utc;
     response.stimulus_sha256 = stim->entry->sha256;
     response.parameter_set_sha256 = stim->entry->parameter_set_sha256;
     response.frames_shown = shown.frames_shown;
     response.frames_dropped = shown.frames_dropped;
     log_.drain();  // the keystrokes are in the store before the response that ends them
-    const RecordOutcome outcome = store_.record_response(id_, trial.trial_index, response);
-    log_.print_only(outcome == RecordOutcome::Recorded ? "response_accepted" : "response_already_recorded",
-                    {{"trial_index", trial.trial_index}, {"response", accepted}, {"refused_entries", refused},
-                     {"rt_first_key_s", *rt_first_key_s}, {"rt_enter_s", *rt_enter_s}, {"committed", true}});
+    RecordResult recorded = store_.record_response(id_, trial.trial_index, response);
+    if (recorded.outcome == RecordOutcome::Recorded) {
+      recorded.event["committed"] = true;  // printed only now, after the commit
+      log_.print_stored(recorded.event);
+    } else {  // cannot happen in one runner (the trial was unanswered); kept in the log if it does
+      log_.emit("response_already_recorded", {{"trial_index", trial.trial_index}, {"response", accepted}});
+    }
 
     // Feedback: the clip again with its audio, the written word on the left.
     PresentationRequest fb = silent;
@@ -303,17 +328,16 @@ class SessionRun {
 
   ExitCode pause() {
     log_.drain();  // the store is used directly below: no deferred writer in flight
-    store_.end_session(id_, "paused");
-    log_.print_only("session_end", {{"status", "paused"}});
-    closing(false);
+    log_.print_stored(store_.end_session(id_, "paused"));
+    closing(false, false);
     return ExitCode::paused;
   }
 
-  void closing(bool complete) {
+  void closing(bool complete, bool already_answered) {
     const SessionInfo info = store_.session_info(id_);
-    auto draw = [&] { screens::closing(win_, complete, info.answered, info.total); };
+    auto draw = [&] { screens::closing(win_, complete, info.answered, info.total, already_answered); };
     show(draw);
-    log_.emit("closing_shown", {{"complete", complete}});
+    log_.emit("closing_shown", {{"complete", complete}, {"already_answered", already_answered}});
     win_.take_input();
     const TimePoint until = after_seconds(now(), complete ? opt_.closing_timeout_s : std::min(3.0, opt_.closing_timeout_s));
     std::string reason = "timeout";
@@ -370,9 +394,31 @@ json pacing_json(const DisplayPacing& p) {
           {"swap_lead_s", p.swap_lead_s()}};
 }
 
+json presentation_json(const PresentationSettings& p) {
+  return {{"ready_cue_s", p.ready_cue_s},   {"inter_trial_s", p.inter_trial_s},     {"fullscreen", p.fullscreen},
+          {"monitor", p.monitor},           {"window_width_px", p.window_width_px}, {"window_height_px", p.window_height_px}};
+}
+
+void check_seconds(double value_s, const char* option) {
+  if (!std::isfinite(value_s) || value_s < 0.0 || value_s > 60.0)
+    throw InputError(option, (std::ostringstream() << value_s).str() + " is out of range: seconds from 0 to 60");
+}
+
 }  // namespace
 
+void validate(const SessionOptions& opt) {
+  check_seconds(opt.ready_cue_s, "--ready-cue-s");
+  check_seconds(opt.inter_trial_s, "--inter-trial-s");
+  check_seconds(opt.closing_timeout_s, "--closing-timeout-s");
+  const WindowOptions& w = opt.window;
+  if (!w.fullscreen && (w.width_px < 320 || w.height_px < 240 || w.width_px > 16384 || w.height_px > 16384))
+    throw InputError("--window", std::to_string(w.width_px) + "x" + std::to_string(w.height_px) +
+                                     " is out of range: from 320x240 to 16384x16384");
+  if (w.monitor < 0) throw InputError("--monitor", "monitors are numbered from 0, not " + std::to_string(w.monitor));
+}
+
 ExitCode run_session(const SessionOptions& opt) {
+  validate(opt);
   const Plan plan = Plan::load(opt.plan);
   const std::vector<PlanTrial> trials = plan.session_trials(opt.participant, opt.session);
   std::unique_ptr<EventLog> log_ptr = EventLog::for_sink(opt.events);
@@ -432,6 +478,9 @@ ExitCode run_session(const SessionOptions& opt) {
                                  {"output_latency_s", audio->output_latency_s()}}
                           : json{{"device", nullptr}, {"disabled_by", "--no-audio"}};
   spec.extra = {{"display", window->description()}, {"pacing", pacing_json(pacing)}, {"audio", audio_info}};
+  // What shaped what the participant saw in this sitting, with the window as it opened.
+  spec.presentation = PresentationSettings{opt.ready_cue_s,    opt.inter_trial_s,  opt.window.fullscreen,
+                                           opt.window.monitor, window->width_px(), window->height_px()};
   const SessionStart started =
       store.begin_session(spec, trials, opt.force ? RerunPolicy::NewAttempt : RerunPolicy::RefuseComplete);
   log.attach(store, started.id);
@@ -441,7 +490,8 @@ ExitCode run_session(const SessionOptions& opt) {
   log.emit("runner_start", {{"attempt", started.attempt}, {"resumed", started.resumed},
                             {"answered", started.answered}, {"total", started.total}, {"first_trial", first_trial},
                             {"display", window->description()}, {"audio", audio_info},
-                            {"software_version", software_version()}});
+                            {"software_version", software_version()},
+                            {"presentation", presentation_json(*spec.presentation)}});
   log.emit("display_pacing", pacing_json(pacing));
   if (pacing.swap_returns_early) {
     std::cerr << "visemelab run: swaps return early (measured " << pacing.measured_swap_interval_s * 1e3
@@ -449,6 +499,7 @@ ExitCode run_session(const SessionOptions& opt) {
               << " ms): vsync is not pacing this display; frames are paced by the clock\n";
   }
   SessionRun run(opt, *window, log, store, started.id, pacing, audio.get(), sets, started.total);
+  if (started.all_answered()) return run.finish_answered(started);
   return run.run(started.resumed && started.answered > 0, first_trial);
 }
 

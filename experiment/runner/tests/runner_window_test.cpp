@@ -40,15 +40,15 @@ void write_list(const fs::path& p, const std::vector<std::string>& words) {
   for (const auto& w : words) out << w << "\n";
 }
 
-/// Two stimulus sets (one per talker) for every test and practice word, and a 2-participant,
-/// 2-session plan: each session has 1 practice + 4 test trials.
+/// Two stimulus sets (one per talker) for every test and practice word, and a 2-participant
+/// plan: with 2 sessions each has 1 practice + 4 test trials, with 4 sessions 1 + 2.
 struct Study {
   fs::path dir, plan, store;
   std::vector<fs::path> sets;
   Plan loaded;
   std::map<std::pair<std::string, std::string>, fs::path> clip_of;
 
-  explicit Study(const fs::path& d) : dir(d) {
+  explicit Study(const fs::path& d, int sessions = 2) : dir(d) {
     write_list(dir / "test.txt", kTestWords);
     write_list(dir / "practice.txt", kPracticeWords);
     PlanOptions o;
@@ -57,7 +57,7 @@ struct Study {
     o.talkers = kTalkers;
     o.participants = 2;
     o.seed = 7;
-    o.sessions = 2;
+    o.sessions = sessions;
     o.practice_per_session = 1;
     plan = dir / "PLAN";
     make_plan(o).write(plan);
@@ -118,10 +118,12 @@ class RunnerWindow : public ::testing::Test {
     dir_ = fresh_dir(std::string("window_") + info->name());
     display_ = std::make_unique<VirtualDisplay>();
     jack_ = std::make_unique<JackDummy>(dir_);
-    study_ = std::make_unique<Study>(dir_);
+    study_ = std::make_unique<Study>(dir_, sessions());
     env_ = jack_->env();
     env_["DISPLAY"] = display_->name();
   }
+
+  virtual int sessions() const { return 2; }
 
   std::unique_ptr<Process> start_runner(const std::string& audio = "jack") {
     return std::make_unique<Process>(study_->run_args("P01", 1, audio), env_, /*capture_stdout=*/true,
@@ -530,6 +532,181 @@ TEST_F(RunnerWindow, PreflightRefusesTamperedOrMissingClipsAndListsEveryProblem)
   EXPECT_EQ(store.sessions().at(0).status, "paused");
   EXPECT_EQ(store.sessions().at(0).answered, 0);
 }
+
+
+// --- kill -9 after the last answer was committed -----------------------------------------------
+
+/// Where the first run is killed, all after the last response_accepted line.
+enum class KillPoint {
+  after_last_commit,    ///< at once on the last response_accepted line
+  during_feedback,      ///< 300 ms into the last feedback clip
+  in_blank,             ///< on the last feedback_end: the inter-trial blank
+  before_session_end,   ///< on the last trial_end: only end_session() is left
+  on_closing_screen,    ///< after session_end, on the closing screen: the session is complete
+};
+
+std::string kill_point_name(const ::testing::TestParamInfo<KillPoint>& info) {
+  switch (info.param) {
+    case KillPoint::after_last_commit: return "AfterLastCommit";
+    case KillPoint::during_feedback: return "DuringLastFeedback";
+    case KillPoint::in_blank: return "InTheBlankAfterIt";
+    case KillPoint::before_session_end: return "BeforeSessionEnd";
+    case KillPoint::on_closing_screen: return "OnTheClosingScreen";
+  }
+  return "?";
+}
+
+/// The reproduction: --no-audio, --events, a plan of 1 practice + 2 test trials per
+/// session; the first run answers every trial and is killed at the point; the rerun must end
+/// the session (or, once it is complete, refuse to run it again) with every answer as typed
+/// and none doubled.
+class RunnerKilledAfterLastAnswer : public RunnerWindow, public ::testing::WithParamInterface<KillPoint> {
+ protected:
+  int sessions() const override { return 4; }
+};
+
+TEST_P(RunnerKilledAfterLastAnswer, RerunFinishesTheSessionWithEveryAnswerOnce) {
+  const KillPoint point = GetParam();
+  const std::vector<PlanTrial> trials = study_->loaded.session_trials("P01", 1);
+  ASSERT_EQ(trials.size(), 3u);
+  const int last = static_cast<int>(trials.size());
+  std::vector<json> first_run;
+  // before_session_end races the runner's end_session() commit (a few fsyncs): if the runner
+  // wins, the store already says complete and the point was not hit, so the run is repeated.
+  for (int attempt = 1;; ++attempt) {
+    std::filesystem::remove(study_->store);
+    auto runner = start_runner("");
+    EventFollower ev(*runner);
+    auto kb = start_typing(ev, *runner);
+    answer(ev, *kb, 1, trials[0].word);
+    // Trial 2: Enter on the empty field first; the response time starts with the first letter.
+    ev.wait_for("response_prompt", 30, [](const json& j) { return j["trial_index"] == 2; });
+    kb->key("Return");
+    ev.wait_for("keystroke", 30, [](const json& j) { return j["trial_index"] == 2 && j["key"] == "enter"; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kb->type(trials[1].word);
+    kb->key("Return");
+    ev.wait_for("response_accepted", 30, [](const json& j) { return j["trial_index"] == 2; });
+    answer(ev, *kb, last, trials[last - 1].word);
+    auto of_last = [&](const json& j) { return j["trial_index"] == last; };
+    switch (point) {
+      case KillPoint::after_last_commit: break;
+      case KillPoint::during_feedback:
+        ev.wait_for("feedback_start", 30, of_last);
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        break;
+      case KillPoint::in_blank: ev.wait_for("feedback_end", 30, of_last); break;
+      case KillPoint::before_session_end: ev.wait_for("trial_end", 30, of_last); break;
+      case KillPoint::on_closing_screen: ev.wait_for("closing_shown", 30); break;
+    }
+    runner->kill_now(SIGKILL);
+    ASSERT_EQ(runner->wait(10), 128 + SIGKILL) << stderr_text();
+    first_run = ev.seen();
+    const TrialStore store = TrialStore::open_read_only(study_->store);
+    const SessionInfo info = store.sessions().at(0);
+    ASSERT_EQ(info.answered, last);
+    if (point == KillPoint::on_closing_screen) {
+      EXPECT_EQ(info.status, "complete");
+      break;
+    }
+    if (info.status != "complete") break;
+    ASSERT_EQ(point, KillPoint::before_session_end) << "killed after session_end at " << kill_point_name({point, 0});
+    std::printf("attempt %d: the runner committed session_end before the kill landed; again\n", attempt);
+    ASSERT_LT(attempt, 4) << "the kill never landed between trial_end and session_end";
+  }
+  // Every line the first run printed, but preflight_ok (before the session exists), has a seq.
+  for (const json& j : first_run)
+    if (j["type"] != "preflight_ok") EXPECT_TRUE(j.contains("seq")) << j.dump();
+
+  const RunResult rerun = [&] {
+    if (point == KillPoint::on_closing_screen) return run_program(study_->run_args("P01", 1, ""), env_, 60);
+    auto runner = start_runner("");
+    EventFollower ev(*runner);
+    const json start = ev.wait_for("runner_start", 60);
+    EXPECT_TRUE(start["resumed"].get<bool>());
+    EXPECT_EQ(start["answered"], last);
+    EXPECT_EQ(start["first_trial"], last + 1);
+    auto kb = typist(ev, *runner);
+    const json finishing = ev.wait_for("finishing_answered_session");
+    EXPECT_EQ(finishing["answered"], last);
+    EXPECT_EQ(finishing["previous_status"], "open");
+    const json end = ev.wait_for("session_end");
+    EXPECT_EQ(end["status"], "complete");
+    EXPECT_EQ(end["answered"], last);
+    EXPECT_TRUE(end.contains("seq"));
+    const json closing = ev.wait_for("closing_shown");
+    EXPECT_TRUE(closing["complete"].get<bool>());
+    EXPECT_TRUE(closing["already_answered"].get<bool>());
+    kb->key("Return");
+    EXPECT_EQ(ev.wait_for("closing_done")["reason"], "key enter");
+    RunResult r;
+    r.exit_code = runner->wait(30).value_or(-1);
+    r.output = stderr_text();
+    for (const json& j : ev.seen()) {
+      EXPECT_NE(j["type"], "instructions_shown") << "nothing is asked again";
+      EXPECT_NE(j["type"], "trial_start") << "nothing is asked again";
+    }
+    return r;
+  }();
+  if (point == KillPoint::on_closing_screen) {
+    EXPECT_EQ(rerun.exit_code, 2) << rerun.output;
+    EXPECT_NE(rerun.output.find("already complete"), std::string::npos) << rerun.output;
+  } else {
+    EXPECT_EQ(rerun.exit_code, 0) << rerun.output;
+    EXPECT_NE(rerun.output.find("finished P01 session 1, whose answers were all in the store (3 of 3)"),
+              std::string::npos)
+        << rerun.output;
+  }
+
+  // The store: one attempt, complete, every answer as typed, none doubled.
+  const TrialStore store = TrialStore::open_read_only(study_->store);
+  ASSERT_EQ(store.sessions().size(), 1u) << "no new attempt";
+  const SessionInfo info = store.sessions()[0];
+  EXPECT_EQ(info.status, "complete");
+  const auto stored = store.trials(info.id);
+  ASSERT_EQ(stored.size(), trials.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    ASSERT_TRUE(stored[i].response) << "trial " << i + 1;
+    EXPECT_EQ(stored[i].response->response, trials[i].word) << "trial " << i + 1;
+    ASSERT_TRUE(stored[i].response->presentation);
+    EXPECT_EQ(*stored[i].response->presentation, (PresentationSettings{0.3, 0.2, false, 0, 1280, 720}));
+  }
+  int accepted = 0, ends = 0;
+  std::vector<double> keys_of_2;  // rt_s of trial 2's keystrokes: Enter (empty field), letters...
+  for (const StoredEvent& e : store.events(info.id)) {
+    accepted += e.type == "response_accepted";
+    if (e.type == "session_end") {
+      ++ends;
+      EXPECT_EQ(e.payload["status"], "complete");
+    }
+    if (e.type == "keystroke" && e.payload["trial_index"] == 2) keys_of_2.push_back(e.payload["rt_s"].get<double>());
+  }
+  EXPECT_EQ(accepted, last) << "each answer committed once";
+  EXPECT_EQ(ends, 1);
+  // rt_first_key_s is the first letter's time, not the earlier Enter on the empty field.
+  ASSERT_GE(keys_of_2.size(), 3u);
+  EXPECT_EQ(*stored[1].response->rt_first_key_s, keys_of_2[1]);
+  EXPECT_GT(*stored[1].response->rt_first_key_s, keys_of_2[0] + 0.15);
+
+  const fs::path csv = dir_ / "trials.csv";
+  RunResult ex = run_program({VISEMELAB_CLI, "export", "--store", study_->store.string(), "-o", csv.string()});
+  ASSERT_EQ(ex.exit_code, 0) << ex.output;
+  const CsvTable table = read_csv(csv);
+  ASSERT_EQ(table.rows.size(), trials.size());
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    EXPECT_EQ(table.text(table.rows[i], "response"), trials[i].word);
+    EXPECT_EQ(table.number(table.rows[i], "ready_cue_s"), 0.3);
+    EXPECT_EQ(table.number(table.rows[i], "inter_trial_s"), 0.2);
+    EXPECT_EQ(table.integer(table.rows[i], "window_width_px"), 1280);
+    EXPECT_EQ(table.integer(table.rows[i], "fullscreen"), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPointAfterTheLastCommit, RunnerKilledAfterLastAnswer,
+                         ::testing::Values(KillPoint::after_last_commit, KillPoint::during_feedback,
+                                           KillPoint::in_blank, KillPoint::before_session_end,
+                                           KillPoint::on_closing_screen),
+                         kill_point_name);
 
 }  // namespace
 }  // namespace vl::runner::test

@@ -8,7 +8,10 @@
 // practice trials (5) with practice words. All groups share ONE random order of the items
 // (word, talker slot); group g shows slot s with talker (s + g) mod k (a Latin square; for two
 // talkers group B is group A with every talker swapped). Participants alternate between the
-// groups: P01 -> A, P02 -> B, P03 -> A, ...  Same inputs and seed -> byte-identical files
+// groups: P01 -> A, P02 -> B, P03 -> A, ...
+// Which session shows a word with which slot is the *order design* (PlanOrder): the default
+// `rotation` (chunk rotation, as before) or `balanced`, which also balances, within every
+// group, the talker each word is seen with first. Same inputs and seed -> byte-identical files
 // (std::mt19937_64 and our own Fisher-Yates and bounded draws, nothing implementation-defined).
 //
 //   vl::PlanOptions o{.words = "test.txt", .practice = "practice.txt",
@@ -37,6 +40,23 @@ struct PlanTrial {
   bool operator==(const PlanTrial&) const = default;
 };
 
+/// How the test words are spread over the sessions for each talker slot. The shuffled test
+/// words are read as a circle; slot s starts reading at offset(s) and session j (0-based) takes
+/// positions j*m .. j*m+m-1 of that reading (m = words / sessions):
+///  - rotation: offset(s) = s*m, i.e. session j shows chunk (j + s) mod sessions with slot s.
+///    Within a group the *last* slot is seen first for sessions - k + 1 of the chunks (3 of 4
+///    for the seed: group A sees 198 of 264 words first with its second talker).
+///  - balanced: offset(s) = floor(s*words/k). Slot s is seen first for exactly the words at
+///    positions offset(s) .. offset(s+1)-1, so within every group each talker is the first for
+///    floor or ceil(words/k) words (132 and 132 for the seed). Needs talkers <= sessions.
+/// Both keep every session at m trials per talker and (talkers <= sessions) a word at most
+/// once per session.
+enum class PlanOrder { rotation, balanced };
+
+/// "rotation" / "balanced"; parse_plan_order throws InputError (naming `source`) otherwise.
+const char* plan_order_name(PlanOrder order);
+PlanOrder parse_plan_order(const std::string& name, const std::string& source);
+
 struct PlanOptions {
   std::filesystem::path words;         ///< test word list (vl::load_word_list format)
   std::filesystem::path practice;      ///< practice word list
@@ -45,6 +65,7 @@ struct PlanOptions {
   std::uint64_t seed = 0;
   int sessions = 4;                    ///< the seed: two sessions a day for two days
   int practice_per_session = 5;        ///< the seed: five unscored practice trials
+  PlanOrder order = PlanOrder::rotation;
 };
 
 /// A recorded input file.
@@ -72,6 +93,9 @@ class Plan {
   int sessions() const { return sessions_; }
   int practice_per_session() const { return practice_per_session_; }
   int test_trials_per_session() const { return test_per_session_; }
+  PlanOrder order() const { return order_; }
+  /// Participants per group, in groups() order (equal when the count is a multiple of k).
+  std::vector<int> group_sizes() const;
   std::uint64_t seed() const { return seed_; }
   const PlanInput& words_input() const { return words_; }
   const PlanInput& practice_input() const { return practice_; }
@@ -95,6 +119,7 @@ class Plan {
   std::vector<std::string> talkers_, participants_, groups_, participant_group_;
   std::vector<std::vector<PlanTrial>> trials_;   // per participant
   int sessions_ = 0, practice_per_session_ = 0, test_per_session_ = 0;
+  PlanOrder order_ = PlanOrder::rotation;
   std::uint64_t seed_ = 0;
   PlanInput words_, practice_;
   std::string software_version_;
@@ -106,6 +131,10 @@ class Plan {
 /// design: test words not divisible into `sessions` equal parts, fewer practice words than
 /// practice_per_session, a practice word that is also a test word, fewer than 2 talkers, etc.
 Plan make_plan(const PlanOptions& options);
+
+/// "" when every group has the same number of participants; otherwise a sentence saying how
+/// they are split and which counts would fill the groups equally (the CLI prints it as a warning).
+std::string unequal_groups_warning(const Plan& plan);
 
 /// Participant id for a 1-based number: P01..P99, then P100... (width grows with the count).
 std::string participant_id(int number, int participant_count);

@@ -16,15 +16,22 @@
 //   while (auto t = store.next_unanswered_trial(s.id)) {
 //     store.log_event(s.id, "presentation_start", {{"trial_index", t->trial_index}});
 //     ...
-//     if (store.record_response(s.id, t->trial_index, response) != vl::RecordOutcome::Recorded) ...
+//     if (store.record_response(s.id, t->trial_index, response).outcome != vl::RecordOutcome::Recorded) ...
 //     // feedback only now: the response is on disk
 //   }
 //   store.end_session(s.id, "complete");
 //
 // Resuming after kill -9 at any moment is simply: run the same begin_session() again; it
 // returns the existing session and next_unanswered_trial() gives the first trial without an
-// accepted response. A complete session refuses to begin again unless RerunPolicy::NewAttempt
-// (the CLI's --force), which keeps the earlier attempt in the store and starts a fresh one.
+// accepted response. A session whose every trial is answered but which was never marked
+// complete (killed during the last feedback, say) is resumed too, with answered == total, so
+// that the caller can finish it. A complete session (status "complete") refuses to begin again
+// unless RerunPolicy::NewAttempt (the CLI's --force), which keeps the earlier attempt in the
+// store and starts a fresh one.
+//
+// Each begin_session() with SessionSpec::presentation set records a *run* (one sitting: the
+// runner's options that shaped what the participant saw); the responses recorded afterwards
+// point to it, so a session resumed with other options keeps, per trial, what was in effect.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -48,6 +55,18 @@ struct StimulusSetRecord {
   std::string sha256;        ///< of its manifest.csv
 };
 
+/// What shaped what a participant saw in one sitting (the runner's options, validated by the
+/// CLI): recorded per run in the store, exported with every trial the run recorded.
+struct PresentationSettings {
+  double ready_cue_s = 1.0;       ///< fixation cross before each clip
+  double inter_trial_s = 0.6;     ///< blank screen after feedback
+  bool fullscreen = false;
+  int monitor = 0;                ///< 0-based monitor index
+  int window_width_px = 0;        ///< the window as opened (fullscreen: the monitor's mode)
+  int window_height_px = 0;
+  bool operator==(const PresentationSettings&) const = default;
+};
+
 /// What identifies and documents a session.
 struct SessionSpec {
   std::string plan_path;                     ///< PLAN folder as given
@@ -58,6 +77,8 @@ struct SessionSpec {
   std::vector<StimulusSetRecord> stimuli;    ///< manifests in use
   std::string software_version;              ///< vl::software_version() of the runner
   nlohmann::json extra = nlohmann::json::object();  ///< anything else worth keeping (display, audio device...)
+  /// The runner's presentation settings for this sitting; nullopt records no run (tests, tools).
+  std::optional<PresentationSettings> presentation;
 };
 
 /// Strong id of a session attempt inside one store file.
@@ -77,6 +98,10 @@ struct SessionStart {
   bool resumed = false;     ///< the session already existed (some trials may be answered)
   int answered = 0;         ///< trials with an accepted response
   int total = 0;            ///< trials in the session
+  std::string previous_status;  ///< a resumed session's status before this call ("open", "paused")
+  /// Every trial already answered but the session never marked complete: the caller has only
+  /// to end it ("complete").
+  bool all_answered() const { return answered == total; }
 };
 
 /// An accepted response and what was measured while presenting it.
@@ -91,11 +116,22 @@ struct TrialResponse {
   std::optional<int> frames_shown;
   std::optional<int> frames_dropped;
   bool simulated = false;                      ///< made by `visemelab simulate`, not a person
+  /// Read back by trials(): the settings of the run that recorded it (nullopt: recorded outside
+  /// a run, e.g. by a schema-1 store or a tool). record_response() ignores it and uses the
+  /// session's latest run.
+  std::optional<PresentationSettings> presentation;
 };
 
 enum class RecordOutcome {
   Recorded,          ///< committed durably
   AlreadyAnswered,   ///< the trial already had a response; nothing was changed
+};
+
+struct RecordResult {
+  RecordOutcome outcome = RecordOutcome::Recorded;
+  /// Recorded: the "response_accepted" event as log_event() returns it (with "seq"); null
+  /// when AlreadyAnswered (nothing was written).
+  nlohmann::json event;
 };
 
 /// A plan trial with its response, if any.
@@ -149,10 +185,11 @@ class TrialStore {
   /// The first trial (by trial_index) without an accepted response, or nullopt when complete.
   std::optional<PlanTrial> next_unanswered_trial(SessionId id) const;
 
-  /// Commits the response (and a "response_accepted" event) in one transaction, durably, before
+  /// Commits the response (and a "response_accepted" event: trial_index, response,
+  /// refused_entries, rt_first_key_s, rt_enter_s) in one transaction, durably, before
   /// returning. Exactly-once: a second call for the same trial returns AlreadyAnswered.
   /// Throws InputError if the session has no such trial_index.
-  [[nodiscard]] RecordOutcome record_response(SessionId id, int trial_index, const TrialResponse& r);
+  [[nodiscard]] RecordResult record_response(SessionId id, int trial_index, const TrialResponse& r);
 
   /// Appends an event and commits it. monotonic_s defaults to now. Returns the event as the
   /// JSON object the runner prints as one line: {"seq","type","monotonic_s","utc","session_id",
@@ -161,8 +198,9 @@ class TrialStore {
                            const nlohmann::json& payload = nlohmann::json::object(),
                            std::optional<double> monotonic_s = std::nullopt);
 
-  /// Marks the attempt's status ("complete", "paused", "aborted") and logs "session_end".
-  void end_session(SessionId id, std::string_view status);
+  /// Marks the attempt's status ("complete", "paused", "aborted") and logs "session_end"
+  /// (status, answered); returns that event as log_event() does.
+  nlohmann::json end_session(SessionId id, std::string_view status);
 
   bool is_complete(SessionId id) const;
   std::vector<StoredTrial> trials(SessionId id) const;
@@ -177,8 +215,12 @@ class TrialStore {
 
  private:
   TrialStore(sqlite3* db, std::filesystem::path path);
+  /// The line log_event() returns, for an event row written inside a transaction.
+  nlohmann::json event_line(SessionId id, std::int64_t seq, std::string_view type, const nlohmann::json& payload,
+                            double monotonic_s, const std::string& utc) const;
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
+  int schema_version_ = 0;
 };
 
 }  // namespace vl

@@ -55,9 +55,12 @@ class EventLog {
   /// Logs (store, if attached) and prints the event; `at` defaults to now. Returns the line.
   nlohmann::json emit(std::string_view type, const nlohmann::json& payload = nlohmann::json::object(),
                       std::optional<TimePoint> at = std::nullopt);
-  /// Prints without storing (for an event the store wrote itself, inside its own transaction).
+  /// Prints without storing: only for lines before the session exists in the store (preflight).
   nlohmann::json print_only(std::string_view type, const nlohmann::json& payload,
                             std::optional<TimePoint> at = std::nullopt);
+  /// Prints a line the store wrote itself inside its own transaction and returned, with its
+  /// "seq" (TrialStore::record_response, end_session), after every deferred event.
+  void print_stored(const nlohmann::json& line);
   /// Queues the event for the background writer (`at` is required: the time it happened).
   void emit_deferred(std::string type, nlohmann::json payload, TimePoint at);
   /// Waits until every deferred event is stored and printed; rethrows a writer failure.

@@ -8,7 +8,10 @@
 //   vl::runner::Judgement j = vl::runner::judge_response(f.text(), vl::Lexicon::bundled());
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <string>
+
+#include "visemelab/runner/window.hpp"
 
 namespace vl {
 class Lexicon;
@@ -37,6 +40,18 @@ struct Judgement {
   Verdict verdict = Verdict::empty;
   std::string word;      ///< normalised (lower-case) form when accepted
   std::string message;   ///< shown to the participant when refused
+};
+
+/// A trial's two response times, from the end of the silent clip (docs/formats.md §7).
+/// The response starts with the first key that edits or tries to edit the field: a character
+/// (echoed or not) or Backspace. Enter does not start it (on an empty field Enter does nothing
+/// at all), nor does Escape.
+struct ResponseTimes {
+  std::optional<double> first_key_s;   ///< the first character or Backspace
+  std::optional<double> enter_s;       ///< the Enter whose entry was accepted (set by the caller)
+  void key(KeyInput::Kind kind, double rt_s) {
+    if (!first_key_s && (kind == KeyInput::Kind::character || kind == KeyInput::Kind::backspace)) first_key_s = rt_s;
+  }
 };
 
 /// Accepted if the lexicon holds the entry (case-insensitive); an empty entry is neither

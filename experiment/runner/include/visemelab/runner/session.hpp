@@ -6,7 +6,9 @@
 //   store -> feedback (clip with audio, written word on the left) -> ... -> closing screen.
 // Escape asks y/n and ends cleanly (status "paused"; rerunning resumes). Rerunning after a
 // crash resumes at the first trial without an accepted response (TrialStore guarantees
-// exactly-once responses). Every event is stored and printed as a JSON line (event_log.hpp).
+// exactly-once responses); a rerun after a crash that came after the last answer was committed
+// (during the last feedback, say) asks nothing, marks the session complete and shows the
+// closing screen. Every event is stored and printed as a JSON line (event_log.hpp).
 //
 //   vl::runner::SessionOptions o; o.plan = "PLAN"; o.participant = "P03"; o.session = 2; ...
 //   int exit_code = vl::runner::run_session(o);   // see ExitCode
@@ -42,6 +44,11 @@ enum class ExitCode : int {
   refused = 2,      ///< bad input or preflight failure: nothing was run
   paused = 3,       ///< ended early by Escape + Y (or the window was closed); resumable
 };
+
+/// Throws InputError naming the option when a setting that shapes what the participant sees
+/// is out of range (--ready-cue-s, --inter-trial-s, --closing-timeout-s: 0..60 s; --window:
+/// 320x240 .. 16384x16384; --monitor >= 0). run_session() calls it first.
+void validate(const SessionOptions& options);
 
 /// Runs the session. InputError propagates (the CLI prints it, exit 2); preflight problems are
 /// printed to stderr, one per line, and give ExitCode::refused.
