@@ -556,7 +556,7 @@ std::string kill_point_name(const ::testing::TestParamInfo<KillPoint>& info) {
   return "?";
 }
 
-/// The reproduction: --no-audio, --events, a plan of 1 practice + 2 test trials per
+/// The reported reproduction: --no-audio, --events, a plan of 1 practice + 2 test trials per
 /// session; the first run answers every trial and is killed at the point; the rerun must end
 /// the session (or, once it is complete, refuse to run it again) with every answer as typed
 /// and none doubled.
@@ -615,8 +615,11 @@ TEST_P(RunnerKilledAfterLastAnswer, RerunFinishesTheSessionWithEveryAnswerOnce) 
     ASSERT_LT(attempt, 4) << "the kill never landed between trial_end and session_end";
   }
   // Every line the first run printed, but preflight_ok (before the session exists), has a seq.
-  for (const json& j : first_run)
-    if (j["type"] != "preflight_ok") EXPECT_TRUE(j.contains("seq")) << j.dump();
+  for (const json& j : first_run) {
+    if (j["type"] != "preflight_ok") {
+      EXPECT_TRUE(j.contains("seq")) << j.dump();
+    }
+  }
 
   const RunResult rerun = [&] {
     if (point == KillPoint::on_closing_screen) return run_program(study_->run_args("P01", 1, ""), env_, 60);
