@@ -34,8 +34,19 @@ Pronunciation parse_pronunciation(std::string_view text, const SourceLocation& w
 }  // namespace
 
 std::string Lexicon::normalise(std::string_view word) {
-  std::string out(wordlists_detail::trim(word));
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string_view in = wordlists_detail::trim(word);
+  std::string out;
+  out.reserve(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    // U+2018 and U+2019 (UTF-8 E2 80 98 / E2 80 99), which keyboards and word processors put
+    // in "don't", are the apostrophe the lexicon spells with ASCII '.
+    if (in.substr(i, 2) == "\xE2\x80" && i + 2 < in.size() && (in[i + 2] == '\x98' || in[i + 2] == '\x99')) {
+      out += '\'';
+      i += 2;
+      continue;
+    }
+    out += static_cast<char>(std::tolower(static_cast<unsigned char>(in[i])));
+  }
   return out;
 }
 

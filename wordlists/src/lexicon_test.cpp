@@ -45,6 +45,17 @@ TEST(Lexicon, LookupIsCaseInsensitiveAndTrimmed) {
   EXPECT_EQ(Lexicon::normalise(" MiXeD "), "mixed");
 }
 
+TEST(Lexicon, NormaliseMakesCurlyApostrophesStraight) {
+  const Lexicon lex = Lexicon::load(write_temp("lex_apostrophe.tsv", "don't\td ow n t\n"));
+  EXPECT_EQ(Lexicon::normalise("Don\u2019t"), "don't");   // right single quotation mark
+  EXPECT_EQ(Lexicon::normalise("don\u2018t"), "don't");   // left single quotation mark
+  EXPECT_EQ(Lexicon::normalise("caf\u00e9"), "caf\u00e9");  // other UTF-8 untouched (and not in any lexicon)
+  EXPECT_EQ(Lexicon::normalise("\u2019"), "'");
+  EXPECT_EQ(Lexicon::normalise("a\xE2\x80"), "a\xE2\x80");  // truncated sequence: left as it is
+  EXPECT_TRUE(lex.contains("DON\u2019T"));
+  EXPECT_FALSE(lex.contains("dont"));
+}
+
 struct BadLexicon {
   const char* name;
   const char* content;

@@ -1,242 +1,188 @@
 // vl_build_lexicon: rebuilds wordlists/lexicon.tsv from Debian's copy of the CMU Pronouncing
-// Dictionary (festlex-cmu: cmudict-0.4 in Festival's lexicon format), byte for byte.
+// Dictionary (festlex-cmu: cmudict-0.4 in Festival's lexicon format) and SCOWL (scowl), byte
+// for byte.
 //
 //   vl_build_lexicon -o wordlists/lexicon.tsv        # all inputs at their Debian paths
 //
-// What it keeps (the rules are repeated in the output's header, with the counts they produced):
+// The lexicon is the set of responses the experiment accepts, so it should hold the ordinary
+// one-syllable words a participant may type and nothing else. Rules, in the order applied (the
+// output's header repeats them with the number of cmudict-0.4 entries each removed):
 //  1. headwords spelled only with a-z: cmudict-0.4 writes the few names and acronyms it marks
-//     with capitals ("Chaim", "VOL"), and entries with digits, apostrophes or other punctuation
-//     are not ordinary words;
-//  2. one syllable exactly (Festival's entries are syllabified);
-//  3. not a name or abbreviation, judged by word lists in two tiers. First wamerican
-//     (/usr/share/dict/words, SCOWL size 50): a word it lists only capitalised is a name
-//     ("Fred"), one it lists lower-case is a word. Words wamerican does not know at all are
-//     judged by all of SCOWL (sizes 10-95): dropped if listed capitalised (proper-names,
-//     upper lists) or as an abbreviation, and in no SCOWL words list lower-case. (SCOWL's
-//     rarest sizes list e.g. "ben" and "bach" as words, so it cannot overrule wamerican.)
-//  4. no single letters other than the words "a", "i" and "o" (cmudict spells letter names);
-//  5. a vowel in the pronunciation: the few vowel-less "syllables" are spelt-out abbreviations
-//     or interjections ("fs" f s, "gnc", "hmmm" hh m, "ths").
-// Phones: stress dropped (Festival keeps stress per syllable anyway), Festival's reduced vowel
-// `ax` written as ARPAbet `ah` (CMUdict's own convention for schwa). Homographs keep every
-// distinct pronunciation in dictionary order, the first being the primary one.
-// Output: sorted by word (bytewise); nothing time- or machine-dependent, so reruns reproduce it.
+//     with capitals ("Chaim", "VOL"), and entries with digits or punctuation are not words;
+//  2. one syllable. Festival's entries are syllabified; one exception is merged (rule R below);
+//  3. an ordinary English word: listed lower-case in a SCOWL words list (english, american or
+//     british) of size <= 70 (kOrdinaryMaxSize, SCOWL's largest size meant for spell checking;
+//     80 and 95 add the rare and obscure, among them many surnames: "brosch" and "klundt" are in
+//     no list at all). This removes the surnames cmudict does not mark and unlisted
+//     abbreviations ("inc", "corp", "yd", "oz", "zzzz");
+//  4. not a name: a word SCOWL lists lower-case only above size 50 (kCommonMaxSize, the size of
+//     wamerican/wbritish) but capitalised (proper-names or upper lists) at size <= 50 is a name
+//     whose lower-case form is a rare word ("ben", "bach", "kent");
+//  5. not an abbreviation: SCOWL lists it in an abbreviations list (any capitalisation) at a
+//     size no larger than the size at which it lists the lower-case word ("ms", "sept", "conn");
+//  6. no single letters other than the words "a", "i" and "o" (cmudict spells letter names);
+//  7. a vowel in the pronunciation (vowel-less "syllables" are interjections or spellings).
+// Rule R (r-coloured schwa): cmudict-0.4 gives "fire", "hour", "our", "wire", "choir" two
+// syllables, /ay/ or /aw/ or /oy/ + /er/, while speakers (and most dictionaries' syllable
+// counts) take them as one, and cmudict itself writes "tyre", "dire", "spire" as t ay r...
+// An entry of two syllables whose first ends in one of those diphthongs and whose second is
+// /er/ plus consonants only, and whose spelling, less a final s or d, is consonant letters
+// (a "u" after "q" allowed) followed by "ire", "yre", "our" or "oir", is kept as one syllable
+// with the /er/ written as /r/: fire f ay r, hours aw r z, tired t ay r d. Spellings with two
+// vowel groups ("flower", "power", "buyer", "liar", "prior") stay two syllables. Liquids after
+// diphthongs ("file", "mile", "oil", "owl", "foul") are one syllable in cmudict-0.4 already;
+// its two-syllable /l/ words ("cruel", "fuel", "dual", "royal", "towel", "vowel") are spelt
+// with two vowel groups and commonly counted as two, so they are not merged.
+// Contractions (cmudict-0.4 has none): each contraction SCOWL lists at size <= 50 whose clitic
+// is 'm, 'll, 'd, 've, 're or n't and whose host (the spelling before the apostrophe, before
+// "n't" for n't) is a lexicon word: host's primary pronunciation + m, l, d, v, r or n t. The
+// clitic adds no syllable after a vowel (I'm ay m, we'd w iy d, you're y uw r, they've
+// dh ey v), nor n't after /r/ (aren't, weren't); after any other consonant it does (isn't,
+// it'll, would've), so those are left out. Five n't forms and two others are not host + clitic
+// and have their pronunciations from the table kIrregularContractions (don't d ow n t, ...).
+// Phones: stress dropped, Festival's reduced vowel `ax` written as ARPAbet `ah` (CMUdict's own
+// convention for schwa). Homographs keep every distinct pronunciation in dictionary order, the
+// first being the primary one. Output: sorted by word (bytewise); nothing time- or
+// machine-dependent, so reruns reproduce it.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <memory>
-#include <set>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "festival_entry.hpp"
+#include "scowl_index.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/phoneme.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
 
-namespace fs = std::filesystem;
-
 namespace {
 
-// --- Festival lexicon entries: one s-expression per line -----------------------------------
+using vl::Phoneme;
+using vl::wordlists_tools::FestivalEntry;
+using vl::wordlists_tools::ScowlIndex;
 
-/// A parsed s-expression: an atom (text, possibly a quoted string) or a list.
-struct SExpr {
-  bool is_list = false;
-  std::string atom;
-  std::vector<SExpr> items;
-};
+constexpr int kOrdinaryMaxSize = 70;     ///< rule 3
+constexpr int kCommonMaxSize = 50;       ///< rule 4
+constexpr int kContractionMaxSize = 50;  ///< contractions: SCOWL size, as common as wamerican
 
-class SExprParser {
- public:
-  SExprParser(std::string_view text, const vl::SourceLocation& where) : text_(text), where_(where) {}
-
-  SExpr parse_all() {
-    SExpr e = parse();
-    skip_space();
-    if (pos_ != text_.size()) fail("unexpected text after the entry");
-    return e;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& problem) const {
-    throw vl::InputError(where_, problem + " (column " + std::to_string(pos_ + 1) + ")");
-  }
-  void skip_space() {
-    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
-  }
-  SExpr parse() {
-    skip_space();
-    if (pos_ >= text_.size()) fail("unexpected end of line");
-    SExpr e;
-    const char c = text_[pos_];
-    if (c == '(') {
-      e.is_list = true;
-      ++pos_;
-      for (;;) {
-        skip_space();
-        if (pos_ >= text_.size()) fail("missing ')'");
-        if (text_[pos_] == ')') { ++pos_; break; }
-        e.items.push_back(parse());
-      }
-    } else if (c == ')') {
-      fail("unexpected ')'");
-    } else if (c == '"') {
-      ++pos_;
-      while (pos_ < text_.size() && text_[pos_] != '"') {
-        if (text_[pos_] == '\\' && pos_ + 1 < text_.size()) ++pos_;
-        e.atom += text_[pos_++];
-      }
-      if (pos_ >= text_.size()) fail("unterminated string");
-      ++pos_;
-    } else {
-      while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])) &&
-             text_[pos_] != '(' && text_[pos_] != ')')
-        e.atom += text_[pos_++];
-    }
-    return e;
-  }
-
-  std::string_view text_;
-  vl::SourceLocation where_;
-  std::size_t pos_ = 0;
-};
-
-struct FestivalEntry {
-  std::string word;
-  std::vector<std::vector<std::string>> syllables;  ///< phones per syllable, stress dropped
-};
-
-/// ("stew" nil (((s t uw) 1)))  ->  word "stew", one syllable {s, t, uw}.
-FestivalEntry parse_entry(std::string_view line, const vl::SourceLocation& where) {
-  const SExpr e = SExprParser(line, where).parse_all();
-  if (!e.is_list || e.items.size() != 3 || e.items[0].is_list || !e.items[2].is_list)
-    throw vl::InputError(where, "expected (\"word\" pos (syllables...))");
-  FestivalEntry out;
-  out.word = e.items[0].atom;
-  for (const SExpr& syl : e.items[2].items) {
-    if (!syl.is_list || syl.items.size() != 2 || !syl.items[0].is_list || syl.items[1].is_list)
-      throw vl::InputError(where, "expected a syllable ((phones...) stress)");
-    std::vector<std::string> phones;
-    for (const SExpr& ph : syl.items[0].items) {
-      if (ph.is_list) throw vl::InputError(where, "a phone must be an atom");
-      phones.push_back(ph.atom);
-    }
-    out.syllables.push_back(std::move(phones));
-  }
-  return out;
+/// Contractions that are not host + clitic (the host is not the spelling before the
+/// apostrophe, or there is none). Pronunciations as CMUdict 0.7 gives them, without stress.
+const std::map<std::string, std::string>& irregular_contractions() {
+  static const std::map<std::string, std::string> kTable = {
+      {"ain't", "ey n t"},  {"can't", "k ae n t"}, {"don't", "d ow n t"}, {"ma'am", "m ae m"},
+      {"shan't", "sh ae n t"}, {"won't", "w ow n t"}, {"y'all", "y ao l"}};
+  return kTable;
 }
-
-/// Festival phone -> ARPAbet Phoneme. cmudict-0.4 uses the 39 CMU phones plus `ax` (schwa),
-/// which CMUdict proper writes `ah` (unstressed AH0).
-vl::Phoneme arpabet_phone(const std::string& festival_phone, const vl::SourceLocation& where) {
-  const std::string name = festival_phone == "ax" ? "ah" : festival_phone;
-  const auto p = vl::phoneme_from_arpabet(name);
-  if (!p || *p == vl::Phoneme::SIL) throw vl::InputError(where, "unknown phone '" + festival_phone + "'");
-  return *p;
-}
-
-// --- Evidence from word lists ------------------------------------------------------------
 
 bool all_lower_az(std::string_view w) {
   return !w.empty() && std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; });
 }
 
-/// "Fred" -> "fred", "AIDS" -> "aids"; "" unless the text is letters only with a capital.
-std::string lowered_if_capitalised(std::string_view w) {
-  if (w.empty() || !std::isupper(static_cast<unsigned char>(w[0]))) return {};
-  std::string out;
-  for (char c : w) {
-    if (!std::isalpha(static_cast<unsigned char>(c)) || static_cast<unsigned char>(c) >= 0x80) return {};
-    out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+bool is_vowel_letter(char c) { return std::string_view("aeiouy").find(c) != std::string_view::npos; }
+
+/// Rule R's spelling test: "fire", "fires", "hour", "choir", "squires" yes; "flower", "prior" no.
+bool spelt_as_one_r_syllable(std::string_view w) {
+  if (w.ends_with('s') || w.ends_with('d')) w.remove_suffix(1);
+  for (std::string_view tail : {"ire", "yre", "our", "oir"}) {
+    if (!w.ends_with(tail)) continue;
+    const std::string_view onset = w.substr(0, w.size() - tail.size());
+    for (std::size_t i = 0; i < onset.size(); ++i)
+      if (is_vowel_letter(onset[i]) && !(onset[i] == 'u' && i > 0 && onset[i - 1] == 'q')) return false;
+    return true;
   }
-  return out;
+  return false;
 }
 
-struct Evidence {
-  std::set<std::string> ordinary;       ///< listed lower-case in a list of ordinary words
-  std::set<std::string> name;           ///< listed capitalised
-  std::set<std::string> abbreviation;   ///< listed as an abbreviation
-};
-
-enum class ListKind { Words, Names, Abbreviations };
-
-void read_list(const fs::path& path, ListKind kind, Evidence& ev) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw vl::InputError(path.string(), "cannot read word list");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (all_lower_az(line)) {
-      if (kind == ListKind::Words) ev.ordinary.insert(line);
-      else if (kind == ListKind::Abbreviations) ev.abbreviation.insert(line);
-      // a lower-case line in a names list ("de", "van") says nothing either way
-    } else if (std::string low = lowered_if_capitalised(line); !low.empty()) {
-      if (kind == ListKind::Abbreviations) ev.abbreviation.insert(low);
-      else ev.name.insert(low);
-    }
+/// Rule R: the one-syllable phones of a two-syllable diphthong + /er/ entry, or nothing.
+std::optional<std::vector<std::string>> merged_r_syllable(const FestivalEntry& e) {
+  if (e.syllables.size() != 2 || !spelt_as_one_r_syllable(e.word)) return std::nullopt;
+  const auto& first = e.syllables[0];
+  const auto& second = e.syllables[1];
+  if (first.empty() || (first.back() != "ay" && first.back() != "aw" && first.back() != "oy")) return std::nullopt;
+  if (second.empty() || second.front() != "er") return std::nullopt;
+  std::vector<std::string> phones = first;
+  phones.push_back("r");
+  for (std::size_t i = 1; i < second.size(); ++i) {
+    const auto p = vl::phoneme_from_arpabet(second[i]);
+    if (!p || !vl::is_consonant(*p)) return std::nullopt;  // /er/ + consonants only
+    phones.push_back(second[i]);
   }
-}
-
-/// SCOWL files are named <variety>-<category>.<size>; the American and common English ones
-/// are read, every size (10 = most common ... 95 = rarest).
-std::vector<std::pair<fs::path, ListKind>> scowl_lists(const fs::path& dir) {
-  std::vector<std::pair<fs::path, ListKind>> out;
-  if (!fs::is_directory(dir)) throw vl::InputError(dir.string(), "SCOWL directory not found (apt-get install scowl)");
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string f = entry.path().filename().string();
-    for (const char* variety : {"english-", "american-"}) {
-      if (f.rfind(variety, 0) != 0) continue;
-      const std::string rest = f.substr(std::string(variety).size());
-      if (rest.rfind("words.", 0) == 0) out.emplace_back(entry.path(), ListKind::Words);
-      else if (rest.rfind("proper-names.", 0) == 0 || rest.rfind("upper.", 0) == 0)
-        out.emplace_back(entry.path(), ListKind::Names);
-      else if (rest.rfind("abbreviations.", 0) == 0) out.emplace_back(entry.path(), ListKind::Abbreviations);
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return phones;
 }
 
 struct Counts {
-  int entries = 0, not_lower_az = 0, polysyllabic = 0, names_wamerican = 0, names_scowl = 0, abbreviations = 0, letters = 0, vowelless = 0, kept = 0;
+  int entries = 0, not_lower_az = 0, polysyllabic = 0, merged_r = 0, not_ordinary = 0, names = 0,
+      abbreviations = 0, letters = 0, vowelless = 0, kept = 0;
+  int contractions_listed = 0, contractions_kept = 0, contractions_syllabic = 0, contractions_other = 0;
 };
+
+using Entries = std::map<std::string, std::vector<vl::Pronunciation>>;  // sorted bytewise by word
+
+void add(Entries& kept, const std::string& word, vl::Pronunciation pron) {
+  auto& prons = kept[word];
+  if (std::find(prons.begin(), prons.end(), pron) == prons.end()) prons.push_back(std::move(pron));
+}
+
+/// The contraction rule (see the file comment). Returns false (with the reason counted) when
+/// the contraction is left out.
+bool contraction_pronunciation(const std::string& word, const Entries& words, Counts& n, vl::Pronunciation& out) {
+  if (const auto it = irregular_contractions().find(word); it != irregular_contractions().end()) {
+    for (const char* p = it->second.c_str(); *p;) {
+      const char* end = p;
+      while (*end && *end != ' ') ++end;
+      out.push_back(*vl::phoneme_from_arpabet(std::string_view(p, static_cast<std::size_t>(end - p))));
+      p = *end ? end + 1 : end;
+    }
+    return true;
+  }
+  static const std::vector<std::pair<std::string, std::vector<Phoneme>>> kClitics = {
+      {"n't", {Phoneme::N, Phoneme::T}}, {"'m", {Phoneme::M}},  {"'ll", {Phoneme::L}},
+      {"'d", {Phoneme::D}},              {"'ve", {Phoneme::V}}, {"'re", {Phoneme::R}}};
+  for (const auto& [clitic, phones] : kClitics) {
+    if (!word.ends_with(clitic) || word.size() == clitic.size()) continue;
+    const auto host = words.find(word.substr(0, word.size() - clitic.size()));
+    if (host == words.end()) break;
+    const vl::Pronunciation& h = host->second.front();
+    const bool after_vowel = vl::is_vowel(h.back()) || (clitic == "n't" && h.back() == Phoneme::R);
+    if (!after_vowel) {
+      ++n.contractions_syllabic;
+      return false;
+    }
+    out = h;
+    out.insert(out.end(), phones.begin(), phones.end());
+    return true;
+  }
+  ++n.contractions_other;
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Rebuilds wordlists/lexicon.tsv from cmudict-0.4 (festlex-cmu), wamerican and SCOWL."};
+  CLI::App app{"Rebuilds wordlists/lexicon.tsv from cmudict-0.4 (festlex-cmu) and SCOWL (scowl)."};
   std::string cmudict = "/usr/share/festival/dicts/cmu/cmudict-0.4.out";
-  std::string words = "/usr/share/dict/words";
-  std::string scowl = "/usr/share/dict/scowl";
+  std::string scowl_dir = "/usr/share/dict/scowl";
   std::string output;
   app.add_option("--cmudict", cmudict, "Festival cmudict-0.4 lexicon")->capture_default_str();
-  app.add_option("--words", words, "wamerican word list")->capture_default_str();
-  app.add_option("--scowl", scowl, "SCOWL word-list directory")->capture_default_str();
+  app.add_option("--scowl", scowl_dir, "SCOWL word-list directory")->capture_default_str();
   app.add_option("-o,--output", output, "lexicon TSV to write")->required();
   app.footer("Example: vl_build_lexicon -o wordlists/lexicon.tsv");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    Evidence wamerican, ev;
-    read_list(words, ListKind::Words, wamerican);  // lower-case lines are words, capitalised ones names
-    const auto lists = scowl_lists(scowl);
-    std::string scowl_digest_input;
-    for (const auto& [path, kind] : lists) {
-      read_list(path, kind, ev);
-      scowl_digest_input += path.filename().string() + " " + vl::sha256_file(path) + "\n";
-    }
-
+    const ScowlIndex scowl = ScowlIndex::read(scowl_dir);
     std::ifstream in(cmudict, std::ios::binary);
     if (!in) throw vl::InputError(cmudict, "cannot read (apt-get install festlex-cmu)");
-    std::map<std::string, std::vector<vl::Pronunciation>> kept;  // sorted bytewise by word
+    Entries kept;
+    std::vector<std::string> merged_words;
     Counts n;
     std::string line;
     int line_no = 0;
@@ -245,26 +191,44 @@ int main(int argc, char** argv) {
       if (line_no == 1 && line == "MNCL") continue;  // Festival's compiled-lexicon marker
       if (line.empty()) continue;
       const vl::SourceLocation where{cmudict, line_no};
-      const FestivalEntry e = parse_entry(line, where);
+      const FestivalEntry e = vl::wordlists_tools::parse_festival_entry(line, where);
       ++n.entries;
       if (!all_lower_az(e.word)) { ++n.not_lower_az; continue; }
-      if (e.syllables.size() != 1) { ++n.polysyllabic; continue; }
-      if (wamerican.ordinary.count(e.word)) {
-        // an ordinary word
-      } else if (wamerican.name.count(e.word)) {
-        ++n.names_wamerican;
+      std::vector<std::string> phones;
+      bool merged = false;
+      if (e.syllables.size() == 1) {
+        phones = e.syllables[0];
+      } else if (auto m = merged_r_syllable(e)) {
+        phones = std::move(*m);
+        merged = true;
+      } else {
+        ++n.polysyllabic;
         continue;
-      } else if (!ev.ordinary.count(e.word)) {
-        if (ev.name.count(e.word)) { ++n.names_scowl; continue; }
-        if (ev.abbreviation.count(e.word)) { ++n.abbreviations; continue; }
       }
+      const int word_size = scowl.word_size(e.word);
+      if (word_size > kOrdinaryMaxSize) { ++n.not_ordinary; continue; }
+      if (word_size > kCommonMaxSize && scowl.name_size(e.word) <= kCommonMaxSize) { ++n.names; continue; }
+      if (scowl.abbreviation_size(e.word) <= word_size) { ++n.abbreviations; continue; }
       if (e.word.size() == 1 && e.word != "a" && e.word != "i" && e.word != "o") { ++n.letters; continue; }
       vl::Pronunciation pron;
-      for (const std::string& ph : e.syllables[0]) pron.push_back(arpabet_phone(ph, where));
+      for (const std::string& ph : phones) pron.push_back(vl::wordlists_tools::arpabet_phone(ph, where));
       if (std::none_of(pron.begin(), pron.end(), vl::is_vowel)) { ++n.vowelless; continue; }
-      auto& prons = kept[e.word];
-      if (std::find(prons.begin(), prons.end(), pron) == prons.end()) prons.push_back(std::move(pron));
+      if (merged) {
+        ++n.merged_r;
+        merged_words.push_back(e.word);
+      }
+      add(kept, e.word, std::move(pron));
     }
+
+    // Contractions, after the words: their hosts must be in the lexicon.
+    Entries contractions;
+    for (const std::string& word : scowl.contractions_up_to(kContractionMaxSize)) {
+      ++n.contractions_listed;
+      vl::Pronunciation pron;
+      if (contraction_pronunciation(word, kept, n, pron)) add(contractions, word, std::move(pron));
+    }
+    n.contractions_kept = static_cast<int>(contractions.size());
+    for (auto& [word, prons] : contractions) kept.emplace(word, std::move(prons));
 
     std::ostringstream body;
     for (const auto& [word, prons] : kept)
@@ -272,34 +236,45 @@ int main(int argc, char** argv) {
         body << word << '\t' << vl::to_string(pron) << '\n';
         ++n.kept;
       }
+    std::string merged_list, contraction_list;
+    for (const auto& w : merged_words) merged_list += (merged_list.empty() ? "" : " ") + w;
+    for (const auto& [w, _] : contractions) contraction_list += (contraction_list.empty() ? "" : " ") + w;
 
     std::ostringstream out;
-    out << "# visemelab lexicon: monosyllabic English words with ARPAbet pronunciations.\n"
+    out << "# visemelab lexicon: ordinary monosyllabic English words with ARPAbet pronunciations.\n"
         << "# Format: '#' lines are comments; every other line is  word<TAB>phonemes  where word is\n"
-        << "#   lower-case a-z and phonemes are lower-case ARPAbet (39 CMU phonemes, no stress digits)\n"
-        << "#   separated by single spaces. A word with several pronunciations has several lines,\n"
-        << "#   consecutive, the first being its primary pronunciation. Lines are sorted by word.\n"
+        << "#   lower-case a-z with apostrophes (contractions) and phonemes are lower-case ARPAbet (39\n"
+        << "#   CMU phonemes, no stress digits) separated by single spaces. A word with several\n"
+        << "#   pronunciations has several lines, consecutive, the first being its primary pronunciation.\n"
+        << "#   Lines are sorted by word (bytewise).\n"
         << "# Generated by vl_build_lexicon (wordlists/tools/build_lexicon.cpp); do not edit by hand:\n"
         << "#   vl_build_lexicon -o wordlists/lexicon.tsv   (see wordlists/README.md)\n"
         << "# Sources (Debian 12 packages):\n"
         << "#   festlex-cmu  " << cmudict << "  sha256 " << vl::sha256_file(cmudict) << "\n"
-        << "#   wamerican    " << words << "  sha256 " << vl::sha256_file(words) << "\n"
-        << "#   scowl        " << scowl << "  " << lists.size()
-        << " lists, sha256 of their 'name sha256' lines " << vl::sha256_hex(scowl_digest_input) << "\n"
+        << "#   scowl        " << scowl_dir << "  " << scowl.file_count()
+        << " english-/american-/british- lists, sha256 of their 'name sha256' lines " << scowl.digest() << "\n"
         << "# Selection, with the number of cmudict-0.4 entries each rule removed:\n"
         << "#   " << n.entries << " entries read\n"
         << "#   " << n.not_lower_az << " headwords not all a-z (capitalised names/acronyms, digits, punctuation)\n"
-        << "#   " << n.polysyllabic << " not exactly one syllable\n"
-        << "#   " << n.names_wamerican << " names: listed only capitalised in wamerican\n"
-        << "#   " << n.names_scowl << " names: not in wamerican, listed only capitalised in SCOWL\n"
-        << "#   " << n.abbreviations << " abbreviations: not in wamerican, only in SCOWL abbreviations lists\n"
+        << "#   " << n.polysyllabic << " not one syllable\n"
+        << "#   " << n.not_ordinary << " not an ordinary word: in no SCOWL words list of size <= " << kOrdinaryMaxSize
+        << " (mostly surnames)\n"
+        << "#   " << n.names << " names: lower-case only above SCOWL size " << kCommonMaxSize
+        << ", capitalised at size <= " << kCommonMaxSize << "\n"
+        << "#   " << n.abbreviations << " abbreviations: in a SCOWL abbreviations list at a size <= the word's\n"
         << "#   " << n.letters << " single letters (other than a, i, o)\n"
-        << "#   " << n.vowelless << " pronunciations without a vowel (spelt-out abbreviations such as 'fs')\n"
+        << "#   " << n.vowelless << " pronunciations without a vowel\n"
+        << "# Kept as one syllable (diphthong + r-coloured schwa, spelt -ire/-yre/-our/-oir, /er/ written r), "
+        << n.merged_r << ":\n#   " << merged_list << "\n"
+        << "# Contractions (not in cmudict-0.4): " << n.contractions_listed << " in SCOWL contractions lists of size <= "
+        << kContractionMaxSize << "; " << n.contractions_syllabic
+        << " left out because the clitic adds a syllable (isn't, it'll), " << n.contractions_other
+        << " with another clitic or no lexicon host; " << n.contractions_kept << " kept:\n#   " << contraction_list
+        << "\n"
         << "# Phones: stress dropped; Festival's schwa 'ax' written 'ah'. Identical pronunciations of\n"
         << "#   homographs (e.g. noun and verb) merged.\n"
-        << "# Result: " << n.kept << " lines, " << kept.size() << " words.\n"
-        << "# Known weakness: cmudict marks few names, so uncapitalised surnames that no word list\n"
-        << "#   knows either way (e.g. 'schacht') remain.\n";
+        << "# Result: " << n.kept << " lines, " << kept.size() << " words (" << n.contractions_kept
+        << " of them contractions).\n";
     out << body.str();
     vl::write_file_atomically(output, out.str());
     std::cerr << "wrote " << output << ": " << n.kept << " lines, " << kept.size() << " words\n";

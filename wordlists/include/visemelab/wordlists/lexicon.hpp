@@ -1,4 +1,5 @@
-// The lexicon: monosyllabic English words with their ARPAbet pronunciations (CMUdict-derived).
+// The lexicon: ordinary monosyllabic English words, contractions among them ("don't"), with
+// their ARPAbet pronunciations (CMUdict-derived; wordlists/README.md says how it is made).
 //
 // It decides which typed responses the runner accepts and how stimulus and response words are
 // transcribed for scoring. File format: wordlists/lexicon.tsv (see the comment block at its top
@@ -41,7 +42,10 @@ class Lexicon {
   const std::string& sha256() const { return sha256_; }
   const std::filesystem::path& path() const { return path_; }
 
-  /// Lower-cases and trims: the key used by every lookup.
+  /// The one normalisation of typed and stored words, used by every lookup, by the runner
+  /// before it judges a response and by the analysis before it scores one: surrounding white
+  /// space trimmed, ASCII letters lower-cased, curly apostrophes (U+2018, U+2019 in UTF-8)
+  /// made straight. " Don\u2019t " -> "don't".
   static std::string normalise(std::string_view word);
 
  private:
