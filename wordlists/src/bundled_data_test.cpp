@@ -51,10 +51,12 @@ TEST(BundledLexicon, BuilderRejectsMalformedSourceAndLeavesNoOutput) {
   EXPECT_THAT(read_file(log), ::testing::HasSubstr(bad.string() + ":3: missing ')'"));
 }
 
-TEST(BundledLexicon, MonosyllabicWordsWithPlausibleSize) {
+TEST(BundledLexicon, OrdinaryMonosyllabicWordsOfTheDocumentedSize) {
   const Lexicon& lex = Lexicon::bundled();
-  EXPECT_GE(lex.size(), 10000u);
-  EXPECT_LE(lex.size(), 14000u);
+  // Measured by the builder (header "Result:"); the seed's lexicon had about 12,000 entries,
+  // this one keeps only what an English word list of SCOWL size <= 70 knows.
+  EXPECT_GE(lex.size(), 6500u);
+  EXPECT_LE(lex.size(), 7000u);
   for (const std::string& w : lex.words())
     for (const Pronunciation& p : lex.pronunciations(w)) {
       int vowels = 0;
@@ -63,26 +65,63 @@ TEST(BundledLexicon, MonosyllabicWordsWithPlausibleSize) {
     }
 }
 
-TEST(BundledLexicon, KnownEntries) {
-  const Lexicon& lex = Lexicon::bundled();
-  const std::map<std::string, std::string> expected = {
-      {"stew", "s t uw"}, {"the", "dh ah"}, {"a", "ah"},  // Festival's 'ax' written 'ah'
-      {"thought", "th ao t"}, {"shoe", "sh uw"}, {"judge", "jh ah jh"}, {"young", "y ah ng"},
-      {"vision", ""}};                                     // two syllables: absent
+void expect_entries(const Lexicon& lex, const std::map<std::string, std::string>& expected) {
   for (const auto& [word, pron] : expected) {
     if (pron.empty()) {
-      EXPECT_FALSE(lex.contains(word)) << word;
+      EXPECT_FALSE(lex.contains(word)) << word << " should not be in the lexicon";
     } else {
       ASSERT_TRUE(lex.contains(word)) << word;
       EXPECT_EQ(to_string(*lex.pronunciation(word)), pron) << word;
     }
   }
+}
+
+TEST(BundledLexicon, KnownEntries) {
+  const Lexicon& lex = Lexicon::bundled();
+  expect_entries(lex, {{"stew", "s t uw"}, {"the", "dh ah"}, {"a", "ah"},  // Festival's 'ax' written 'ah'
+                       {"thought", "th ao t"}, {"shoe", "sh uw"}, {"judge", "jh ah jh"}, {"young", "y ah ng"},
+                       {"vision", ""}});                                  // two syllables: absent
   // Homograph, cmudict order n, v, v_p: "lead" (metal) first, then "lead" (guide); the third,
   // identical to the first, is merged.
   ASSERT_EQ(lex.pronunciations("lead").size(), 2u);
   EXPECT_EQ(to_string(lex.pronunciations("lead")[0]), "l eh d");
   EXPECT_EQ(to_string(lex.pronunciations("lead")[1]), "l iy d");
-  for (const char* name : {"fred", "chaim", "mrs"}) EXPECT_FALSE(lex.contains(name)) << name;
+}
+
+TEST(BundledLexicon, NamesAbbreviationsAndUnlistedWordsAreOut) {
+  const Lexicon& lex = Lexicon::bundled();
+  // Surnames no word list knows, abbreviations, names whose lower-case form is rare (ben, bach),
+  // and names cmudict capitalises.
+  for (const char* w : {"brosch", "klundt", "schacht", "inc", "corp", "yd", "oz", "ms", "zzzz", "ben", "bach",
+                        "kent", "fred", "chaim", "mrs"})
+    EXPECT_FALSE(lex.contains(w)) << w;
+  // Words that also are names stay ("bill", "brown"), and rare but ordinary words (size 70).
+  for (const char* w : {"bill", "brown", "will", "mark", "thwart", "cusk"}) EXPECT_TRUE(lex.contains(w)) << w;
+}
+
+TEST(BundledLexicon, DiphthongPlusRColouredSchwaIsOneSyllable) {
+  const Lexicon& lex = Lexicon::bundled();
+  expect_entries(lex, {{"fire", "f ay r"}, {"hour", "aw r"}, {"our", "aw r"}, {"wire", "w ay r"}, {"tire", "t ay r"},
+                       {"hire", "hh ay r"}, {"sour", "s aw r"}, {"flour", "f l aw r"}, {"choir", "k w ay r"},
+                       {"fires", "f ay r z"}, {"tired", "t ay r d"},
+                       // one syllable in cmudict-0.4 already
+                       {"tyre", "t ay r"}, {"dire", "d ay r"}, {"file", "f ay l"}, {"oil", "oy l"}, {"owl", "aw l"},
+                       // spelt with two vowel groups: two syllables, not merged
+                       {"flower", ""}, {"power", ""}, {"buyer", ""}, {"liar", ""}, {"prior", ""}, {"cruel", ""},
+                       {"royal", ""}});
+}
+
+TEST(BundledLexicon, MonosyllabicContractionsWithEitherApostrophe) {
+  const Lexicon& lex = Lexicon::bundled();
+  expect_entries(lex, {{"don't", "d ow n t"}, {"won't", "w ow n t"}, {"can't", "k ae n t"}, {"i'm", "ay m"},
+                       {"i'll", "ay l"}, {"we'd", "w iy d"}, {"you're", "y uw r"}, {"they've", "dh ey v"},
+                       {"aren't", "aa r n t"},
+                       // the clitic makes a second syllable
+                       {"isn't", ""}, {"it'll", ""}, {"wouldn't", ""}, {"would've", ""}});
+  for (const char* typed : {"don't", "Don't", "DON\u2019T", "don\u2018t", " I\u2019m ", "you\u2019re"})
+    EXPECT_TRUE(lex.contains(typed)) << typed;
+  EXPECT_EQ(Lexicon::normalise(" Can\u2019t\t"), "can't");
+  EXPECT_EQ(*lex.pronunciation("They\u2019ve"), *lex.pronunciation("they've"));
 }
 
 // --- viseme maps ---------------------------------------------------------------------------
@@ -132,100 +171,60 @@ TEST(BundledVisemeMaps, DefaultIsWaldenNineClasses) {
 std::vector<std::string> test_words() { return load_word_list(kDir / "test_words.txt"); }
 std::vector<std::string> practice_words() { return load_word_list(kDir / "practice_words.txt"); }
 
-TEST(BundledWordLists, TestListCoversEveryDefaultClassWithTwelveWords) {
+/// The generator, run on the committed lexicon and map, reproduces both committed lists.
+TEST(BundledWordLists, RebuildingByTheDocumentedRuleIsByteIdentical) {
+  const fs::path out = fs::path(::testing::TempDir()) / "word_lists_rebuilt";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const std::string cmd = std::string(VL_BUILD_WORD_LISTS) + " --lexicon " + (kDir / "lexicon.tsv").string() +
+                          " --visemes " + (kDir / "visemes/default.json").string() + " -o " + out.string() +
+                          " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (const char* f : {"test_words.txt", "practice_words.txt"})
+    EXPECT_TRUE(read_file(out / f) == read_file(kDir / f))
+        << f << " does not follow its rule; run: vl_build_word_lists -o wordlists (wordlists/README.md)";
+}
+
+/// The properties the rule promises, checked on the files themselves.
+TEST(BundledWordLists, ContentWordsWithoutHomophonesEveryConsonantBalancedClasses) {
   const Lexicon& lex = Lexicon::bundled();
   const VisemeMap map = VisemeMap::load(VisemeMap::default_path());
-  const auto words = test_words();
-  EXPECT_EQ(words.size(), 264u);
+  const auto test = test_words(), practice = practice_words();
+  EXPECT_EQ(test.size(), 264u);
+  EXPECT_EQ(practice.size(), 27u);
+  std::set<std::string> all(test.begin(), test.end());
+  for (const std::string& w : practice) EXPECT_TRUE(all.insert(w).second) << w << " is in both lists";
+
+  std::map<std::string, std::string> by_pronunciation;
+  for (const std::string& w : all) {
+    ASSERT_EQ(lex.pronunciations(w).size(), 1u) << w;
+    const auto [it, fresh] = by_pronunciation.emplace(to_string(*lex.pronunciation(w)), w);
+    EXPECT_TRUE(fresh) << w << " and " << it->second << " are homophones";
+  }
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"write", "right"}, {"threw", "through"}, {"for", "four"}, {"wait", "weight"}})
+    EXPECT_FALSE(all.count(a) && all.count(b)) << a << "/" << b;
+
   std::vector<int> per_class(map.classes().size(), 0);
-  for (const std::string& w : words) {
-    const Pronunciation* p = lex.pronunciation(w);
-    ASSERT_NE(p, nullptr) << w << " is not in the lexicon";
-    ASSERT_TRUE(is_consonant(p->front())) << w << " begins with " << arpabet(p->front());
-    ++per_class[*map.class_of(p->front())];
+  std::map<Phoneme, int> per_consonant;
+  for (const std::string& w : test) {
+    const Phoneme first = lex.pronunciation(w)->front();
+    ASSERT_TRUE(is_consonant(first)) << w;
+    ++per_class[*map.class_of(first)];
+    ++per_consonant[first];
   }
-  for (std::size_t k = 0; k < per_class.size(); ++k)
-    EXPECT_GE(per_class[k], 12) << "class " << map.classes()[k].name;
-}
-
-TEST(BundledWordLists, PracticeListIsDisjointConsonantInitialLexiconWords) {
-  const Lexicon& lex = Lexicon::bundled();
-  const auto test = test_words();
-  const std::set<std::string> test_set(test.begin(), test.end());
-  const auto practice = practice_words();
-  EXPECT_GE(practice.size(), 20u);
-  for (const std::string& w : practice) {
-    EXPECT_FALSE(test_set.count(w)) << w << " is in both lists";
-    const Pronunciation* p = lex.pronunciation(w);
-    ASSERT_NE(p, nullptr) << w;
-    EXPECT_TRUE(is_consonant(p->front())) << w;
-  }
-}
-
-/// Recomputes the selection documented at the top of test_words.txt from SCOWL size 10, the
-/// lexicon and the default map, and compares it with both committed lists.
-TEST(BundledWordLists, ListsFollowTheDocumentedSelection) {
-  const Lexicon& lex = Lexicon::bundled();
-  const VisemeMap map = VisemeMap::load(VisemeMap::default_path());
-  std::set<std::string> common;
-  for (const char* f : {"/usr/share/dict/scowl/english-words.10", "/usr/share/dict/scowl/american-words.10"}) {
-    std::ifstream in(f);
-    ASSERT_TRUE(in) << f << " (apt-get install scowl)";
-    for (std::string line; std::getline(in, line);) common.insert(line);
-  }
-  const std::set<std::string> by_hand = {"hell", "kill", "re", "read", "french"};
-  std::set<std::string> candidates;
-  for (const std::string& w : lex.words())
-    if (common.count(w) && lex.pronunciations(w).size() == 1 && is_consonant(lex.pronunciation(w)->front()))
-      candidates.insert(w);
-  // An inflection of any candidate (even one dropped by hand: "kills") is dropped.
-  const auto inflection = [&](const std::string& w) {
-    for (const std::string suffix : {"s", "es", "d", "ed"})
-      if (w.size() > suffix.size() && w.ends_with(suffix) && candidates.count(w.substr(0, w.size() - suffix.size())))
-        return true;
-    return w.size() > 4 && w.ends_with("ed") && w[w.size() - 3] == w[w.size() - 4] &&
-           candidates.count(w.substr(0, w.size() - 3));
-  };
-  std::vector<std::vector<std::string>> by_class(map.classes().size());
-  for (const std::string& w : candidates)
-    if (!inflection(w) && !by_hand.count(w)) by_class[*map.class_of(lex.pronunciation(w)->front())].push_back(w);
-  std::size_t total = 0;
-  for (auto& c : by_class) {
-    std::sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return sha256_hex(a) < sha256_hex(b); });
-    total += c.size();
-  }
-  // Quotas: 12 each plus a proportional share of the rest, largest remainder first.
-  const std::size_t n = 264, base = 12, rest = n - base * by_class.size();
-  std::vector<std::size_t> quota(by_class.size());
-  std::vector<std::pair<double, std::size_t>> remainders;
-  std::size_t assigned = 0;
-  for (std::size_t k = 0; k < by_class.size(); ++k) {
-    const double share = static_cast<double>(rest) * static_cast<double>(by_class[k].size()) / static_cast<double>(total);
-    quota[k] = base + static_cast<std::size_t>(share);
-    assigned += quota[k];
-    remainders.push_back({-(share - static_cast<double>(static_cast<std::size_t>(share))), k});
-  }
-  std::sort(remainders.begin(), remainders.end());
-  for (std::size_t i = 0; assigned < n; ++i, ++assigned) ++quota[remainders[i].second];
-  std::vector<std::string> expected_test, expected_practice;
-  for (std::size_t k = 0; k < by_class.size(); ++k) {
-    ASSERT_GE(by_class[k].size(), quota[k] + 3) << map.classes()[k].name;
-    expected_test.insert(expected_test.end(), by_class[k].begin(), by_class[k].begin() + quota[k]);
-    expected_practice.insert(expected_practice.end(), by_class[k].begin() + quota[k], by_class[k].begin() + quota[k] + 3);
-  }
-  std::sort(expected_test.begin(), expected_test.end());
-  std::sort(expected_practice.begin(), expected_practice.end());
-  // On a mismatch, the expected lists are written out for regenerating the files by the rule.
-  const auto check = [](const std::vector<std::string>& actual, const std::vector<std::string>& expected,
-                        const std::string& name) {
-    if (actual == expected) return;
-    const fs::path out = fs::path(::testing::TempDir()) / ("expected_" + name);
-    std::ofstream f(out);
-    for (const std::string& w : expected) f << w << '\n';
-    ADD_FAILURE() << name << " does not follow its documented selection; the expected words are in " << out;
-  };
-  check(test_words(), expected_test, "test_words.txt");
-  check(practice_words(), expected_practice, "practice_words.txt");
+  EXPECT_LE(*std::max_element(per_class.begin(), per_class.end()) - *std::min_element(per_class.begin(), per_class.end()), 1);
+  // Every consonant English allows word-initially (all but zh and ng), at least 4 times.
+  for (Phoneme p : all_phonemes())
+    if (is_consonant(p) && p != Phoneme::ZH && p != Phoneme::NG) {
+      EXPECT_GE(per_consonant[p], 4) << arpabet(p);
+    }
+  // Function words: only /dh/ words, at most 4 in the test list.
+  for (const char* f : {"for", "with", "when", "what", "which", "would", "could", "should", "there", "then", "they"})
+    if (all.count(f)) {
+      EXPECT_EQ(lex.pronunciation(f)->front(), Phoneme::DH) << f;
+    }
+  EXPECT_LE(per_consonant[Phoneme::DH], 4);
 }
 
 }  // namespace
