@@ -38,6 +38,9 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--session", s.session, "Session number (1-based)")->required();
   cmd.add_option("--stimuli", o->stimuli, "Stimulus-set folder(s), comma-separated, searched in order")->required();
   cmd.add_option("--store", s.store, "Trial store (SQLite), created if absent")->required();
+  cmd.add_option("--lexicon", s.lexicon,
+                 "Lexicon TSV that judges typed responses (default: bundled wordlists/lexicon.tsv); its path and "
+                 "SHA-256 are recorded with the session and exported as lexicon_sha256");
   auto* fs = cmd.add_flag("--fullscreen", o->fullscreen, "Full screen on the chosen monitor");
   cmd.add_option("--window", o->window, "Windowed size WIDTHxHEIGHT (default 1280x720)")->excludes(fs);
   cmd.add_option("--monitor", s.window.monitor, "Monitor index (0 = primary)");

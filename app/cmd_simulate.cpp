@@ -27,7 +27,9 @@ vl::cli::Action setup(CLI::App& cmd) {
   one->excludes(all);
   cmd.add_option("--observer", o->observer, "Observer model JSON (docs/formats.md)")->required();
   cmd.add_option("--seed", o->seed, "Random seed of the simulated responses")->capture_default_str();
-  cmd.add_option("--lexicon", o->lexicon, "Lexicon TSV (default: bundled wordlists/lexicon.tsv)");
+  cmd.add_option("--lexicon", o->lexicon,
+                 "Lexicon TSV of stimulus and response words (default: bundled wordlists/lexicon.tsv); its SHA-256 "
+                 "is written in the trials CSV column lexicon_sha256");
   cmd.add_option("--visemes", o->visemes, "Viseme map JSON (default: bundled wordlists/visemes/default.json)");
   cmd.add_option("--stimuli", o->stimuli, "Stimulus set folder(s), comma-separated: fill stimulus/parameter-set hashes");
   cmd.add_option("-o,--output", o->output, "Trials CSV to write")->required();

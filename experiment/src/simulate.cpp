@@ -56,7 +56,7 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
         resp.stimulus_sha256 = stim->entry->sha256;
         resp.parameter_set_sha256 = stim->entry->parameter_set_sha256;
       }
-      out.push_back(StoredTrial{trial, std::move(resp), version});
+      out.push_back(StoredTrial{trial, std::move(resp), version, lexicon.sha256()});
     }
   }
   return out;

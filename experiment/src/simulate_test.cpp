@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <numeric>
 
 #include "test_fixtures.hpp"
 #include "visemelab/common/atomic_file.hpp"
@@ -145,9 +146,12 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
   const std::string csv = read_file(dir / "sim.csv");
   EXPECT_EQ(test::mask_version(csv), test::mask_version(trials_csv_text(p03)));
   const auto back = read_trials_csv(dir / "sim.csv");
-  for (const auto& r : back) EXPECT_TRUE(r.response && r.response->simulated);
-  EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");
-  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 2, 2), ",1");
+  for (const auto& r : back) {
+    EXPECT_TRUE(r.response && r.response->simulated);
+    EXPECT_EQ(r.lexicon_sha256, lexicon->sha256());  // --lexicon is recorded in every row
+  }
+  EXPECT_EQ(csv.substr(csv.find('\n') - 25, 25), "simulated,lexicon_sha256");
+  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 67, 67), ",1," + lexicon->sha256());
 }
 
 TEST_F(SimulateFixture, ObserverFilesAreValidatedWithJsonPaths) {
@@ -179,18 +183,54 @@ TEST_F(SimulateFixture, ObserverFilesAreValidatedWithJsonPaths) {
 }
 
 // The shipped example observer: valid for the default map, and on the bundled test list its
-// expected accuracies are the seed's (natural .689, synthetic .652), baseline/revised for the demo.
-TEST(ExampleObserver, MatchesTheSeedAccuraciesOnTheBundledTestList) {
+// expected figures are the seed's (natural .689, synthetic .652, ratio .946, r = .927 between
+// the two matrices over the 9 x 9 class cells, as `analyze` computes it; synthetic /r/ mostly
+// answered /f v/), baseline/revised for the demo. data/observers/README.md: the derivation.
+TEST(ExampleObserver, MatchesTheSeedFiguresOnTheBundledTestList) {
   const VisemeMap map = VisemeMap::load(VisemeMap::default_path());
   const ObserverModel obs = ObserverModel::load(data_path("data/observers/example.json"), map);
   const Lexicon& lex = Lexicon::bundled();
   std::vector<int> counts(obs.class_count(), 0);
   for (const auto& w : load_word_list(data_path("wordlists/test_words.txt"))) ++counts[initial_class(w, lex, obs)];
-  EXPECT_NEAR(obs.expected_accuracy("natural", counts), 0.689, 0.002);
-  EXPECT_NEAR(obs.expected_accuracy("synthetic", counts), 0.652, 0.002);
+  const double natural = obs.expected_accuracy("natural", counts), synthetic = obs.expected_accuracy("synthetic", counts);
+  EXPECT_NEAR(natural, 0.689, 0.002);
+  EXPECT_NEAR(synthetic, 0.652, 0.002);
+  EXPECT_NEAR(synthetic / natural, 0.946, 0.002);
   EXPECT_NEAR(obs.expected_accuracy("baseline", counts), 0.652, 0.002);
   EXPECT_GT(obs.expected_accuracy("revised", counts), obs.expected_accuracy("baseline", counts));
-  EXPECT_LT(obs.expected_accuracy("revised", counts), obs.expected_accuracy("natural", counts));
+  EXPECT_LT(obs.expected_accuracy("revised", counts), natural);
+
+  // Pearson's r over the cells of the consonant classes (the vowel class has no stimuli).
+  const std::size_t k = map.classes().size();
+  std::vector<double> x, y;
+  for (std::size_t s = 0; s < k; ++s)
+    for (std::size_t r = 0; r < k; ++r) {
+      x.push_back(obs.probability("natural", s, r));
+      y.push_back(obs.probability("synthetic", s, r));
+    }
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
+  const double mx = mean(x), my = mean(y);
+  double sxy = 0, sxx = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  EXPECT_NEAR(sxy / std::sqrt(sxx * syy), 0.927, 0.002);
+
+  // The stated confusion: synthetic /r/ -> /f v/ is its /r/ row's largest error; natural's is small.
+  std::size_t r_class = k, fv_class = k;
+  for (std::size_t c = 0; c < k; ++c) {
+    if (map.classes()[c].name == "r") r_class = c;
+    if (map.classes()[c].name == "f v") fv_class = c;
+  }
+  ASSERT_LT(r_class, k);
+  ASSERT_LT(fv_class, k);
+  EXPECT_GT(obs.probability("synthetic", r_class, fv_class), 0.4);
+  EXPECT_LT(obs.probability("natural", r_class, fv_class), 0.01);
+  for (std::size_t c = 0; c < k; ++c)
+    if (c != r_class && c != fv_class)
+      EXPECT_GT(obs.probability("synthetic", r_class, fv_class), obs.probability("synthetic", r_class, c));
 }
 
 }  // namespace

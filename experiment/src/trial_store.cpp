@@ -337,7 +337,8 @@ std::vector<StoredTrial> TrialStore::trials(SessionId id) const {
   Stmt q(db_,
          "SELECT s.participant, s.participant_group, s.session, t.trial_index, t.practice, t.word, t.talker, "
          "s.software_version, r.id, r.response, r.rt_first_key_s, r.rt_enter_s, r.presented_at_utc, "
-         "r.stimulus_sha256, r.parameter_set_sha256, r.frames_shown, r.frames_dropped, r.simulated, t.id "
+         "r.stimulus_sha256, r.parameter_set_sha256, r.frames_shown, r.frames_dropped, r.simulated, t.id, "
+         "s.extra_json "
          "FROM trials t JOIN sessions s ON s.id = t.session_id LEFT JOIN responses r ON r.trial_id = t.id "
          "WHERE t.session_id = ? ORDER BY t.trial_index");
   q.bind(1, id.value);
@@ -347,6 +348,10 @@ std::vector<StoredTrial> TrialStore::trials(SessionId id) const {
     StoredTrial st;
     st.plan = {q.text(0), q.text(1), q.integer(2), q.integer(3), q.integer(4) != 0, q.text(5), q.text(6)};
     st.software_version = q.text(7);
+    // The runner records the lexicon that judged the responses in the session's extra JSON.
+    const nlohmann::json extra = nlohmann::json::parse(q.text(19), nullptr, /*allow_exceptions=*/false);
+    if (extra.is_object() && extra.contains("lexicon") && extra["lexicon"].is_object())
+      st.lexicon_sha256 = extra["lexicon"].value("sha256", "");
     if (!q.is_null(8)) {
       TrialResponse r;
       r.response = q.text(9);

@@ -32,7 +32,7 @@ const std::vector<std::string>& trials_csv_columns() {
       "participant",     "group",          "session",          "trial_index",     "practice",
       "word",            "talker",         "response",         "refused_entries", "rt_first_key_s",
       "rt_enter_s",      "presented_at_utc", "stimulus_sha256", "parameter_set_sha256",
-      "frames_shown",    "frames_dropped", "software_version", "simulated"};
+      "frames_shown",    "frames_dropped", "software_version", "simulated",       "lexicon_sha256"};
   return kColumns;
 }
 
@@ -56,6 +56,7 @@ std::string trials_csv_text(const std::vector<StoredTrial>& rows) {
     }
     f.push_back(t.software_version);
     f.push_back(t.response && t.response->simulated ? "1" : "0");
+    f.push_back(t.lexicon_sha256);
     w.row(f);
   }
   return out.str();
@@ -87,6 +88,7 @@ std::vector<StoredTrial> read_trials_csv(const std::filesystem::path& path) {
                static_cast<int>(t.integer(row, "trial_index")), flag("practice"), t.text(row, "word"),
                t.text(row, "talker")};
     st.software_version = t.text(row, "software_version");
+    st.lexicon_sha256 = t.text(row, "lexicon_sha256");
     const bool simulated = flag("simulated");
     if (!t.text(row, "response").empty()) {
       TrialResponse r;

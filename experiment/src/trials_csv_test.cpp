@@ -16,7 +16,8 @@ namespace {
 
 const char* kHeader =
     "participant,group,session,trial_index,practice,word,talker,response,refused_entries,rt_first_key_s,rt_enter_s,"
-    "presented_at_utc,stimulus_sha256,parameter_set_sha256,frames_shown,frames_dropped,software_version,simulated";
+    "presented_at_utc,stimulus_sha256,parameter_set_sha256,frames_shown,frames_dropped,software_version,simulated,"
+    "lexicon_sha256";
 
 void fill_store(const std::filesystem::path& path, const std::string& participant, const std::string& group) {
   TrialStore store = TrialStore::open(path);
@@ -27,6 +28,7 @@ void fill_store(const std::filesystem::path& path, const std::string& participan
   spec.group = group;
   spec.session = 1;
   spec.software_version = "0.1.0+gtest";
+  spec.extra = {{"lexicon", {{"path", "lex.tsv"}, {"sha256", std::string(64, 'e')}}}};  // as the runner records it
   std::vector<PlanTrial> trials = {{participant, group, 1, 1, true, "sing", "natural"},
                                    {participant, group, 1, 2, false, "bin", "synthetic"},
                                    {participant, group, 1, 3, false, "dung", "natural"}};
@@ -70,12 +72,12 @@ TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
   const auto lines = lines_of(read_file(dir / "trials.csv"));
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[0], kHeader);
-  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c');
+  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c'), e(64, 'e');
   // Sorted by participant, then trial: P01 first although its store came second.
-  EXPECT_EQ(lines[1], "P01,A,1,1,1,sing,natural,sing,,0.75,2.5,2024-05-01T10:00:00.125Z," + a + ",,21,1,0.1.0+gtest,0");
+  EXPECT_EQ(lines[1], "P01,A,1,1,1,sing,natural,sing,,0.75,2.5,2024-05-01T10:00:00.125Z," + a + ",,21,1,0.1.0+gtest,0," + e);
   EXPECT_EQ(lines[2], "P01,A,1,2,0,bin,synthetic,pin,bni|pni,0.3333333333333333,4,2024-05-01T10:00:00.125Z," + b +
-                          "," + c + ",24,0,0.1.0+gtest,0");
-  EXPECT_EQ(lines[3], "P01,A,1,3,0,dung,natural,,,,,,,,,,0.1.0+gtest,0");  // unanswered: empty fields
+                          "," + c + ",24,0,0.1.0+gtest,0," + e);
+  EXPECT_EQ(lines[3], "P01,A,1,3,0,dung,natural,,,,,,,,,,0.1.0+gtest,0," + e);  // unanswered: empty fields
   EXPECT_EQ(lines[4].substr(0, 8), "P02,B,1,");
   // The rt written reads back as the same double.
   const auto rows = read_trials_csv(dir / "trials.csv");
@@ -83,6 +85,7 @@ TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
   EXPECT_EQ(*rows[1].response->rt_first_key_s, 1.0 / 3.0);
   EXPECT_EQ(rows[1].response->refused_entries, (std::vector<std::string>{"bni", "pni"}));
   EXPECT_FALSE(rows[2].response);
+  EXPECT_EQ(rows[2].lexicon_sha256, e);
   EXPECT_EQ(trials_csv_text(rows), read_file(dir / "trials.csv"));  // lossless round trip
 }
 

@@ -5,6 +5,9 @@
 namespace vl::runner {
 
 bool ResponseField::type(char32_t c) {
+  // A curly apostrophe (what some keyboard layouts and input methods send for ') is stored as
+  // the ASCII one, as Lexicon::normalise() would make it: the field holds one byte per key.
+  if (c == U'\u2019' || c == U'\u2018') c = U'\'';
   const bool letter = (c >= U'a' && c <= U'z') || (c >= U'A' && c <= U'Z');
   if ((!letter && c != U'\'') || text_.size() >= max_chars_) return false;
   text_.push_back(static_cast<char>(c));

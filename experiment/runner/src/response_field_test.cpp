@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "visemelab/wordlists/lexicon.hpp"
 
 namespace vl::runner {
@@ -42,6 +44,21 @@ TEST(RunnerResponseField, JudgesAgainstTheLexiconCaseInsensitively) {
   EXPECT_EQ(no.verdict, Judgement::Verdict::refused);
   EXPECT_NE(no.message.find("bnix"), std::string::npos);
   EXPECT_EQ(judge_response("", lex).verdict, Judgement::Verdict::empty);
+}
+
+TEST(RunnerResponseField, ContractionsWithAStraightOrCurlyApostropheAreAccepted) {
+  const Lexicon& lex = Lexicon::bundled();
+  ResponseField f;
+  for (char32_t c : std::u32string(U"Don\u2019t")) EXPECT_TRUE(f.type(c));
+  EXPECT_EQ(f.text(), "Don't");  // stored straight, one byte per key
+  EXPECT_TRUE(f.backspace());
+  EXPECT_EQ(f.text(), "Don'");
+  for (const char* typed : {"don't", "Don\u2019t", "I'm", "I\u2019ll", "we'd", "you\u2019re", "they've", "fire", "hour"}) {
+    const Judgement j = judge_response(typed, lex);
+    EXPECT_EQ(j.verdict, Judgement::Verdict::accepted) << typed;
+    EXPECT_EQ(j.word, Lexicon::normalise(typed)) << typed;
+  }
+  EXPECT_EQ(judge_response("isn't", lex).verdict, Judgement::Verdict::refused);  // two syllables
 }
 
 }  // namespace

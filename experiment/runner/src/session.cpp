@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 
 #include "screens.hpp"
 #include "visemelab/common/error.hpp"
@@ -62,6 +63,15 @@ json timing_json(const PresentationReport& r, TimePoint replaced_at) {
           {"frames_dropped", r.frames_dropped},
           {"frames_skipped", r.frames_skipped},
           {"max_lateness_s", r.max_lateness_s}};
+}
+
+/// The lexicon that judges responses: --lexicon, or the bundled one; each file loaded once.
+const Lexicon& session_lexicon(const SessionOptions& opt) {
+  if (opt.lexicon.empty()) return Lexicon::bundled();
+  static std::map<std::filesystem::path, Lexicon> loaded;
+  auto it = loaded.find(opt.lexicon);
+  if (it == loaded.end()) it = loaded.emplace(opt.lexicon, Lexicon::load(opt.lexicon)).first;
+  return it->second;
 }
 
 class SessionRun {
@@ -228,7 +238,7 @@ class SessionRun {
         log_.emit_deferred("keystroke", key, k.time);  // an fsync here would delay the next key's timestamp
         dirty = true;
         if (k.kind != KeyInput::Kind::enter) continue;
-        const Judgement j = judge_response(field.text(), Lexicon::bundled());
+        const Judgement j = judge_response(field.text(), session_lexicon(opt_));
         if (j.verdict == Judgement::Verdict::refused) {
           refused.push_back(field.text());
           log_.emit_deferred("response_refused",
@@ -379,7 +389,7 @@ ExitCode run_session(const SessionOptions& opt) {
   EventLog& log = *log_ptr;
   log.set_identity(opt.participant, opt.session);
   refuse_if_complete(opt);
-  Lexicon::bundled();  // load now (it throws naming the file if broken), not at the first Enter
+  const Lexicon& lexicon = session_lexicon(opt);  // load now (it throws naming the file if broken), not at the first Enter
 
   // Preflight: stimuli and the audio device, every problem listed.
   std::vector<StimulusManifest> sets;
@@ -431,7 +441,8 @@ ExitCode run_session(const SessionOptions& opt) {
                                  {"channels", audio->format().channels},
                                  {"output_latency_s", audio->output_latency_s()}}
                           : json{{"device", nullptr}, {"disabled_by", "--no-audio"}};
-  spec.extra = {{"display", window->description()}, {"pacing", pacing_json(pacing)}, {"audio", audio_info}};
+  spec.extra = {{"display", window->description()}, {"pacing", pacing_json(pacing)}, {"audio", audio_info},
+                {"lexicon", {{"path", lexicon.path().string()}, {"sha256", lexicon.sha256()}}}};
   const SessionStart started =
       store.begin_session(spec, trials, opt.force ? RerunPolicy::NewAttempt : RerunPolicy::RefuseComplete);
   log.attach(store, started.id);

@@ -128,7 +128,7 @@ TEST(SpeechSynthesis, WholeLexiconMapsAndAligns) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("[ speech ] %zu words, espeak segmentation equals the lexicon for %zu (%.1f%%), %.0f words/s\n",
               words, agreeing, 100.0 * agreeing / words, words / seconds);
-  EXPECT_GE(words, 10000u);
+  EXPECT_GE(words, 6500u);  // wordlists/lexicon.tsv: ordinary words only (wordlists/README.md)
   EXPECT_GE(agreeing, words * 80 / 100);
 }
 

@@ -3,7 +3,8 @@
 // the lexicon's primary pronunciation and the observer's viseme map; "vowel" for a vowel onset)
 // selects a row of the observer's matrix for the trial's talker; a response class is drawn from
 // it and the response is a lexicon word, drawn uniformly, whose pronunciation starts with a
-// consonant of that class (a vowel for "vowel"). Rows are marked simulated = 1.
+// consonant of that class (a vowel for "vowel"). Rows are marked simulated = 1 and carry the
+// lexicon's SHA-256 (trials CSV column lexicon_sha256).
 // The draws use std::mt19937_64 seeded per participant from (seed, participant id), so one
 // participant simulated alone gives the same rows as in --all.
 //

@@ -57,7 +57,8 @@ struct SessionSpec {
   int session = 0;                           ///< 1-based
   std::vector<StimulusSetRecord> stimuli;    ///< manifests in use
   std::string software_version;              ///< vl::software_version() of the runner
-  nlohmann::json extra = nlohmann::json::object();  ///< anything else worth keeping (display, audio device...)
+  nlohmann::json extra = nlohmann::json::object();  ///< anything else worth keeping (display, audio device,
+                                                    ///< "lexicon": {"path", "sha256"}: export reads its sha256)
 };
 
 /// Strong id of a session attempt inside one store file.
@@ -103,6 +104,7 @@ struct StoredTrial {
   PlanTrial plan;
   std::optional<TrialResponse> response;
   std::string software_version;                ///< of the session that recorded it
+  std::string lexicon_sha256;                  ///< of the lexicon that judged (or drew) the response; "" if unrecorded
 };
 
 /// One row of the event log.

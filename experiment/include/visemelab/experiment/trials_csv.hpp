@@ -2,8 +2,9 @@
 // `visemelab simulate` write and the analysis reads. Columns exactly, in this order:
 //   participant,group,session,trial_index,practice,word,talker,response,refused_entries,
 //   rt_first_key_s,rt_enter_s,presented_at_utc,stimulus_sha256,parameter_set_sha256,
-//   frames_shown,frames_dropped,software_version,simulated
-// practice and simulated are 1/0; refused_entries are joined by '|'; a trial without an
+//   frames_shown,frames_dropped,software_version,simulated,lexicon_sha256
+// practice and simulated are 1/0; lexicon_sha256 is the SHA-256 of the lexicon that judged the
+// typed response (run --lexicon, recorded with the session) or drew it (simulate --lexicon); refused_entries are joined by '|'; a trial without an
 // accepted response has empty response..frames_dropped fields.
 //
 //   std::vector<vl::StoredTrial> rows = vl::export_rows({"P01.sqlite", "P02.sqlite"});

@@ -1,6 +1,7 @@
 // The typed-response field of the response screen: what the participant's keys do to the text.
 //
-// Letters (a-z, A-Z) and the apostrophe are echoed as typed; Backspace deletes the last one;
+// Letters (a-z, A-Z) and the apostrophe (straight, or curly U+2018/U+2019 stored straight:
+// "don't") are echoed as typed; Backspace deletes the last one;
 // anything else (digits, punctuation, non-ASCII) is ignored, so a stray key cannot make an
 // entry that the lexicon could never accept. The entry is judged on Enter by judge_response().
 //   vl::runner::ResponseField f;
@@ -39,7 +40,8 @@ struct Judgement {
   std::string message;   ///< shown to the participant when refused
 };
 
-/// Accepted if the lexicon holds the entry (case-insensitive); an empty entry is neither
+/// Accepted if the lexicon holds the entry after Lexicon::normalise() (case, surrounding space
+/// and curly apostrophes do not matter; the same normalisation scores it later); an empty entry is neither
 /// accepted nor refused (Enter on an empty field does nothing).
 Judgement judge_response(const std::string& entry, const Lexicon& lexicon);
 

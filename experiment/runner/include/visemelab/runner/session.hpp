@@ -25,6 +25,7 @@ struct SessionOptions {
   int session = 0;
   std::vector<std::filesystem::path> stimuli;   ///< stimulus-set folders, searched in order
   std::filesystem::path store;
+  std::filesystem::path lexicon;   ///< judges typed responses; "" = bundled wordlists/lexicon.tsv
   WindowOptions window;
   std::string events;              ///< "" none, "-" stdout, else a file (appended)
   bool force = false;              ///< run a complete session again (a new attempt)
