@@ -150,7 +150,7 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
     EXPECT_TRUE(r.response && r.response->simulated);
     EXPECT_EQ(r.lexicon_sha256, lexicon->sha256());  // --lexicon is recorded in every row
   }
-  EXPECT_EQ(csv.substr(csv.find('\n') - 25, 25), "simulated,lexicon_sha256");
+  EXPECT_EQ(csv.substr(csv.find('\n') - 24, 24), "simulated,lexicon_sha256");
   EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 67, 67), ",1," + lexicon->sha256());
 }
 
@@ -229,8 +229,9 @@ TEST(ExampleObserver, MatchesTheSeedFiguresOnTheBundledTestList) {
   EXPECT_GT(obs.probability("synthetic", r_class, fv_class), 0.4);
   EXPECT_LT(obs.probability("natural", r_class, fv_class), 0.01);
   for (std::size_t c = 0; c < k; ++c)
-    if (c != r_class && c != fv_class)
+    if (c != r_class && c != fv_class) {
       EXPECT_GT(obs.probability("synthetic", r_class, fv_class), obs.probability("synthetic", r_class, c));
+    }
 }
 
 }  // namespace

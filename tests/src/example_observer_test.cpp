@@ -24,6 +24,7 @@ namespace vl {
 namespace {
 
 namespace fs = std::filesystem;
+using test::run_command;
 const std::string kCli = VISEMELAB_CLI;
 const fs::path kSource = VISEMELAB_SOURCE_DIR;
 
