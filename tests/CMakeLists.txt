@@ -25,6 +25,12 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
+if(TARGET vl_experiment AND TARGET vl_analysis)
+  # The example observer through plan, simulate and analyze (data/observers/README.md).
+  vl_add_test(NAME example_observer_test SOURCES src/example_observer_test.cpp
+    LIBS vl_common vl_test_support nlohmann_json::nlohmann_json)
+  list(APPEND VL_CLI_TESTS example_observer_test)
+endif()
 foreach(t ${VL_CLI_TESTS})
   if(TARGET ${t} AND TARGET visemelab)
     add_dependencies(${t} visemelab)

@@ -30,7 +30,8 @@ std::vector<std::string> split_entries(const std::string& s) {
 const std::vector<std::string>& trials_csv_columns() {
   static const std::vector<std::string> kColumns = [] {
     std::vector<std::string> c = trials_csv_columns_v1();
-    c.insert(c.end(), {"ready_cue_s", "inter_trial_s", "fullscreen", "monitor", "window_width_px", "window_height_px"});
+    c.insert(c.end(), {"ready_cue_s", "inter_trial_s", "fullscreen", "monitor", "window_width_px", "window_height_px",
+                       "lexicon_sha256"});
     return c;
   }();
   return kColumns;
@@ -73,6 +74,7 @@ std::string trials_csv_text(const std::vector<StoredTrial>& rows) {
     } else {
       f.insert(f.end(), 6, std::string());
     }
+    f.push_back(t.lexicon_sha256);
     w.row(f);
   }
   return out.str();
@@ -84,7 +86,7 @@ void write_trials_csv(const std::filesystem::path& path, const std::vector<Store
 
 std::vector<StoredTrial> read_trials_csv(const std::filesystem::path& path) {
   CsvTable t = read_csv(path);
-  // Files written before the presentation columns existed are still read (they have none).
+  // Files written before the presentation and lexicon columns existed are still read (they have none).
   const bool v1 = t.header == trials_csv_columns_v1();
   if (!v1) t.require_exact_header(trials_csv_columns());
   std::vector<StoredTrial> out;
@@ -106,6 +108,7 @@ std::vector<StoredTrial> read_trials_csv(const std::filesystem::path& path) {
                static_cast<int>(t.integer(row, "trial_index")), flag("practice"), t.text(row, "word"),
                t.text(row, "talker")};
     st.software_version = t.text(row, "software_version");
+    if (!v1) st.lexicon_sha256 = t.text(row, "lexicon_sha256");
     const bool simulated = flag("simulated");
     if (!t.text(row, "response").empty()) {
       TrialResponse r;

@@ -17,7 +17,7 @@ namespace {
 const char* kHeader =
     "participant,group,session,trial_index,practice,word,talker,response,refused_entries,rt_first_key_s,rt_enter_s,"
     "presented_at_utc,stimulus_sha256,parameter_set_sha256,frames_shown,frames_dropped,software_version,simulated,"
-    "ready_cue_s,inter_trial_s,fullscreen,monitor,window_width_px,window_height_px";
+    "ready_cue_s,inter_trial_s,fullscreen,monitor,window_width_px,window_height_px,lexicon_sha256";
 
 void fill_store(const std::filesystem::path& path, const std::string& participant, const std::string& group) {
   TrialStore store = TrialStore::open(path);
@@ -29,6 +29,7 @@ void fill_store(const std::filesystem::path& path, const std::string& participan
   spec.session = 1;
   spec.software_version = "0.1.0+gtest";
   spec.presentation = PresentationSettings{0.3, 0.25, false, 0, 1280, 720};
+  spec.extra = {{"lexicon", {{"path", "lex.tsv"}, {"sha256", std::string(64, 'e')}}}};  // as the runner records it
   std::vector<PlanTrial> trials = {{participant, group, 1, 1, true, "sing", "natural"},
                                    {participant, group, 1, 2, false, "bin", "synthetic"},
                                    {participant, group, 1, 3, false, "dung", "natural"}};
@@ -69,13 +70,13 @@ TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
   const auto lines = lines_of(read_file(dir / "trials.csv"));
   ASSERT_EQ(lines.size(), 7u);
   EXPECT_EQ(lines[0], kHeader);
-  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c');
+  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c'), e(64, 'e');
   // Sorted by participant, then trial: P01 first although its store came second.
   EXPECT_EQ(lines[1], "P01,A,1,1,1,sing,natural,sing,,0.75,2.5,2024-05-01T10:00:00.125Z," + a +
-                          ",,21,1,0.1.0+gtest,0,0.3,0.25,0,0,1280,720");
+                          ",,21,1,0.1.0+gtest,0,0.3,0.25,0,0,1280,720," + e);
   EXPECT_EQ(lines[2], "P01,A,1,2,0,bin,synthetic,pin,bni|pni,0.3333333333333333,4,2024-05-01T10:00:00.125Z," + b +
-                          "," + c + ",24,0,0.1.0+gtest,0,0.3,0.25,0,0,1280,720");
-  EXPECT_EQ(lines[3], "P01,A,1,3,0,dung,natural,,,,,,,,,,0.1.0+gtest,0,,,,,,");  // unanswered: empty fields
+                          "," + c + ",24,0,0.1.0+gtest,0,0.3,0.25,0,0,1280,720," + e);
+  EXPECT_EQ(lines[3], "P01,A,1,3,0,dung,natural,,,,,,,,,,0.1.0+gtest,0,,,,,,," + e);  // unanswered: empty fields
   EXPECT_EQ(lines[4].substr(0, 8), "P02,B,1,");
   // The rt written reads back as the same double.
   const auto rows = read_trials_csv(dir / "trials.csv");
@@ -85,6 +86,7 @@ TEST(TrialsCsv, ExportWritesThePinnedColumnsAndEveryValue) {
   EXPECT_FALSE(rows[2].response);
   ASSERT_TRUE(rows[1].response->presentation);
   EXPECT_EQ(*rows[1].response->presentation, (PresentationSettings{0.3, 0.25, false, 0, 1280, 720}));
+  EXPECT_EQ(rows[2].lexicon_sha256, e);
   EXPECT_EQ(trials_csv_text(rows), read_file(dir / "trials.csv"));  // lossless round trip
 }
 

@@ -3,11 +3,13 @@
 //   participant,group,session,trial_index,practice,word,talker,response,refused_entries,
 //   rt_first_key_s,rt_enter_s,presented_at_utc,stimulus_sha256,parameter_set_sha256,
 //   frames_shown,frames_dropped,software_version,simulated,
-//   ready_cue_s,inter_trial_s,fullscreen,monitor,window_width_px,window_height_px
+//   ready_cue_s,inter_trial_s,fullscreen,monitor,window_width_px,window_height_px,lexicon_sha256
 // practice, simulated and fullscreen are 1/0; refused_entries are joined by '|'; a trial
-// without an accepted response has empty response..frames_dropped fields. The last six are
-// the runner's presentation settings for the run that recorded the trial (empty when there
-// was none: unanswered, simulated, or recorded by a store of schema 1).
+// without an accepted response has empty response..frames_dropped fields. ready_cue_s ..
+// window_height_px are the runner's presentation settings for the run that recorded the trial
+// (empty when there was none: unanswered, simulated, or recorded by a store of schema 1).
+// lexicon_sha256 is the SHA-256 of the lexicon that judged the typed response (run --lexicon,
+// recorded with the session) or drew it (simulate --lexicon).
 //
 //   std::vector<vl::StoredTrial> rows = vl::export_rows({"P01.sqlite", "P02.sqlite"});
 //   vl::write_trials_csv("trials.csv", rows);      // atomic
