@@ -1,15 +1,58 @@
 # The `visemelab` CLI: git-style subcommands, one file each (cmd_<name>.cpp), registering
 # themselves with the registry in command_registry.hpp. Each is thin glue over a stage library.
 #
+# Executable layout (README.md "How the commands are packaged"):
+#   visemelab              the front: links only the C++ runtime. It knows the command table
+#                          (generated below from the cmd_*.cpp files), answers --version, --help
+#                          and unknown commands itself, and execv()s the stage executable of a
+#                          known command, found beside itself (the build tree) or in
+#                          ../libexec/visemelab/ (an install).
+#   visemelab-<stage>      one per stage below, linking only the libraries its commands name,
+#                          so that e.g. `tracks` never loads OpenImageIO, FFmpeg, GLFW or EGL.
+#
 # A command file names the stage libraries it needs in a line
 #   // visemelab-requires: vl_synthesis vl_speech
-# and is left out of a partial build (VISEMELAB_PARTS) that lacks one of them.
-set(VL_STAGE_LIBS vl_wordlists vl_synthesis vl_speech vl_head vl_render vl_stimuli vl_stimuli_generator vl_experiment
-    vl_runner vl_analysis vl_training)
+# and is left out of a partial build (VISEMELAB_PARTS) that lacks one of them. Every command
+# belongs to exactly one stage (VL_STAGE_<stage> lists); a new command must be added to one.
+set(VL_STAGES synthesis experiment analysis training render runner)
+set(VL_STAGE_synthesis phonemes tracks)               # espeak-ng, the lexicon, coarticulation
+set(VL_STAGE_experiment plan export simulate)         # plans, SQLite trial stores, simulation
+set(VL_STAGE_analysis analyze compare)                # scoring, statistics, Cairo plots
+set(VL_STAGE_training train fit-markers)              # Ceres; fit-markers adds the head mesh
+set(VL_STAGE_render render stimuli)                   # OpenGL/EGL, OpenImageIO, FFmpeg
+set(VL_STAGE_runner run)                              # GLFW window, ImGui, PortAudio, FFmpeg
+# Stages that must stay free of the render, media and window stacks (checked by a test).
+set(VL_LIGHT_STAGES synthesis experiment analysis training)
+
 file(GLOB VL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-set(VL_ENABLED_COMMANDS "")
+set(vl_table_rows "")
+set(vl_table_size 0)
+foreach(stage ${VL_STAGES})
+  set(vl_stage_sources_${stage} "")
+  set(vl_stage_libs_${stage} "")
+endforeach()
 foreach(src ${VL_COMMAND_SOURCES})
-  file(STRINGS ${src} req_line REGEX "^// visemelab-requires:")
+  # Editing a command's summary regenerates the front's table.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
+  get_filename_component(file_name ${src} NAME)
+  file(READ ${src} text)
+  string(REGEX MATCH "Registration reg{\"([a-z-]+)\",[ \t\r\n]*\"([^\"]*)\"" found "${text}")
+  if(NOT found)
+    message(FATAL_ERROR "app/${file_name}: no `const vl::cli::Registration reg{\"name\", \"summary\", setup};`")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  set(summary ${CMAKE_MATCH_2})
+  set(stage "")
+  foreach(s ${VL_STAGES})
+    if(name IN_LIST VL_STAGE_${s})
+      set(stage ${s})
+    endif()
+  endforeach()
+  if(NOT stage)
+    message(FATAL_ERROR "app/${file_name}: command '${name}' is in no stage; add it to a VL_STAGE_<stage> list in app/CMakeLists.txt")
+  endif()
+
+  string(REGEX MATCH "// visemelab-requires:[^\n]*" req_line "${text}")
   string(REGEX REPLACE "^// visemelab-requires:" "" reqs "${req_line}")
   separate_arguments(reqs)
   set(ok TRUE)
@@ -18,17 +61,49 @@ foreach(src ${VL_COMMAND_SOURCES})
       set(ok FALSE)
     endif()
   endforeach()
-  if(ok)
-    list(APPEND VL_ENABLED_COMMANDS ${src})
-  else()
-    get_filename_component(n ${src} NAME)
-    message(STATUS "visemelab: leaving out ${n} (needs ${reqs})")
+  if(NOT ok)
+    message(STATUS "visemelab: leaving out ${file_name} (needs ${reqs})")
+    continue()
+  endif()
+  list(APPEND vl_stage_sources_${stage} ${src})
+  list(APPEND vl_stage_libs_${stage} ${reqs})
+  string(APPEND vl_table_rows "    {\"${name}\", \"${summary}\", \"${stage}\"},\n")
+  math(EXPR vl_table_size "${vl_table_size} + 1")
+endforeach()
+
+# The stage executables.
+set(VL_BUILT_STAGES "")
+set(VL_BUILT_LIGHT_STAGES "")
+foreach(stage ${VL_STAGES})
+  if(NOT vl_stage_sources_${stage})
+    continue()
+  endif()
+  list(REMOVE_DUPLICATES vl_stage_libs_${stage})
+  add_executable(visemelab-${stage} stage_main.cpp command_registry.cpp ${vl_stage_sources_${stage}})
+  target_link_libraries(visemelab-${stage} PRIVATE CLI11::CLI11 vl_common ${vl_stage_libs_${stage}})
+  list(APPEND VL_BUILT_STAGES visemelab-${stage})
+  if(stage IN_LIST VL_LIGHT_STAGES)
+    list(APPEND VL_BUILT_LIGHT_STAGES visemelab-${stage})
   endif()
 endforeach()
-add_executable(visemelab main.cpp command_registry.cpp ${VL_ENABLED_COMMANDS})
-target_link_libraries(visemelab PRIVATE CLI11::CLI11 vl_common)
-foreach(lib ${VL_STAGE_LIBS})
-  if(TARGET ${lib})
-    target_link_libraries(visemelab PRIVATE ${lib})
-  endif()
-endforeach()
+
+# The front. It compiles common's generated version stamp itself instead of linking vl_common
+# (whose link interface brings OpenSSL), so it needs nothing beyond libstdc++.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/command_table.inc CONTENT
+  "// Generated by app/CMakeLists.txt from the cmd_*.cpp files of this build: {name, summary, stage}.\n\
+constexpr std::array<vl::front::CommandEntry, ${vl_table_size}> kGeneratedTable{{\n${vl_table_rows}}};\n")
+add_executable(visemelab main.cpp front.cpp ${PROJECT_BINARY_DIR}/common/version.cpp)
+target_include_directories(visemelab PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/common/include)
+# Building `visemelab` builds every stage, so targets that depend on the CLI (the CLI tests) get
+# all of it.
+if(VL_BUILT_STAGES)
+  add_dependencies(visemelab ${VL_BUILT_STAGES})
+endif()
+set(VL_BUILT_LIGHT_STAGES ${VL_BUILT_LIGHT_STAGES} PARENT_SCOPE)
+
+# Install: the front in bin/, the stages in libexec/visemelab/ (where the front looks second).
+include(GNUInstallDirs)
+install(TARGETS visemelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(VL_BUILT_STAGES)
+  install(TARGETS ${VL_BUILT_STAGES} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/visemelab)
+endif()

@@ -1,6 +1,7 @@
 // visemelab-requires: vl_speech
 // `visemelab phonemes WORD... [--wav FILE]`: ARPAbet phonemes of each word with espeak-ng's
 // timing (vl_speech), whether the word is in the lexicon, and optionally the audio as WAV.
+// `phonemes --words LIST` does a word list in one process, one tab-separated line per word.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -9,11 +10,13 @@
 #include "command_registry.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
+#include "word_list_option.hpp"
 
 namespace {
 
 struct Options {
   std::vector<std::string> words;
+  std::string words_path;
   std::string wav;
 };
 
@@ -40,9 +43,21 @@ void print(std::ostream& out, const vl::Speech& s) {
   out << std::defaultfloat;
 }
 
+// The batch form's line (docs/formats.md): word, phonemes, the phoneme boundaries (first start,
+// then each end), the audio's length, espeak-ng's own transcription; tab-separated.
+void print_line(std::ostream& out, const vl::Speech& s) {
+  out << s.text << '\t' << vl::to_string(s.phoneme_string()) << '\t' << std::fixed << std::setprecision(3)
+      << s.phonemes.front().start_s;
+  for (const auto& p : s.phonemes) out << ' ' << p.end_s;
+  out << '\t' << s.audio_duration_s() << '\t' << s.espeak_transcription << '\n' << std::defaultfloat;
+}
+
 vl::cli::Action setup(CLI::App& cmd) {
   auto opts = std::make_shared<Options>();
-  cmd.add_option("words", opts->words, "Words to synthesise (letters and apostrophes)")->required();
+  auto* words = cmd.add_option("words", opts->words, "Words to synthesise (letters and apostrophes)");
+  cmd.add_option("--words", opts->words_path,
+                 "Word list (one lexicon word a line): one tab-separated line per word, in one process")
+      ->excludes(words);
   cmd.add_option("--wav", opts->wav,
                  "Write the audio (22050 Hz 16-bit mono WAV). With several words, one file per word: "
                  "FILE with -<word> before the extension");
@@ -53,17 +68,29 @@ vl::cli::Action setup(CLI::App& cmd) {
       "  visemelab phonemes stew\n"
       "  visemelab phonemes stew bite zorbly\n"
       "  visemelab phonemes stew --wav stew.wav\n"
-      "  visemelab phonemes stew bite --wav out.wav     # writes out-stew.wav, out-bite.wav");
+      "  visemelab phonemes stew bite --wav out.wav     # writes out-stew.wav, out-bite.wav\n"
+      "  visemelab phonemes --words wordlists/test_words.txt   # stew<TAB>s t uw<TAB>0.150 0.219 0.259 0.496<TAB>...");
   return [opts] {
     const vl::Lexicon& lexicon = vl::Lexicon::bundled();
+    const bool batch = !opts->words_path.empty();
+    std::vector<std::string> words = opts->words;
+    if (batch)
+      for (auto& w : vl::cli::load_lexicon_words(opts->words_path, lexicon)) words.push_back(std::move(w.word));
+    if (words.empty()) throw vl::InputError("phonemes", "give one or more WORDs or --words LIST");
     std::vector<vl::Speech> speech;
-    for (const auto& w : opts->words) speech.push_back(vl::synthesize_word(w, &lexicon));
-    for (const auto& s : speech) print(std::cout, s);
+    for (const auto& w : words) speech.push_back(vl::synthesize_word(w, &lexicon));
+    for (const auto& s : speech) {
+      if (batch)
+        print_line(std::cout, s);
+      else
+        print(std::cout, s);
+    }
     if (!opts->wav.empty()) {
       for (const auto& s : speech) {
-        const auto path = wav_path(opts->wav, s.text, speech.size() > 1);
+        const auto path = wav_path(opts->wav, s.text, speech.size() > 1 || batch);
         vl::write_wav(path, s);
-        std::cout << "wrote " << path.string() << "\n";
+        // A batch keeps standard output to one line per word.
+        (batch ? std::cerr : std::cout) << "wrote " << path.string() << "\n";
       }
     }
     return 0;

@@ -7,9 +7,9 @@
 
 namespace vl {
 
-std::vector<std::string> load_word_list(const std::filesystem::path& path) {
+std::vector<ListedWord> load_listed_words(const std::filesystem::path& path) {
   const std::string source = path.string();
-  std::vector<std::string> words;
+  std::vector<ListedWord> words;
   std::unordered_map<std::string, int> first_line;
   for (const auto& [line, text] : wordlists_detail::read_content_lines(path)) {
     const SourceLocation where{source, line};
@@ -19,9 +19,15 @@ std::vector<std::string> load_word_list(const std::filesystem::path& path) {
       throw InputError(where, "word '" + word + "' must be lower-case a-z (and apostrophes)");
     if (const auto [it, inserted] = first_line.try_emplace(word, line); !inserted)
       throw InputError(where, "duplicate word '" + word + "' (first on line " + std::to_string(it->second) + ")");
-    words.push_back(word);
+    words.push_back({word, line});
   }
   if (words.empty()) throw InputError(source, "no words");
+  return words;
+}
+
+std::vector<std::string> load_word_list(const std::filesystem::path& path) {
+  std::vector<std::string> words;
+  for (auto& listed : load_listed_words(path)) words.push_back(std::move(listed.word));
   return words;
 }
 

@@ -16,6 +16,13 @@ using wordlists_test::write_temp;
 TEST(WordList, ReadsWordsSkippingCommentsAndBlankLines) {
   const auto path = write_temp("wl_ok.txt", "# header\n\nbat\n  stew  # trailing comment\r\ndon't\n");
   EXPECT_EQ(load_word_list(path), (std::vector<std::string>{"bat", "stew", "don't"}));
+  const auto listed = load_listed_words(path);
+  ASSERT_EQ(listed.size(), 3u);
+  EXPECT_EQ(listed[0].word, "bat");
+  EXPECT_EQ(listed[0].line, 3);
+  EXPECT_EQ(listed[1].word, "stew");
+  EXPECT_EQ(listed[1].line, 4);
+  EXPECT_EQ(listed[2].line, 5);
 }
 
 TEST(WordList, DuplicateNamesFileLineAndFirstLine) {
