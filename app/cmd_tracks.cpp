@@ -2,6 +2,9 @@
 // `visemelab tracks`: segments (from espeak-ng via --text, or a file) -> coarticulated
 // control-parameter tracks CSV; `--words LIST -o DIR` does a whole word list in one process
 // (DIR/<word>.csv each). Glue over vl_synthesis and vl_speech.
+#include <unistd.h>
+
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -48,6 +51,25 @@ class TrackMaker {
   double fps_;
 };
 
+// A batch file: written to "<path>.partial-<pid>" and renamed onto path, so no half-written file
+// ever has its final name, but without AtomicFile's two fsyncs per file: on this machine each
+// fsync took 10-30 ms, which for the 264-word list would be most of the run. A power loss may
+// therefore lose recently written files (rerun the batch); an error never leaves a partial one.
+void write_unsynced(const std::filesystem::path& path, const std::string& content) {
+  std::filesystem::path temp = path;
+  temp += ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) {
+      std::filesystem::remove(temp);
+      throw std::runtime_error("cannot write " + temp.string());
+    }
+  }
+  std::filesystem::rename(temp, path);
+}
+
 // --words LIST -o DIR: every word is checked and synthesised before the first file is written,
 // so bad input leaves DIR as it was.
 int write_word_list(const Options& o, const TrackMaker& make) {
@@ -66,7 +88,7 @@ int write_word_list(const Options& o, const TrackMaker& make) {
     csv.push_back(std::move(text).str());
   }
   std::filesystem::create_directories(dir);
-  for (std::size_t i = 0; i < words.size(); ++i) vl::write_file_atomically(dir / (words[i].word + ".csv"), csv[i]);
+  for (std::size_t i = 0; i < words.size(); ++i) write_unsynced(dir / (words[i].word + ".csv"), csv[i]);
   std::cerr << "wrote " << words.size() << " tracks files to " << dir.string() << "/ (" << frames << " frames, "
             << make.description(o.model) << ")\n";
   return 0;

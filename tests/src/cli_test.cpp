@@ -33,7 +33,7 @@ TEST(Cli, EverySubcommandHasHelpWithAnExample) {
   std::string line;
   std::getline(lines, line);
   int count = 0;
-  while (std::getline(lines, line)) {
+  while (std::getline(lines, line) && !line.empty()) {  // the list ends at the blank line before "Examples:"
     std::smatch m;
     if (!std::regex_search(line, m, std::regex(R"(^\s+([a-z][a-z-]*)\s)"))) continue;
     auto sub = run_command(kCli + " " + m[1].str() + " --help");

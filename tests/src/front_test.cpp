@@ -65,7 +65,7 @@ TEST(Front, StageExitCodeAndStreamsPassThrough) {
   auto r = run_command(kCli + " tracks --segments /nonexistent/x.csv -o /tmp/never.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("visemelab tracks: /nonexistent/x.csv"), std::string::npos) << r.err;
-  r = run_command(kCli + " tracks --bogus");
+  r = run_command(kCli + " tracks --bogus -o /tmp/never.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
 }
