@@ -1,5 +1,7 @@
 #include "visemelab/common/csv.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -147,10 +149,20 @@ void CsvWriter::row(const std::vector<std::string>& fields) {
 }
 
 std::string format_number(double value) {
+  // The fewest %g digits, from 9 up, that read back exactly. No precision below the shortest
+  // round-trip length n (std::to_chars' shortest form) can read back, so the search starts at
+  // max(9, n) instead of 9: same text, but one or two tries instead of up to nine for the
+  // 17-digit values tracks are full of. to_chars with a precision is printf's %.*g (C locale).
   char buf[64];
-  for (int precision = 9; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
+  const auto shortest = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific);
+  int digits = 0;
+  for (const char* c = buf; c < shortest.ptr && *c != 'e'; ++c) digits += std::isdigit(static_cast<unsigned char>(*c)) != 0;
+  for (int precision = std::max(9, digits); precision <= 17; ++precision) {
+    const auto end = std::to_chars(buf, buf + sizeof buf - 1, value, std::chars_format::general, precision).ptr;
+    double back = 0;
+    std::from_chars(buf, end, back);
+    *end = '\0';
+    if (back == value) break;
   }
   return buf;
 }
