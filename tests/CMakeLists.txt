@@ -3,7 +3,7 @@
 # depend on the executable; each library's own tests live beside its code and link the library
 # and vl_test_support (tests/support/) only.
 set(VL_CLI_TESTS cli_test)
-vl_add_test(NAME cli_test SOURCES src/cli_test.cpp LIBS vl_common vl_synthesis vl_test_support)
+vl_add_test(NAME cli_test SOURCES src/cli_test.cpp src/front_test.cpp src/batch_test.cpp LIBS vl_common vl_synthesis vl_test_support)
 if(TARGET vl_analysis)
   vl_add_test(NAME analysis_cli_test SOURCES src/analysis_cli_test.cpp
     LIBS vl_analysis vl_test_support nlohmann_json::nlohmann_json)
@@ -36,3 +36,14 @@ foreach(t ${VL_CLI_TESTS})
     add_dependencies(${t} visemelab)
   endif()
 endforeach()
+
+# The light stage executables (and the front) must not load the render, media or window stacks:
+# ldd on each, failing on OpenImageIO, FFmpeg, GLFW, EGL/GL or PortAudio (VL_BUILT_LIGHT_STAGES
+# comes from app/CMakeLists.txt).
+if(VISEMELAB_BUILD_TESTS AND TARGET visemelab)
+  set(vl_light_files --front $<TARGET_FILE:visemelab>)
+  foreach(stage ${VL_BUILT_LIGHT_STAGES})
+    list(APPEND vl_light_files $<TARGET_FILE:${stage}>)
+  endforeach()
+  add_test(NAME light_executables COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/light_executables.sh ${vl_light_files})
+endif()
