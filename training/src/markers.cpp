@@ -80,7 +80,11 @@ MarkerPoints parse_marker_points(const std::string& text, const std::string& sou
   if (!doc.contains("markers") || !doc["markers"].is_object() || doc["markers"].empty()) fail("markers", "must be a non-empty object");
   MarkerPoints out;
   out.source = source;
-  for (const auto& [name, m] : doc["markers"].items()) {
+  for (const auto& item : doc["markers"].items()) {
+    // Named references, not a structured binding: the lambda below uses `m`, and clang before
+    // 16 cannot capture structured bindings (the fuzz build uses Debian's clang 14).
+    const std::string& name = item.key();
+    const auto& m = item.value();
     const std::string at = "markers." + name;
     if (!m.is_object()) fail(at, "must be an object");
     for (const auto& [key, v] : m.items())
