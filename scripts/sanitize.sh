@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The test suite built with sanitizers, each in its own build folder (README, "Sanitizers and
+# fuzzing"). Any finding fails the test that hit it: UBSan does not recover, ASan/TSan abort,
+# LeakSanitizer fails the process at exit.
+#   bash scripts/sanitize.sh asan    # every test, AddressSanitizer + UBSan (build-asan/)
+#   bash scripts/sanitize.sh tsan    # the tests that run threads, ThreadSanitizer (build-tsan/)
+# VISEMELAB_JOBS=N limits build parallelism (default: all cores). Run scripts/setup.sh first
+# (packages); .ci/run runs both after the normal suite.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+kind="${1:?usage: sanitize.sh asan|tsan}"
+jobs="${VISEMELAB_JOBS:-$(nproc)}"
+supp="$here/tools/sanitizers"
+
+launcher=""
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
+  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
+fi
+
+# Warnings are checked by the normal build (-Werror in CI); GCC at -O1 with instrumentation
+# issues false -Wmaybe-uninitialized / -Wstringop-* warnings, so they do not stop these builds.
+configure() {
+  (cd "$here" && cmake --preset "$1" $launcher -DVISEMELAB_WERROR=OFF >/dev/null)
+}
+
+# Tests not run under a sanitizer, as ctest -E regexes, each with its reason. They still run in
+# the normal build (scripts/test.sh).
+asan_excluded=(
+)
+tsan_tests=(
+  # training: the trainer's worker threads
+  'training_test\.'
+  # the stimulus generator's render workers (synthetic sets)
+  'stimuli_generator_test\.'
+  # the clip pipeline: deform, draw, read back and encode overlapped across threads
+  'render_clip_test\.'
+  # espeak-ng from several threads at once (speech_test's concurrency case)
+  'speech_test\.'
+  # the runner: PortAudio's callback thread, and (window test, real `visemelab run`) the
+  # event log's background writer
+  'runner_media_test\.'
+  'runner_window_test\.'
+)
+tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test runner_media_test
+              runner_window_test visemelab)
+
+join() { local IFS='|'; echo "$*"; }
+
+case "$kind" in
+  asan)
+    configure asan
+    cmake --build "$here/build-asan" -j"$jobs"
+    export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+    exclude=()
+    [ ${#asan_excluded[@]} -gt 0 ] && exclude=(-E "$(join "${asan_excluded[@]}")")
+    ctest --test-dir "$here/build-asan" --output-on-failure -j2 --timeout 1200 "${exclude[@]}"
+    ;;
+  tsan)
+    configure tsan
+    cmake --build "$here/build-tsan" -j"$jobs" --target "${tsan_targets[@]}"
+    export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+    ctest --test-dir "$here/build-tsan" --output-on-failure -j2 --timeout 1200 -R "$(join "${tsan_tests[@]}")"
+    ;;
+  *)
+    echo "usage: sanitize.sh asan|tsan" >&2
+    exit 2
+    ;;
+esac
