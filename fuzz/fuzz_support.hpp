@@ -9,7 +9,9 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,12 +20,16 @@
 
 namespace vl::fuzz {
 
+/// VISEMELAB_FUZZ_VERBOSE=1 prints each InputError (to see why a seed does not parse:
+/// `VISEMELAB_FUZZ_VERBOSE=1 build-fuzz/fuzz/fuzz_plan fuzz/corpus/plan/*`).
 template <class F>
 void parse_or_input_error(F&& parse) {
   try {
     parse();
-  } catch (const vl::InputError&) {
+  } catch (const vl::InputError& e) {
     // the expected answer to bad input
+    static const bool verbose = std::getenv("VISEMELAB_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::cerr << "InputError: " << e.what() << "\n";
   }
 }
 

@@ -36,7 +36,7 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for ${seconds} s" >&2
   # -timeout: an input taking over 10 s is a hang; -rss_limit_mb: 2 GB is an out-of-memory.
   if ! "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$build/findings/$t/" \
+      -dict="$here/fuzz/values.dict" -print_final_stats=1 -artifact_prefix="$build/findings/$t/" \
       "$build/corpus/$t" "$here/fuzz/corpus/$t" >"$build/findings/$t/log.txt" 2>&1; then
     failed+=("$t")
     tail -n 60 "$build/findings/$t/log.txt" >&2
