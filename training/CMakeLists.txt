@@ -19,6 +19,7 @@ if(TARGET vl_head)
 endif()
 
 set(VL_TRAINING_TESTS src/corpus_test.cpp src/frame_cost_test.cpp src/trainer_test.cpp src/rigid_alignment_test.cpp)
+list(APPEND VL_TRAINING_TESTS src/markers_test.cpp)
 if(TARGET vl_head)
   list(APPEND VL_TRAINING_TESTS src/marker_fit_test.cpp)
 endif()

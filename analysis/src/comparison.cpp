@@ -60,7 +60,7 @@ Experiment load_experiment(const fs::path& dir, const std::string& label) {
   Json s;
   try {
     s = Json::parse(read_file(summary_path));
-  } catch (const Json::parse_error& err) {
+  } catch (const Json::exception& err) {  // parse_error, and out_of_range for numbers beyond double
     throw InputError(summary_path.string(), std::string("not valid JSON: ") + err.what());
   }
   e.summary_sha256 = sha256_file(summary_path);

@@ -19,7 +19,7 @@ ObserverModel ObserverModel::load(const std::filesystem::path& path, const Visem
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for numbers beyond double
     throw InputError(src, std::string("not valid JSON: ") + e.what());
   }
   auto fail = [&](const std::string& where, const std::string& problem) -> void {

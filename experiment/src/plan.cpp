@@ -1,6 +1,7 @@
 #include "visemelab/experiment/plan.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -236,25 +237,37 @@ Plan Plan::load(const std::filesystem::path& dir) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for numbers beyond double
     throw InputError(src, std::string("not valid JSON: ") + e.what());
   }
   Plan plan;
+  // nlohmann's get<int>() converts any number with a plain cast: 2.5 became 2, and 1e300 was
+  // undefined behaviour (UBSan, fuzz/plan.cpp). Counts must be JSON whole numbers that fit.
+  auto count = [&src](const nlohmann::json& parent, const char* key, const std::string& path) {
+    const nlohmann::json& v = parent.at(key);
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      throw InputError(src, path + ": must be a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max()) +
+                                ", found " + v.dump());
+    return static_cast<int>(v.get<std::uint64_t>());
+  };
   try {
     if (j.value("format", "") != kFormat)
       throw InputError(src, std::string("format: expected '") + kFormat + "'");
     plan.software_version_ = j.at("software_version").get<std::string>();
+    if (!j.at("seed").is_number_unsigned())
+      throw InputError(src, "seed: must be a whole number from 0 to 2^64-1, found " + j.at("seed").dump());
     plan.seed_ = j.at("seed").get<std::uint64_t>();
-    auto input = [](const nlohmann::json& in) {
-      return PlanInput{in.at("path").get<std::string>(), in.at("sha256").get<std::string>(), in.at("words").get<int>()};
+    auto input = [&count](const nlohmann::json& in, const std::string& path) {
+      return PlanInput{in.at("path").get<std::string>(), in.at("sha256").get<std::string>(),
+                       count(in, "words", path + ".words")};
     };
-    plan.words_ = input(j.at("inputs").at("words"));
-    plan.practice_ = input(j.at("inputs").at("practice"));
+    plan.words_ = input(j.at("inputs").at("words"), "inputs.words");
+    plan.practice_ = input(j.at("inputs").at("practice"), "inputs.practice");
     const auto& d = j.at("design");
     plan.talkers_ = d.at("talkers").get<std::vector<std::string>>();
-    plan.sessions_ = d.at("sessions").get<int>();
-    plan.practice_per_session_ = d.at("practice_trials_per_session").get<int>();
-    plan.test_per_session_ = d.at("test_trials_per_session").get<int>();
+    plan.sessions_ = count(d, "sessions", "design.sessions");
+    plan.practice_per_session_ = count(d, "practice_trials_per_session", "design.practice_trials_per_session");
+    plan.test_per_session_ = count(d, "test_trials_per_session", "design.test_trials_per_session");
     for (const auto& g : d.at("groups")) plan.groups_.push_back(g.at("name").get<std::string>());
     for (const auto& p : j.at("participants")) {
       const std::string id = p.at("id").get<std::string>();

@@ -147,6 +147,32 @@ TEST_F(PlanFixture, LoadGivesBackTheSamePlanAndNoticesTampering) {
   }
 }
 
+// A count that is not a whole number in int's range was cast blindly (1e300: undefined
+// behaviour, found by fuzz/plan.cpp; 2.5 silently became 2); now it is refused by name.
+TEST_F(PlanFixture, LoadRefusesCountsThatAreNotWholeNumbers) {
+  make_plan(options(264, 20)).write(dir / "plan");
+  const std::string json = read_file(dir / "plan" / "plan.json");
+  for (const std::string bad : {"1e300", "2.5", "-4", "4294967300"}) {
+    std::string edited = json;
+    const std::string from = "\"sessions\": 4";
+    const std::size_t at = edited.find(from);
+    ASSERT_NE(at, std::string::npos) << json;
+    edited.replace(at, from.size(), "\"sessions\": " + bad);
+    test::write_text(dir / "plan" / "plan.json", edited);
+    try {
+      Plan::load(dir / "plan");
+      FAIL() << "sessions " << bad << " loaded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("design.sessions: must be a whole number"), std::string::npos) << e.what();
+    }
+  }
+  // A number beyond double's range (nlohmann's out_of_range, not parse_error) escaped uncaught.
+  std::string edited = json;
+  edited.replace(edited.find("\"seed\": 7"), 9, "\"seed\": 1" + std::string(400, '0'));
+  test::write_text(dir / "plan" / "plan.json", edited);
+  EXPECT_THROW(Plan::load(dir / "plan"), InputError);
+}
+
 TEST_F(PlanFixture, ListsThatCannotFillTheDesignGetAClearMessage) {
   try {
     make_plan(options(263, 20));

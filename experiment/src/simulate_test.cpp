@@ -84,6 +84,18 @@ TEST_F(SimulateFixture, ResponsesAreLexiconWordsOfTheDrawnClass) {
   EXPECT_GT(distinct.size(), 80u);
 }
 
+// A number beyond double's range is nlohmann's out_of_range, not parse_error; it escaped the
+// reader as a crash (the same bug as fuzz/marker_points.cpp found in the marker reader).
+TEST_F(SimulateFixture, ObserverWithANumberBeyondDoubleIsAnInputError) {
+  try {
+    observer(R"({"format": "visemelab.observer.v1", "talkers": {"natural": {"default_accuracy": 1)" +
+             std::string(400, '0') + "}}}");
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("observer.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SimulateFixture, EmpiricalAccuracyApproachesTheObserver) {
   const ObserverModel obs = observer(kObserver);
   const auto out = simulate_trials(*plan, plan->participants(), obs, *lexicon, {.seed = 11});

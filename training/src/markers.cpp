@@ -71,7 +71,7 @@ MarkerPoints parse_marker_points(const std::string& text, const std::string& sou
   nlohmann::ordered_json doc;
   try {
     doc = nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for numbers beyond double
     throw InputError(source, std::string("not valid JSON: ") + e.what());
   }
   auto fail = [&](const std::string& path, const std::string& problem) { throw InputError(source, path + ": " + problem); };

@@ -105,7 +105,7 @@ VisemeMap VisemeMap::load(const std::filesystem::path& path) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers beyond double
     throw InputError(source, std::string("malformed JSON: ") + e.what());
   }
   VisemeMap map;

@@ -101,6 +101,10 @@ TEST(VisemeMap, StructuralErrorsNameTheirPath) {
   EXPECT_THAT(load_error("vm_type.json", doc), HasSubstr("classes[5].phonemes[0]: must be a string"));
   const auto bad = write_temp("vm_syntax.json", "{\"format\": ");
   EXPECT_THAT(input_error_of([&] { VisemeMap::load(bad); }), HasSubstr("vm_syntax.json: malformed JSON"));
+  // A number beyond double's range is nlohmann's out_of_range, not parse_error; it escaped as a
+  // crash until every JSON exception became an InputError (found by fuzz/marker_points.cpp).
+  const auto huge = write_temp("vm_huge.json", "{\"format\": 1" + std::string(400, '6') + "}");
+  EXPECT_THAT(input_error_of([&] { VisemeMap::load(huge); }), HasSubstr("vm_huge.json: malformed JSON"));
 }
 
 TEST(VisemeMap, FromClassesValidatesAndSaveRoundTrips) {
