@@ -9,16 +9,11 @@
 # fuzz/corpus/<target>/ with its fix so that every later run replays it).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-jobs="${VISEMELAB_JOBS:-$(nproc)}"
+source "$here/scripts/preset_build.sh"
 seconds="${2:-${FUZZ_SECONDS:-15}}"
 build="$here/build-fuzz"
 
-launcher=""
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
-  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
-fi
-(cd "$here" && cmake --preset fuzz $launcher >/dev/null)
+configure_preset fuzz
 cmake --build "$build" -j"$jobs" --target fuzzers
 
 if [ $# -ge 1 ]; then

@@ -9,19 +9,13 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 kind="${1:?usage: sanitize.sh asan|tsan}"
-jobs="${VISEMELAB_JOBS:-$(nproc)}"
+source "$here/scripts/preset_build.sh"
 supp="$here/tools/sanitizers"
-
-launcher=""
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
-  launcher="-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
-fi
 
 # Warnings are checked by the normal build (-Werror in CI); GCC at -O1 with instrumentation
 # issues false -Wmaybe-uninitialized / -Wstringop-* warnings, so they do not stop these builds.
 configure() {
-  (cd "$here" && cmake --preset "$1" $launcher -DVISEMELAB_WERROR=OFF >/dev/null)
+  configure_preset "$1" -DVISEMELAB_WERROR=OFF
 }
 
 # Tests not run under a sanitizer, as ctest -E regexes, each with its reason. They still run in
