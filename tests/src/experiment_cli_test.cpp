@@ -35,8 +35,12 @@ TEST(ExperimentCli, SimulateWritesTheLibrarysRowsAndReportsAccuracy) {
   const auto rows = simulate_trials(plan, {"P02"}, model, Lexicon::bundled(), {.seed = 5});
   EXPECT_EQ(read_file(dir / "sim.csv"), trials_csv_text(rows));
   const std::string csv = read_file(dir / "sim.csv");
-  EXPECT_EQ(csv.substr(csv.find('\n') - 9, 9), "simulated");
-  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - 2, 2), ",1");
+  // simulated = 1, no runner presentation settings, then the SHA-256 of the lexicon it drew from
+  const std::string tail = "simulated,ready_cue_s,inter_trial_s,fullscreen,monitor,window_width_px,"
+                           "window_height_px,lexicon_sha256";
+  EXPECT_EQ(csv.substr(csv.find('\n') - tail.size(), tail.size()), tail);
+  const std::string row_tail = ",1,,,,,,," + Lexicon::bundled().sha256();
+  EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - row_tail.size(), row_tail.size()), row_tail);
   // The summary line is the library's class_accuracy.
   for (const auto& a : class_accuracy(rows, Lexicon::bundled(), model))
     EXPECT_NE(r.err.find(" " + a.talker + " "), std::string::npos) << r.err;
