@@ -14,11 +14,7 @@ mkdir -p "$out"
 step() { echo; echo "== $*" >&2; }
 
 step "tracks for the test list (Cohen-Massaro, baseline set)"
-mkdir -p "$out/tracks"
-while read -r w; do
-  case "$w" in ''|'#'*) continue ;; esac
-  "$vl" tracks --text "$w" -o "$out/tracks/$w.csv" 2>/dev/null
-done < wordlists/test_words.txt
+"$vl" tracks --words wordlists/test_words.txt -o "$out/tracks"
 echo "$(ls "$out/tracks" | wc -l) track files in $out/tracks" >&2
 
 for set in baseline revised; do

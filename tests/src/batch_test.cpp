@@ -22,10 +22,8 @@ const std::string kCli = VISEMELAB_CLI;
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
-// espeak-ng carries a little state from one utterance to the next, so after the first word of a
-// process its phoneme times can differ by 1 ms from a fresh process's (`phonemes stew bat` shows
-// the same). The first word of the batch must therefore match `tracks --text` byte for byte; the
-// others match in header, frame count (within one) and values (within 5% of each column's range).
+// Every utterance starts from the same espeak-ng state (espeak_engine.cpp), so a batch writes
+// byte for byte what one `tracks --text` per word writes.
 TEST(Batch, TracksWordsWritesTheSameFilesAsTracksText) {
   const fs::path dir = test::fresh_dir("batch_tracks");
   write(dir / "list.txt", "# three words\nstew\n\nbat\nthought\n");
@@ -39,23 +37,7 @@ TEST(Batch, TracksWordsWritesTheSameFilesAsTracksText) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string batch_csv = read_file(dir / "out" / (word + ".csv"));
     EXPECT_EQ(batch_csv.rfind("time_s,jaw_rotation,", 0), 0u) << word;
-    if (word == "stew") {
-      EXPECT_EQ(batch_csv, read_file(single)) << word;
-      continue;
-    }
-    const Tracks a = read_tracks_csv(dir / "out" / (word + ".csv")), b = read_tracks_csv(single);
-    EXPECT_EQ(a.names, b.names);
-    EXPECT_LE(std::max(a.frames(), b.frames()) - std::min(a.frames(), b.frames()), 1u) << word;
-    for (std::size_t c = 0; c < a.columns(); ++c) {
-      double lo = b.value(0, c), hi = lo, worst = 0;
-      for (std::size_t f = 0; f < b.frames(); ++f) {
-        lo = std::min(lo, b.value(f, c));
-        hi = std::max(hi, b.value(f, c));
-      }
-      for (std::size_t f = 0; f < std::min(a.frames(), b.frames()); ++f)
-        worst = std::max(worst, std::abs(a.value(f, c) - b.value(f, c)));
-      EXPECT_LE(worst, 0.05 * (hi - lo) + 1e-9) << word << " " << a.names[c];
-    }
+    EXPECT_EQ(batch_csv, read_file(single)) << word;
   }
 }
 

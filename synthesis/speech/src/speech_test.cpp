@@ -158,9 +158,16 @@ TEST(SpeechSynthesis, CaseDoesNotMatterForTheLexicon) {
 TEST(SpeechSynthesis, TimingIsReproducibleAcrossCalls) {
   // espeak-ng's fricative noise is random, so samples differ from call to call; the phoneme
   // timing (and hence the length to within a millisecond or two) does not.
+  // espeak-ng itself keeps state across utterances: in one engine, after "script" (a final stop
+  // cluster) "splash" gets a final /sh/ 50 ms longer, for good. Each call must start afresh.
   const Speech a = synthesize_word("splash", &lexicon());
-  synthesize_word("zorbly", &lexicon());  // engine state must not leak into the next call
+  synthesize_word("script", &lexicon());
   const Speech b = synthesize_word("splash", &lexicon());
+  synthesize_word("zorbly", &lexicon());
+  const Speech c = synthesize_word("splash", &lexicon());
+  EXPECT_NEAR(a.audio_duration_s(), c.audio_duration_s(), 0.005);
+  ASSERT_EQ(a.phonemes.size(), c.phonemes.size());
+  for (std::size_t k = 0; k < a.phonemes.size(); ++k) EXPECT_EQ(a.phonemes[k].end_s, c.phonemes[k].end_s);
   EXPECT_NEAR(a.audio_duration_s(), b.audio_duration_s(), 0.005);
   ASSERT_EQ(a.phonemes.size(), b.phonemes.size());
   for (std::size_t k = 0; k < a.phonemes.size(); ++k) EXPECT_EQ(a.phonemes[k].end_s, b.phonemes[k].end_s);
