@@ -1,4 +1,4 @@
-# vl_runner: the session runner (issue 4 §2): a GLFW window with OpenGL 3.3 core, text by Dear
+# vl_runner: the session runner (seed section 2; docs/formats.md §7): a GLFW window with OpenGL 3.3 core, text by Dear
 # ImGui in DejaVu Sans, clips pre-decoded (vl_media), feedback audio through PortAudio, and
 # the flow (instructions, trials, feedback, closing) writing to the vl_experiment trial store.
 if(NOT IMGUI_FOUND)

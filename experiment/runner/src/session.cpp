@@ -280,7 +280,7 @@ class SessionRun {
       if (dirty) show(draw_prompt);
     }
 
-    // Durable before feedback (issue 4 §3).
+    // Durable before feedback (docs/formats.md §6, the trial store).
     TrialResponse response;
     response.response = accepted;
     response.refused_entries = refused;

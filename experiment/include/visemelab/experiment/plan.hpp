@@ -1,4 +1,4 @@
-// Counterbalanced experiment plans (seed section 2; issue 4 §1).
+// Counterbalanced experiment plans (seed section 2; docs/formats.md §6).
 //
 // A plan is a folder: PLAN/plan.json (inputs with their hashes, seed, design, version) and one
 // CSV per participant, PLAN/<participant>.csv, columns exactly

@@ -1,6 +1,6 @@
 // The trial store: one SQLite file that keeps everything a session produced, crash-safely.
 //
-// Durability (issue 4 §3): the connection runs with PRAGMA journal_mode=DELETE and
+// Durability (docs/formats.md §6): the connection runs with PRAGMA journal_mode=DELETE and
 // synchronous=FULL, and every write is its own committed transaction before the call returns.
 // DELETE (rollback journal) rather than WAL because the store is then ONE self-contained file
 // whenever no transaction is open: a lab copying or backing up FILE.sqlite after a session (or

@@ -51,7 +51,7 @@ class AudioOutput {
  public:
   /// Opens and starts the device whose name equals `device` (or, failing that, contains it);
   /// an empty name means PortAudio's default output. PortAudio's own JACK host API is never
-  /// chosen (its teardown is unreliable, ../shared/TOOLCHAIN.md): use the ALSA `jack` PCM.
+  /// chosen (its teardown is unreliable, docs/architecture.md "Pitfalls"): use the ALSA `jack` PCM.
   /// Throws InputError("audio", ...) listing the devices found if none fits.
   static std::unique_ptr<AudioOutput> open(const std::string& device);
   /// "name (host API)" of every output device PortAudio sees.

@@ -2,8 +2,9 @@
 //
 // The runner asks for swap interval 1, so on a real display glfwSwapBuffers blocks until the
 // next vertical blank. Under Xvfb (and with some drivers or compositors) swaps return at once
-// (../shared/TOOLCHAIN.md measured 2,000+ frames/s). probe_display_pacing() measures the swap
-// interval once per session; the presenter then sleeps until each frame's due time on the
+// (2,000+ frames/s measured under Xvfb; docs/architecture.md, "Pitfalls").
+// probe_display_pacing() measures the swap interval once per session; the presenter then
+// sleeps until each frame's due time on the
 // monotonic clock before swapping: right up to the due time when swaps return early, or to
 // half a refresh before it when swaps block (the swap then lands on the blank nearest the due
 // time). Frame k of a clip starting at T0 is due at T0 + k / fps (its native rate).

@@ -1,4 +1,4 @@
-// One participant's session, start to end: the flow of issue 4 §2 over the trial store.
+// One participant's session, start to end: the flow of a seed section 2 session (docs/formats.md §7) over the trial store.
 //
 //   preflight (plan, stimuli hashes, audio device) -> window + display pacing probe
 //   -> instructions (any key) -> per unanswered trial: ready cue, silent clip, response prompt
