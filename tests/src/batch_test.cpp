@@ -2,8 +2,6 @@
 // what the one-word forms give, and a bad list is refused with its file and line and no output.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -11,7 +9,6 @@
 
 #include "visemelab/test/process.hpp"
 #include "visemelab/common/atomic_file.hpp"
-#include "visemelab/synthesis/tracks.hpp"
 
 namespace vl {
 namespace {
