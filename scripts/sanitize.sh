@@ -5,8 +5,7 @@
 #   bash scripts/sanitize.sh asan    # every test, AddressSanitizer + UBSan (build-asan/)
 #   bash scripts/sanitize.sh tsan    # the tests that run threads, ThreadSanitizer (build-tsan/)
 # VISEMELAB_JOBS=N limits build parallelism (default: all cores). Run scripts/setup.sh first
-# (packages). .ci/run runs the asan phase after the normal suite; the tsan phase is run by hand
-# (README, "Testing").
+# (packages). .ci/run runs both phases after the normal suite (README, "Testing").
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 kind="${1:?usage: sanitize.sh asan|tsan}"
@@ -53,6 +52,13 @@ tsan_tests=(
   'runner_media_test\.'
   'runner_window_test\.'
 )
+# Of those, the ones that measure real time (JACK's dummy driver delivering every sample on
+# schedule): under TSan's 5-15x slowdown they keep their timings only with a core to themselves,
+# so they run after the others, one at a time. Sharing the two cores with another TSan test, a
+# 365 ms scheduling gap once broke the first of eight playback runs.
+tsan_serial=(
+  'runner_media_test\.RunnerAudioOutput\.'
+)
 tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test runner_media_test
               runner_window_test visemelab)
 
@@ -87,7 +93,9 @@ case "$kind" in
     # One OpenMP thread per solve keeps libgomp from starting workers; the trainer's pool of
     # solves (vl::parallel_for) is still checked.
     export OMP_NUM_THREADS=1
-    ctest --test-dir "$here/build-tsan" --output-on-failure -j2 --timeout 1200 -R "$(join "${tsan_tests[@]}")"
+    ctest --test-dir "$here/build-tsan" --output-on-failure -j2 --timeout 1200 -R "$(join "${tsan_tests[@]}")" \
+      -E "$(join "${tsan_serial[@]}")"
+    ctest --test-dir "$here/build-tsan" --output-on-failure -j1 --timeout 1200 -R "$(join "${tsan_serial[@]}")"
     ;;
   *)
     echo "usage: sanitize.sh asan|tsan" >&2

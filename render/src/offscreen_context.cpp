@@ -2,6 +2,7 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +23,17 @@ namespace {
 
 void* egl_proc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
+// Context creation and destruction are serialised across the process. Stimulus workers each
+// create their own context at the same moment, and Mesa's EGL keeps its list of displays (and
+// each display's state) under locks of its own (futexes) that ThreadSanitizer cannot see: it
+// reported the display that one worker allocated in eglInitialize "racing" with the next
+// worker's lookup of the same display. A mutex of ours makes the order visible; it is taken once
+// per context, around calls that take milliseconds anyway, so it costs nothing measurable.
+std::mutex& egl_setup_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 }  // namespace
 
 std::string GlContext::description() const {
@@ -31,6 +43,7 @@ std::string GlContext::description() const {
 }
 
 OffscreenContext::OffscreenContext() {
+  const std::lock_guard<std::mutex> lock(egl_setup_mutex());
   // Plain eglGetDisplay(EGL_DEFAULT_DISPLAY) fails without EGL_PLATFORM=surfaceless
   // (docs/architecture.md, Pitfalls); ask for the surfaceless platform explicitly.
   auto get_platform_display =
@@ -63,6 +76,7 @@ OffscreenContext::OffscreenContext() {
 }
 
 OffscreenContext::~OffscreenContext() {
+  const std::lock_guard<std::mutex> lock(egl_setup_mutex());
   auto display = static_cast<EGLDisplay>(display_);
   eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display, static_cast<EGLContext>(context_));

@@ -102,18 +102,12 @@ std::optional<std::string> speak_in_speaker(int socket_fd, const std::string& te
   }
   close(fds[1]);
   std::string bytes;
-  char chunk[65536];
-  for (;;) {
-    const ssize_t n = read(fds[0], chunk, sizeof chunk);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    bytes.append(chunk, static_cast<std::size_t>(n));
-  }
+  const bool read_ok = wire::read_to_end(fds[0], bytes);
   close(fds[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  if (!read_ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
   return bytes;
 }
 

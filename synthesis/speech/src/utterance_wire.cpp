@@ -93,4 +93,15 @@ bool read_all(int fd, void* data, std::size_t n) {
   return true;
 }
 
+bool read_to_end(int fd, std::string& out) {
+  char chunk[65536];
+  for (;;) {
+    const ssize_t k = ::read(fd, chunk, sizeof chunk);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) return false;
+    if (k == 0) return true;
+    out.append(chunk, static_cast<std::size_t>(k));
+  }
+}
+
 }  // namespace vl::espeak::wire

@@ -18,5 +18,8 @@ Utterance decode(const std::string& bytes, int sample_rate_hz);
 /// or error (errno tells which, 0 for end of file).
 bool write_all(int fd, const void* data, std::size_t n);
 bool read_all(int fd, void* data, std::size_t n);
+/// Everything up to end of file, retried on EINTR; false on a read error (what was read so far
+/// is in `out`).
+bool read_to_end(int fd, std::string& out);
 
 }  // namespace vl::espeak::wire
