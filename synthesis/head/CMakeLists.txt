@@ -21,3 +21,17 @@ vl_add_test(NAME head_test
 if(TARGET head_test)
   target_include_directories(head_test PRIVATE src)
 endif()
+
+# Tongue collision with the palate and upper teeth by a liner (seed section 4.3; liner.hpp).
+target_sources(vl_head PRIVATE src/liner.cpp src/voxel_screen.cpp)
+
+# Test and benchmark support for the liner, not part of vl_head: a synthetic roof, a tongue-like
+# point cloud and the brute-force reference (src/testing/roof_testing.hpp).
+if(VISEMELAB_BUILD_TESTS OR VISEMELAB_BUILD_BENCH)
+  add_library(vl_head_testing STATIC src/testing/roof_testing.cpp)
+  target_include_directories(vl_head_testing PUBLIC src/testing)
+  target_link_libraries(vl_head_testing PUBLIC vl_head glm::glm)
+endif()
+vl_add_test(NAME liner_test
+  SOURCES src/liner_test.cpp
+  LIBS vl_head vl_head_testing vl_test_support)

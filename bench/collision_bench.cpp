@@ -1,0 +1,126 @@
+// Tongue collision benchmark (seed section 4.3): the liner correcting a tongue-like cloud of
+// 2,500 points whose front third is pushed 3-5 mm through the alveolar ridge and the vault,
+// against the brute-force reference in the same run (every point's nearest roof triangle,
+// points beyond it projected onto it: the seed's "about 40 ms" method). Also the liner's
+// build (rays + voxel screen, once per head). Each timed iteration corrects a fresh copy of the
+// cloud; the copy is outside the timing. Prints the medians and their ratio at the end.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "roof_testing.hpp"
+#include "visemelab/head/liner.hpp"
+
+namespace {
+
+using vl::head::Liner;
+using vl::head::LinerOptions;
+namespace testing = vl::head::testing;
+
+const vl::head::TriangleSet& roof() {
+  static const vl::head::TriangleSet r = testing::synthetic_roof();
+  return r;
+}
+const Liner& liner(bool screen) {
+  static const Liner on(roof(), LinerOptions{});
+  static const Liner off(roof(), [] {
+    LinerOptions o;
+    o.voxel_screen = false;
+    return o;
+  }());
+  return screen ? on : off;
+}
+/// The tongue raised and its front tipped up about a pivot at the back of the dorsum, so the
+/// blade and tip press through the ridge and the front of the vault.
+const std::vector<glm::vec3>& cloud() {
+  static const std::vector<glm::vec3> c =
+      testing::transformed(testing::tongue_cloud(50, 50), {0.0f, -4.0f, -62.0f}, {-14.0f, 0.0f, 0.0f}, {0.0f, 2.0f, 0.0f});
+  return c;
+}
+
+std::vector<double> g_liner_s, g_noscreen_s, g_brute_s, g_build_s;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+template <class Correct>
+void run(benchmark::State& state, std::vector<double>& times, Correct correct) {
+  std::vector<glm::vec3> points;
+  std::size_t moved = 0;
+  for (auto _ : state) {
+    points = cloud();
+    const auto t0 = std::chrono::steady_clock::now();
+    moved = correct(points);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(points.data());
+    state.SetIterationTime(s);
+    times.push_back(s);
+  }
+  state.counters["points"] = static_cast<double>(points.size());
+  state.counters["moved"] = static_cast<double>(moved);
+}
+
+void BM_LinerBuild(benchmark::State& state) {
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Liner l(roof(), LinerOptions{});
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(&l);
+    state.SetIterationTime(s);
+    g_build_s.push_back(s);
+  }
+}
+BENCHMARK(BM_LinerBuild)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+void BM_LinerCorrect(benchmark::State& state) {
+  run(state, g_liner_s, [](std::vector<glm::vec3>& p) { return liner(true).correct(p); });
+}
+BENCHMARK(BM_LinerCorrect)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+void BM_LinerCorrectWithoutScreen(benchmark::State& state) {
+  run(state, g_noscreen_s, [](std::vector<glm::vec3>& p) { return liner(false).correct(p); });
+}
+BENCHMARK(BM_LinerCorrectWithoutScreen)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+void BM_Baseline_BruteForceProjection(benchmark::State& state) {
+  run(state, g_brute_s, [](std::vector<glm::vec3>& p) { return testing::project_onto_nearest(roof(), p); });
+}
+BENCHMARK(BM_Baseline_BruteForceProjection)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // Outside the timings: the roof, both liners, and how hard the cloud collides (brute force).
+  liner(true);
+  liner(false);
+  std::size_t colliding = 0;
+  double deepest = 0.0;
+  for (const glm::vec3& p : cloud()) {
+    const double sd = testing::signed_distance_mm(roof(), p);
+    if (sd < 0.0) ++colliding;
+    deepest = std::max(deepest, -sd);
+  }
+  const vl::head::LinerStats& s = liner(true).stats();
+  std::printf("collision_bench: roof %zu triangles; liner %zu rays (%zu hit); voxels %zu inside, %zu borderline, %zu outside\n"
+              "cloud: %zu points, %zu beyond the roof (brute force), deepest %.2f mm\n",
+              roof().triangle_count(), s.rays, s.rays_hit, s.voxels_inside, s.voxels_borderline, s.voxels_outside,
+              cloud().size(), colliding, deepest);
+  benchmark::RunSpecifiedBenchmarks();
+  const double liner_s = median(g_liner_s), noscreen_s = median(g_noscreen_s), brute_s = median(g_brute_s);
+  if (liner_s > 0.0 && brute_s > 0.0) {
+    std::printf("\nmedian per cloud: liner %.1f us, liner without screen %.1f us, brute force %.2f ms; liner build %.1f ms\n"
+                "ratio brute force / liner: %.0fx (target >= 100x); liner %s 0.1 ms\n",
+                1e6 * liner_s, 1e6 * noscreen_s, 1e3 * brute_s, 1e3 * median(g_build_s), brute_s / liner_s,
+                liner_s <= 1e-4 ? "within" : "OVER");
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,74 @@
+// Liner internals shared by liner.cpp (rays, lookup, correction) and voxel_screen.cpp (the
+// screening grid's classification).
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "visemelab/head/liner.hpp"
+
+namespace vl::head {
+
+/// The angular grid of rays about O and the liner's radius along each ray (< 0: missed).
+struct LinerGrid {
+  glm::dvec3 origin;
+  int nlon = 0, nlat = 0;            ///< cells; rays are (nlon + 1) x (nlat + 1)
+  double lon0 = 0, lat0 = 0;         ///< radians, first ray
+  double step_lon = 0, step_lat = 0; ///< radians
+  double inv_step_lon = 0, inv_step_lat = 0;
+  std::vector<float> radius_mm;      ///< ray (i, j) at i * (nlat + 1) + j; -1 when it missed
+
+  float radius(int i, int j) const { return radius_mm[static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j)]; }
+  glm::dvec3 direction(int i, int j) const {
+    const double lon = lon0 + i * step_lon, lat = lat0 + j * step_lat;
+    return {std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon)};
+  }
+
+  /// Liner radius in the direction of v (v = p - O, not normalised, not zero): false when the
+  /// direction is outside the ranges or its triangle has a ray that missed. The one place the
+  /// spherical coordinates are computed: correction with and without the screen both call it.
+  bool radius_at(const glm::dvec3& v, double& r) const {
+    const double lon = std::atan2(v.x, v.z);
+    const double lat = std::atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z));
+    const double u = (lon - lon0) * inv_step_lon, w = (lat - lat0) * inv_step_lat;
+    if (!(u >= 0.0 && u <= nlon && w >= 0.0 && w <= nlat)) return false;
+    const int i = std::min(static_cast<int>(u), nlon - 1), j = std::min(static_cast<int>(w), nlat - 1);
+    const double fu = u - i, fw = w - j;
+    const double r00 = radius(i, j), r11 = radius(i + 1, j + 1);
+    // Cell split along the diagonal (i, j)-(i+1, j+1); linear in (u, w) on each triangle.
+    if (fu >= fw) {
+      const double r10 = radius(i + 1, j);
+      if (r00 < 0.0 || r10 < 0.0 || r11 < 0.0) return false;
+      r = r00 + fu * (r10 - r00) + fw * (r11 - r10);
+    } else {
+      const double r01 = radius(i, j + 1);
+      if (r00 < 0.0 || r01 < 0.0 || r11 < 0.0) return false;
+      r = r00 + fw * (r01 - r00) + fu * (r11 - r01);
+    }
+    return true;
+  }
+};
+
+/// The 32^3 screen: each voxel's class, over an axis-aligned box.
+struct VoxelScreen {
+  int n = 0;
+  glm::dvec3 box_min{0.0}, voxel_mm{0.0}, inv_voxel{0.0};
+  std::vector<Liner::VoxelClass> classes;  ///< (ix * n + iy) * n + iz
+
+  /// Borderline outside the box (those points are tested against the liner directly).
+  Liner::VoxelClass at(const glm::vec3& p) const {
+    const double fx = (p.x - box_min.x) * inv_voxel.x, fy = (p.y - box_min.y) * inv_voxel.y,
+                 fz = (p.z - box_min.z) * inv_voxel.z;
+    if (!(fx >= 0.0 && fx < n && fy >= 0.0 && fy < n && fz >= 0.0 && fz < n)) return Liner::VoxelClass::Borderline;
+    const auto ix = static_cast<std::size_t>(fx), iy = static_cast<std::size_t>(fy), iz = static_cast<std::size_t>(fz);
+    const auto nn = static_cast<std::size_t>(n);
+    return classes[(ix * nn + iy) * nn + iz];
+  }
+};
+
+/// Classifies every voxel of a grid over the liner's hit points and O (voxel_screen.cpp).
+VoxelScreen build_voxel_screen(const LinerGrid& grid, int voxels_per_axis, LinerStats& stats);
+
+}  // namespace vl::head
