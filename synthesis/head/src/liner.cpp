@@ -64,9 +64,8 @@ IndexRange rays_within(double a, double b, double first, double step, int count)
 }
 
 /// Casts every ray, keeping its nearest hit. Each triangle is tested only against the rays in a
-/// conservative angular box around it (its vertices' longitudes and latitudes widened by the
-/// triangle's angular size, which bounds how far its interior and edges reach beyond its
-/// vertices); triangles near a pole, across the +-180 seam, very large or close to O test all
+/// conservative angular box around it (its vertices' longitudes and latitudes widened by a
+/// bound on how far its edges and interior reach beyond its vertices); triangles near a pole, across the +-180 seam, very large or close to O test all
 /// longitudes or all rays.
 void cast_rays(const TriangleSet& roof, LinerGrid& g) {
   const int nlon = g.nlon, nlat = g.nlat;
@@ -75,7 +74,7 @@ void cast_rays(const TriangleSet& roof, LinerGrid& g) {
   std::vector<glm::dvec3> dirs(t.size());
   for (int i = 0; i <= nlon; ++i)
     for (int j = 0; j <= nlat; ++j) dirs[static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j)] = g.direction(i, j);
-  const double half_pi = 0.5 * std::numbers::pi, pad_step = std::max(g.step_lon, g.step_lat);
+  const double half_pi = 0.5 * std::numbers::pi;
   for (std::size_t k = 0; k + 2 < roof.indices.size(); k += 3) {
     glm::dvec3 p[3], u[3];
     double lon[3], lat[3];
@@ -93,14 +92,16 @@ void cast_rays(const TriangleSet& roof, LinerGrid& g) {
     for (int m = 0; m < 3; ++m) size = std::max(size, std::acos(std::clamp(glm::dot(u[m], u[(m + 1) % 3]), -1.0, 1.0)));
     IndexRange ri{0, nlon}, rj{0, nlat};
     if (!near_origin && size < 1.0) {
-      const double pad = size + pad_step;
+      // Every point of a small spherical triangle is within its circumradius (at most
+      // size / sqrt(3) for a flat one) of a vertex; larger ones take the whole size.
+      const double pad = (size < 0.2 ? 0.6 * size : size) + 1e-7;
       const double lat_lo = std::min({lat[0], lat[1], lat[2]}) - pad, lat_hi = std::max({lat[0], lat[1], lat[2]}) + pad;
       rj = rays_within(lat_lo, lat_hi, g.lat0, g.step_lat, nlat);
       const double lon_lo = std::min({lon[0], lon[1], lon[2]}), lon_hi = std::max({lon[0], lon[1], lon[2]});
       const double polar = std::max(std::abs(lat_lo), std::abs(lat_hi));
       if (polar < half_pi && lon_hi - lon_lo < std::numbers::pi) {
         const double s = std::sin(pad) / std::cos(polar);
-        if (s < 1.0) ri = rays_within(lon_lo - std::asin(s) - pad_step, lon_hi + std::asin(s) + pad_step, g.lon0, g.step_lon, nlon);
+        if (s < 1.0) ri = rays_within(lon_lo - std::asin(s) - 1e-7, lon_hi + std::asin(s) + 1e-7, g.lon0, g.step_lon, nlon);
       }
     }
     for (int i = ri.lo; i <= ri.hi; ++i)

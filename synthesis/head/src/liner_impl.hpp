@@ -1,7 +1,9 @@
 // Liner internals shared by liner.cpp (rays, lookup, correction) and voxel_screen.cpp (the
 // screening grid's classification).
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstdint>
 #include <vector>
 
@@ -10,6 +12,21 @@
 #include "visemelab/head/liner.hpp"
 
 namespace vl::head {
+
+/// atan2 from the polynomial of Abramowitz & Stegun 4.4.49 (atan t for 0 <= t <= 1, error at
+/// most 2e-8 rad, i.e. under 1e-6 mm at the liner's distances) after reducing to the first
+/// octant; about 4x cheaper than std::atan2 and the one angle function of the lookup.
+inline double liner_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double big = std::max(ax, ay);
+  if (big == 0.0) return 0.0;
+  const double t = std::min(ax, ay) / big, t2 = t * t;
+  double r = t * (1.0 + t2 * (-0.3333314528 + t2 * (0.1999355085 + t2 * (-0.1420889944 + t2 * (0.1065626393 +
+                 t2 * (-0.0752896400 + t2 * (0.0429096138 + t2 * (-0.0161657367 + t2 * 0.0028662257))))))));
+  if (ay > ax) r = 0.5 * std::numbers::pi - r;
+  if (x < 0.0) r = std::numbers::pi - r;
+  return y < 0.0 ? -r : r;
+}
 
 /// The angular grid of rays about O and the liner's radius along each ray (< 0: missed).
 struct LinerGrid {
@@ -30,8 +47,8 @@ struct LinerGrid {
   /// direction is outside the ranges or its triangle has a ray that missed. The one place the
   /// spherical coordinates are computed: correction with and without the screen both call it.
   bool radius_at(const glm::dvec3& v, double& r) const {
-    const double lon = std::atan2(v.x, v.z);
-    const double lat = std::atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z));
+    const double lon = liner_atan2(v.x, v.z);
+    const double lat = liner_atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z));
     const double u = (lon - lon0) * inv_step_lon, w = (lat - lat0) * inv_step_lat;
     if (!(u >= 0.0 && u <= nlon && w >= 0.0 && w <= nlat)) return false;
     const int i = std::min(static_cast<int>(u), nlon - 1), j = std::min(static_cast<int>(w), nlat - 1);

@@ -166,6 +166,17 @@ TEST(Liner, RandomPointsCorrectedOntoTheRoofOthersUntouched) {
       ++beyond_not_moved;  // nearer O than the liner yet beyond the roof: a fold the rays do not see
   std::printf("beyond the roof by > 0.1 mm yet nearer O than the liner: %zu\n", beyond_not_moved);
   EXPECT_EQ(beyond_not_moved, 0u);
+  // Points the liner moved though they were not beyond the roof (between a liner cell and the
+  // roof where the flat cell is nearer O): moved by less than the liner's deviation.
+  std::size_t front_moved = 0;
+  double front_move_mm = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (!same_bits(after[k], points[k]) && testing::signed_distance_mm(roof(), points[k]) >= 0.0) {
+      ++front_moved;
+      front_move_mm = std::max(front_move_mm, static_cast<double>(glm::length(after[k] - points[k])));
+    }
+  std::printf("moved though not beyond the roof: %zu, by at most %.4f mm\n", front_moved, front_move_mm);
+  EXPECT_LE(front_move_mm, 0.1);
 }
 
 // (a)-(c) over tongue-like clouds moved rigidly at random so that many points collide.
@@ -186,34 +197,57 @@ TEST(Liner, RigidlyMovedTongueCloudsCorrectedOntoTheRoof) {
   EXPECT_GT(moved, total / 10);
 }
 
-// The piecewise-flat liner against the true (triangulated) roof: in directions drawn uniformly
-// over the covered triangles, the liner is never more than 0.1 mm beyond the roof.
-TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
+struct Deviation {
+  double beyond_mm = 0.0, nearer_mm = 0.0;  // liner farther from / nearer O than the roof
+  int compared = 0, over_edge = 0;
+};
+
+/// The liner against the true (triangulated) roof in directions drawn uniformly over the
+/// sphere's band of the ranges, wherever the liner covers them.
+Deviation deviation(const Liner& l, int samples) {
   SeededRandom rng(77);
-  const LinerOptions& o = liner().options();
+  const LinerOptions& o = l.options();
   const glm::dvec3 origin(o.origin_mm);
-  double worst_beyond = 0.0, worst_inside = 0.0;
-  int compared = 0, missed = 0;
-  for (int k = 0; k < 6000; ++k) {
+  Deviation dev;
+  for (int k = 0; k < samples; ++k) {
     const double lon = glm::radians(rng.uniform(o.lon_min_deg, o.lon_max_deg));
     const double lat = std::asin(rng.uniform(std::sin(glm::radians(o.lat_min_deg)), std::sin(glm::radians(o.lat_max_deg))));
     const glm::dvec3 d(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
-    const auto r = liner().radius_mm(glm::vec3(origin + 10.0 * d));
+    const auto r = l.radius_mm(glm::vec3(origin + 10.0 * d));
     if (!r) continue;
     const auto ref = testing::first_hit_mm(roof(), origin, d);
     if (!ref) {
-      ++missed;  // a covered triangle over an edge of the roof (the incisal edges)
+      ++dev.over_edge;  // a covered triangle reaching over an edge of the roof (the incisal edges)
       continue;
     }
-    worst_beyond = std::max(worst_beyond, *r - *ref);
-    worst_inside = std::max(worst_inside, *ref - *r);
-    ++compared;
+    dev.beyond_mm = std::max(dev.beyond_mm, *r - *ref);
+    dev.nearer_mm = std::max(dev.nearer_mm, *ref - *r);
+    ++dev.compared;
   }
-  std::printf("liner vs roof over %d directions: at most %.4f mm beyond, %.4f mm nearer O; %d over an edge\n", compared,
-              worst_beyond, worst_inside, missed);
-  EXPECT_GT(compared, 3000);
-  EXPECT_LE(worst_beyond, 0.1);
-  EXPECT_LE(worst_inside, 0.1);
+  return dev;
+}
+
+// The default resolution (0.5 degree steps) keeps the liner within 0.1 mm of the roof; 5 degree
+// steps do not (the teeth's bulges are cut by the flat cells).
+TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
+  for (const double step_deg : {5.0, 1.0, 0.5}) {
+    LinerOptions o;
+    o.longitude_steps = static_cast<int>((o.lon_max_deg - o.lon_min_deg) / step_deg);
+    o.latitude_steps = static_cast<int>((o.lat_max_deg - o.lat_min_deg) / step_deg);
+    const Liner coarse(roof(), o);
+    const Deviation dev = deviation(step_deg == 0.5 ? liner() : coarse, 6000);
+    std::printf("%.1f degree steps: liner vs roof over %d directions: at most %.4f mm beyond, %.4f mm nearer O; %d over an edge\n",
+                step_deg, dev.compared, dev.beyond_mm, dev.nearer_mm, dev.over_edge);
+    EXPECT_GT(dev.compared, 3000);
+    if (step_deg == 0.5) {
+      EXPECT_EQ(o.longitude_steps, liner().options().longitude_steps);
+      EXPECT_LE(dev.beyond_mm, 0.1);
+      EXPECT_LE(dev.nearer_mm, 0.1);
+    }
+    if (step_deg == 5.0) {
+      EXPECT_GT(dev.beyond_mm, 0.1);
+    }
+  }
 }
 
 // The screen's classes hold for points anywhere in their voxels, tested without the screen.

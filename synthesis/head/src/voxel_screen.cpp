@@ -33,27 +33,47 @@ constexpr double kRadiusMargin_mm = 1e-4;
 constexpr double kConeMargin_rad = 1e-6;
 
 /// Per cell: smallest corner radius of its covered triangles (+inf if none), largest corner
-/// radius, and whether both triangles are covered.
-struct CellBounds {
+/// radius, and whether both triangles are covered; cell (i, j) at j * nlon + i (rows of equal
+/// latitude). The same over runs of kRun cells along a row, so wide footprints (voxels near O)
+/// read one entry per run.
+constexpr int kRun = 16;
+struct Bounds {
   std::vector<float> rmin, rmax;
   std::vector<std::uint8_t> full;
+  void resize(std::size_t n) {
+    rmin.assign(n, std::numeric_limits<float>::infinity());
+    rmax.assign(n, 0.0f);
+    full.assign(n, 1);
+  }
+  void merge(std::size_t to, const Bounds& from, std::size_t k) {
+    rmin[to] = std::min(rmin[to], from.rmin[k]);
+    rmax[to] = std::max(rmax[to], from.rmax[k]);
+    full[to] = full[to] && from.full[k];
+  }
+};
+struct CellBounds {
+  Bounds cells, runs;
+  int runs_per_row = 0;
+  float nearest = std::numeric_limits<float>::infinity();  ///< smallest rmin of all cells
 };
 
 CellBounds cell_bounds(const LinerGrid& g) {
   CellBounds b;
-  const auto cells = static_cast<std::size_t>(g.nlon) * static_cast<std::size_t>(g.nlat);
-  b.rmin.assign(cells, std::numeric_limits<float>::infinity());
-  b.rmax.assign(cells, 0.0f);
-  b.full.assign(cells, 0);
-  for (int i = 0; i < g.nlon; ++i)
-    for (int j = 0; j < g.nlat; ++j) {
+  const auto nlon = static_cast<std::size_t>(g.nlon);
+  b.cells.resize(nlon * static_cast<std::size_t>(g.nlat));
+  b.runs_per_row = (g.nlon + kRun - 1) / kRun;
+  b.runs.resize(static_cast<std::size_t>(b.runs_per_row) * static_cast<std::size_t>(g.nlat));
+  for (int j = 0; j < g.nlat; ++j)
+    for (int i = 0; i < g.nlon; ++i) {
       const float r00 = g.radius(i, j), r10 = g.radius(i + 1, j), r01 = g.radius(i, j + 1), r11 = g.radius(i + 1, j + 1);
       const bool a = r00 >= 0 && r10 >= 0 && r11 >= 0, c = r00 >= 0 && r01 >= 0 && r11 >= 0;
-      const std::size_t k = static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat) + static_cast<std::size_t>(j);
-      if (a) b.rmin[k] = std::min({r00, r10, r11});
-      if (c) b.rmin[k] = std::min({b.rmin[k], r00, r01, r11});
-      b.rmax[k] = std::max({r00, r10, r01, r11});
-      b.full[k] = a && c;
+      const std::size_t k = static_cast<std::size_t>(j) * nlon + static_cast<std::size_t>(i);
+      if (a) b.cells.rmin[k] = std::min({r00, r10, r11});
+      if (c) b.cells.rmin[k] = std::min({b.cells.rmin[k], r00, r01, r11});
+      b.cells.rmax[k] = std::max({r00, r10, r01, r11});
+      b.cells.full[k] = a && c;
+      b.runs.merge(static_cast<std::size_t>(j * b.runs_per_row + i / kRun), b.cells, k);
+      b.nearest = std::min(b.nearest, b.cells.rmin[k]);
     }
   return b;
 }
@@ -72,13 +92,23 @@ void add_cells(const LinerGrid& g, const CellBounds& cb, double a, double b, dou
   const int i1 = std::min(g.nlon - 1, static_cast<int>(std::floor((b - g.lon0) * g.inv_step_lon)));
   const int j0 = std::max(0, static_cast<int>(std::floor((c - g.lat0) * g.inv_step_lat)));
   const int j1 = std::min(g.nlat - 1, static_cast<int>(std::floor((d - g.lat0) * g.inv_step_lat)));
-  for (int i = i0; i <= i1; ++i)
-    for (int j = j0; j <= j1; ++j) {
-      const std::size_t k = static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat) + static_cast<std::size_t>(j);
-      f.rmin = std::min(f.rmin, cb.rmin[k]);
-      f.rmax = std::max(f.rmax, cb.rmax[k]);
-      if (!cb.full[k]) f.all_covered = false;
+  auto take = [&f](const Bounds& b, std::size_t k) {
+    f.rmin = std::min(f.rmin, b.rmin[k]);
+    f.rmax = std::max(f.rmax, b.rmax[k]);
+    if (!b.full[k]) f.all_covered = false;
+  };
+  for (int j = j0; j <= j1; ++j) {
+    const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(g.nlon);
+    for (int i = i0; i <= i1;) {
+      if (i % kRun == 0 && i + kRun - 1 <= i1) {  // a whole run inside the range
+        take(cb.runs, static_cast<std::size_t>(j * cb.runs_per_row + i / kRun));
+        i += kRun;
+      } else {
+        take(cb.cells, row + static_cast<std::size_t>(i));
+        ++i;
+      }
     }
+  }
 }
 
 Liner::VoxelClass classify(const LinerGrid& g, const CellBounds& cb, const glm::dvec3& lo, const glm::dvec3& hi) {
@@ -87,6 +117,8 @@ Liner::VoxelClass classify(const LinerGrid& g, const CellBounds& cb, const glm::
   const glm::dvec3 farthest(o.x - lo.x > hi.x - o.x ? lo.x : hi.x, o.y - lo.y > hi.y - o.y ? lo.y : hi.y,
                             o.z - lo.z > hi.z - o.z ? lo.z : hi.z);
   const double dmin = glm::length(nearest - o), dmax = glm::length(farthest - o);
+  // Nearer O than any point of the liner: no need for the footprint (all voxels around O).
+  if (dmax + kRadiusMargin_mm <= cb.nearest) return Liner::VoxelClass::Inside;
   const glm::dvec3 v = 0.5 * (lo + hi) - o;
   const double dc = glm::length(v), half_diagonal = 0.5 * glm::length(hi - lo);
   Footprint f;
