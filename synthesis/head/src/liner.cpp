@@ -115,6 +115,47 @@ void cast_rays(const TriangleSet& roof, LinerGrid& g) {
   for (std::size_t k = 0; k < t.size(); ++k) g.radius_mm[k] = std::isfinite(t[k]) ? static_cast<float>(t[k]) : -1.0f;
 }
 
+/// Hit point of every ray (for rays that missed: O), in the order of radius_mm.
+std::vector<glm::dvec3> hit_points(const LinerGrid& g) {
+  std::vector<glm::dvec3> out(g.radius_mm.size(), g.origin);
+  for (int i = 0; i <= g.nlon; ++i)
+    for (int j = 0; j <= g.nlat; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat + 1) + static_cast<std::size_t>(j);
+      if (g.radius_mm[k] >= 0.0f) out[k] = g.origin + g.direction(i, j) * static_cast<double>(g.radius_mm[k]);
+    }
+  return out;
+}
+
+/// Which triangles of each cell are covered: all three rays hit, and the triangle their hits
+/// span does not meet the rays at more than `max_grazing` from head-on. A flat triangle that
+/// steep is a jump from one surface to another behind it (a ray slipping between two teeth),
+/// not a surface: bridging it would put the liner in mid-air, beyond the nearer surface.
+std::size_t mark_cover(LinerGrid& g, const std::vector<glm::dvec3>& hits, double max_grazing_rad) {
+  const double min_cos = max_grazing_rad >= 0.5 * std::numbers::pi ? -1.0 : std::cos(max_grazing_rad);  // 90: never
+  std::size_t jumps = 0;
+  g.cover.assign(static_cast<std::size_t>(g.nlon) * static_cast<std::size_t>(g.nlat), 0);
+  auto hit = [&](int i, int j) { return hits[static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat + 1) + static_cast<std::size_t>(j)]; };
+  auto surface = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
+    if (g.radius(i0, j0) < 0.0f || g.radius(i1, j1) < 0.0f || g.radius(i2, j2) < 0.0f) return false;
+    const glm::dvec3 a = hit(i0, j0), b = hit(i1, j1), c = hit(i2, j2);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const double n_len = glm::length(n);
+    // Rays meeting at the pole span a sliver of no area: no evidence of a jump.
+    if (n_len <= 1e-12 * (glm::dot(b - a, b - a) + glm::dot(c - a, c - a))) return true;
+    const glm::dvec3 ray = glm::normalize((a + b + c) / 3.0 - g.origin);
+    if (std::abs(glm::dot(n, ray)) >= min_cos * n_len) return true;
+    ++jumps;
+    return false;
+  };
+  for (int i = 0; i < g.nlon; ++i)
+    for (int j = 0; j < g.nlat; ++j) {
+      std::uint8_t& cov = g.cover[static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat) + static_cast<std::size_t>(j)];
+      if (surface(i, j, i + 1, j, i + 1, j + 1)) cov |= LinerGrid::kLower;
+      if (surface(i, j, i + 1, j + 1, i, j + 1)) cov |= LinerGrid::kUpper;
+    }
+  return jumps;
+}
+
 }  // namespace
 
 void LinerOptions::validate() const {
@@ -124,6 +165,8 @@ void LinerOptions::validate() const {
   check_steps("latitude_steps", latitude_steps);
   check_range("lon_min_deg", lon_min_deg, "lon_max_deg", lon_max_deg, 180.0);
   check_range("lat_min_deg", lat_min_deg, "lat_max_deg", lat_max_deg, 90.0);
+  if (!(max_grazing_deg > 0.0 && max_grazing_deg <= 90.0))
+    throw OptionError("max_grazing_deg", "must be more than 0 and at most 90 degrees, got " + number(max_grazing_deg));
   if (voxels_per_axis < 1 || voxels_per_axis > 256)
     throw OptionError("voxels_per_axis", "must be 1 to 256, got " + std::to_string(voxels_per_axis));
 }
@@ -157,7 +200,9 @@ Liner::Liner(const TriangleSet& roof, const LinerOptions& options) : impl_(std::
   cast_rays(roof, g);
   impl_->stats.rays = g.radius_mm.size();
   impl_->stats.rays_hit = static_cast<std::size_t>(std::count_if(g.radius_mm.begin(), g.radius_mm.end(), [](float r) { return r >= 0.0f; }));
-  if (options.voxel_screen) impl_->screen = build_voxel_screen(g, options.voxels_per_axis, impl_->stats);
+  const std::vector<glm::dvec3> hits = hit_points(g);
+  impl_->stats.triangles_at_jumps = mark_cover(g, hits, options.max_grazing_deg * kDeg);
+  if (options.voxel_screen) impl_->screen = build_voxel_screen(g, hits, options.voxels_per_axis, impl_->stats);
 }
 
 Liner::~Liner() = default;

@@ -36,7 +36,12 @@ struct LinerGrid {
   double step_lon = 0, step_lat = 0; ///< radians
   double inv_step_lon = 0, inv_step_lat = 0;
   std::vector<float> radius_mm;      ///< ray (i, j) at i * (nlat + 1) + j; -1 when it missed
+  /// Cell (i, j) at i * nlat + j: bit kLower set when its triangle (i, j), (i+1, j), (i+1, j+1)
+  /// is covered (all three rays hit, not a jump), bit kUpper for (i, j), (i+1, j+1), (i, j+1).
+  std::vector<std::uint8_t> cover;
+  static constexpr std::uint8_t kLower = 1, kUpper = 2;
 
+  std::uint8_t covered(int i, int j) const { return cover[static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat) + static_cast<std::size_t>(j)]; }
   float radius(int i, int j) const { return radius_mm[static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j)]; }
   glm::dvec3 direction(int i, int j) const {
     const double lon = lon0 + i * step_lon, lat = lat0 + j * step_lat;
@@ -53,16 +58,15 @@ struct LinerGrid {
     if (!(u >= 0.0 && u <= nlon && w >= 0.0 && w <= nlat)) return false;
     const int i = std::min(static_cast<int>(u), nlon - 1), j = std::min(static_cast<int>(w), nlat - 1);
     const double fu = u - i, fw = w - j;
+    const std::uint8_t cov = covered(i, j);
     const double r00 = radius(i, j), r11 = radius(i + 1, j + 1);
     // Cell split along the diagonal (i, j)-(i+1, j+1); linear in (u, w) on each triangle.
     if (fu >= fw) {
-      const double r10 = radius(i + 1, j);
-      if (r00 < 0.0 || r10 < 0.0 || r11 < 0.0) return false;
-      r = r00 + fu * (r10 - r00) + fw * (r11 - r10);
+      if (!(cov & kLower)) return false;
+      r = r00 + fu * (radius(i + 1, j) - r00) + fw * (r11 - radius(i + 1, j));
     } else {
-      const double r01 = radius(i, j + 1);
-      if (r00 < 0.0 || r01 < 0.0 || r11 < 0.0) return false;
-      r = r00 + fw * (r01 - r00) + fu * (r11 - r01);
+      if (!(cov & kUpper)) return false;
+      r = r00 + fw * (radius(i, j + 1) - r00) + fu * (r11 - radius(i, j + 1));
     }
     return true;
   }
@@ -86,6 +90,8 @@ struct VoxelScreen {
 };
 
 /// Classifies every voxel of a grid over the liner's hit points and O (voxel_screen.cpp).
-VoxelScreen build_voxel_screen(const LinerGrid& grid, int voxels_per_axis, LinerStats& stats);
+/// `hits`: every ray's hit point (O for a miss), in the order of grid.radius_mm.
+VoxelScreen build_voxel_screen(const LinerGrid& grid, const std::vector<glm::dvec3>& hits, int voxels_per_axis,
+                               LinerStats& stats);
 
 }  // namespace vl::head

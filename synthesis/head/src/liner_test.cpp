@@ -74,6 +74,7 @@ TEST(LinerOptions, ValidateNamesTheField) {
   EXPECT_EQ(refused([](LinerOptions& o) { o.lat_min_deg = 90; }), "lat_max_deg: must be greater than lat_min_deg (90), got 90");
   EXPECT_EQ(refused([](LinerOptions& o) { o.lon_max_deg = -160; }), "lon_max_deg: must be greater than lon_min_deg (-150), got -160");
   EXPECT_EQ(refused([](LinerOptions& o) { o.voxels_per_axis = 0; }), "voxels_per_axis: must be 1 to 256, got 0");
+  EXPECT_EQ(refused([](LinerOptions& o) { o.max_grazing_deg = 0; }), "max_grazing_deg: must be more than 0 and at most 90 degrees, got 0");
   EXPECT_EQ(refused([](LinerOptions& o) { o.origin_mm.y = std::numeric_limits<float>::quiet_NaN(); }), "origin_mm: must be finite");
   // The constructor validates before any ray is cast.
   LinerOptions bad;
@@ -97,6 +98,7 @@ TEST(Liner, RaysStopAtTheFirstHitOnTheRoof) {
   // The roof is open at the back and below the teeth: some rays miss, most of the front hits.
   EXPECT_GT(s.rays_hit, s.rays / 2);
   EXPECT_LT(s.rays_hit, s.rays);
+  EXPECT_EQ(s.triangles_at_jumps, 0u);  // one continuous sheet seen from O
   // Every 97th ray against the brute-force cast through all triangles.
   const glm::dvec3 origin(o.origin_mm);
   int compared = 0;
@@ -246,6 +248,46 @@ TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
     }
     if (step_deg == 5.0) {
       EXPECT_GT(dev.beyond_mm, 0.1);
+    }
+  }
+}
+
+// A roof with a jump: a front plate at y = 15 and, behind the line straight above O, a back
+// plate at y = 20 (no riser between them). Liner cells across the line would bridge 5 mm of
+// air; taken for a jump (max_grazing_deg) they are left uncovered, and no corrected point ends
+// beyond the roof. With jumps bridged (90 degrees), corrections land in mid-air.
+TEST(Liner, JumpsBetweenSurfacesAreNotBridged) {
+  const glm::vec3 o(0.0f, 5.0f, -35.0f);
+  TriangleSet step;
+  auto plate = [&](float y, float z0, float z1) {
+    const auto base = static_cast<std::uint32_t>(step.positions_mm.size());
+    step.positions_mm.insert(step.positions_mm.end(), {{-40, y, z0}, {40, y, z0}, {40, y, z1}, {-40, y, z1}});
+    step.indices.insert(step.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});  // facing down
+  };
+  plate(15.0f, -35.0f, 10.0f);
+  plate(20.0f, -80.0f, -34.0f);
+  SeededRandom rng(35);
+  std::vector<glm::vec3> points;
+  for (int k = 0; k < 4000; ++k) points.emplace_back(rng.uniform(-5, 5), rng.uniform(12, 22), rng.uniform(-38, -32));
+  for (const double grazing : {80.0, 90.0}) {
+    LinerOptions opt;
+    opt.origin_mm = o;
+    opt.max_grazing_deg = grazing;
+    const Liner l(step, opt);
+    std::vector<glm::vec3> q = points;
+    const std::size_t moved = l.correct(q);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < q.size(); ++k)
+      if (!same_bits(q[k], points[k])) worst = std::max(worst, -testing::signed_distance_mm(step, q[k]));
+    std::printf("step roof, max_grazing_deg %.0f: %zu triangles at jumps, %zu moved, worst depth beyond %.3f mm\n", grazing,
+                l.stats().triangles_at_jumps, moved, worst);
+    EXPECT_GT(moved, 500u);
+    if (grazing == 80.0) {
+      EXPECT_GT(l.stats().triangles_at_jumps, 100u);
+      EXPECT_LE(worst, 0.1);
+    } else {
+      EXPECT_EQ(l.stats().triangles_at_jumps, 0u);
+      EXPECT_GT(worst, 1.0);
     }
   }
 }

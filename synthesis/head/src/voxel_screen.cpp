@@ -33,7 +33,7 @@ constexpr double kRadiusMargin_mm = 1e-4;
 constexpr double kConeMargin_rad = 1e-6;
 
 /// Per cell: smallest corner radius of its covered triangles (+inf if none), largest corner
-/// radius, and whether both triangles are covered; cell (i, j) at j * nlon + i (rows of equal
+/// radius of them, and whether both triangles are covered; cell (i, j) at j * nlon + i (rows of equal
 /// latitude). The same over runs of kRun cells along a row, so wide footprints (voxels near O)
 /// read one entry per run.
 constexpr int kRun = 16;
@@ -66,11 +66,12 @@ CellBounds cell_bounds(const LinerGrid& g) {
   for (int j = 0; j < g.nlat; ++j)
     for (int i = 0; i < g.nlon; ++i) {
       const float r00 = g.radius(i, j), r10 = g.radius(i + 1, j), r01 = g.radius(i, j + 1), r11 = g.radius(i + 1, j + 1);
-      const bool a = r00 >= 0 && r10 >= 0 && r11 >= 0, c = r00 >= 0 && r01 >= 0 && r11 >= 0;
+      const bool a = g.covered(i, j) & LinerGrid::kLower, c = g.covered(i, j) & LinerGrid::kUpper;
       const std::size_t k = static_cast<std::size_t>(j) * nlon + static_cast<std::size_t>(i);
       if (a) b.cells.rmin[k] = std::min({r00, r10, r11});
       if (c) b.cells.rmin[k] = std::min({b.cells.rmin[k], r00, r01, r11});
-      b.cells.rmax[k] = std::max({r00, r10, r01, r11});
+      if (a) b.cells.rmax[k] = std::max({r00, r10, r11});
+      if (c) b.cells.rmax[k] = std::max({b.cells.rmax[k], r00, r01, r11});
       b.cells.full[k] = a && c;
       b.runs.merge(static_cast<std::size_t>(j * b.runs_per_row + i / kRun), b.cells, k);
       b.nearest = std::min(b.nearest, b.cells.rmin[k]);
@@ -151,18 +152,16 @@ Liner::VoxelClass classify(const LinerGrid& g, const CellBounds& cb, const glm::
 
 }  // namespace
 
-VoxelScreen build_voxel_screen(const LinerGrid& g, int voxels_per_axis, LinerStats& stats) {
+VoxelScreen build_voxel_screen(const LinerGrid& g, const std::vector<glm::dvec3>& hits, int voxels_per_axis,
+                               LinerStats& stats) {
   VoxelScreen s;
   s.n = voxels_per_axis;
-  // The box: the liner's hit points and O, widened by 2% of its size on each side.
+  // The box: the liner's hit points and O (a miss's entry), widened by 2% of its size on each side.
   glm::dvec3 lo = g.origin, hi = g.origin;
-  for (int i = 0; i <= g.nlon; ++i)
-    for (int j = 0; j <= g.nlat; ++j)
-      if (g.radius(i, j) >= 0.0f) {
-        const glm::dvec3 p = g.origin + g.direction(i, j) * static_cast<double>(g.radius(i, j));
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
+  for (const glm::dvec3& p : hits) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
   const glm::dvec3 pad = 0.02 * (hi - lo) + glm::dvec3(1e-3);
   s.box_min = lo - pad;
   s.voxel_mm = (hi - lo + 2.0 * pad) / static_cast<double>(s.n);

@@ -20,9 +20,10 @@
 //
 // Liner radius between rays: linear in (longitude, latitude) over each cell's two triangles,
 // the cell (i, j) split along its diagonal from corner (i, j) to (i+1, j+1); exact on the rays.
-// Coverage: a direction is covered when the three rays of its triangle all hit the roof. A
+// Coverage: a direction is covered when the three rays of its triangle all hit the roof and the
+// triangle is not a jump between two surfaces (seen more than max_grazing_deg from head-on). A
 // point in an uncovered direction (a ray of its triangle missed: the open back or bottom of the
-// mouth, a slit between teeth, outside the angular range) is never moved.
+// mouth, a slit between teeth; a jump; outside the angular range) is never moved.
 //
 //   vl::head::LinerOptions options;
 //   options.origin_mm = {0.0f, 5.0f, -35.0f};
@@ -60,16 +61,22 @@ struct LinerOptions {
   int latitude_steps = 260;
   double lon_min_deg = -150.0, lon_max_deg = 150.0;
   double lat_min_deg = -40.0, lat_max_deg = 90.0;
+  /// A liner triangle whose hits span a surface seen more than this far from head-on is taken
+  /// for a jump between two surfaces (a ray slipping between teeth) and left uncovered. 90:
+  /// never (every triangle with three hits is covered).
+  double max_grazing_deg = 80.0;
   int voxels_per_axis = 32;  ///< screening grid (seed: 32 x 32 x 32)
   bool voxel_screen = true;  ///< false: every point is tested against the liner (same results)
   /// Throws vl::OptionError naming the field: steps 1..4096, voxels 1..256, longitudes within
-  /// -180..180 and latitudes within -90..90 with min < max, a finite origin.
+  /// -180..180 and latitudes within -90..90 with min < max, max_grazing_deg in (0, 90], a
+  /// finite origin.
   void validate() const;
 };
 
 /// Counts for tests and benchmarks (no effect on results).
 struct LinerStats {
   std::size_t rays = 0, rays_hit = 0;
+  std::size_t triangles_at_jumps = 0;  ///< liner triangles with three hits left uncovered (max_grazing_deg)
   std::size_t voxels_inside = 0, voxels_borderline = 0, voxels_outside = 0;
 };
 
