@@ -20,19 +20,8 @@ using vl::head::Liner;
 using vl::head::LinerOptions;
 namespace testing = vl::head::testing;
 
-const vl::head::TriangleSet& roof() {
-  static const vl::head::TriangleSet r = testing::synthetic_roof();
-  return r;
-}
-const Liner& liner(bool screen) {
-  static const Liner on(roof(), LinerOptions{});
-  static const Liner off(roof(), [] {
-    LinerOptions o;
-    o.voxel_screen = false;
-    return o;
-  }());
-  return screen ? on : off;
-}
+const vl::head::TriangleSet& roof() { return testing::shared_roof(); }
+const Liner& liner(bool screen) { return testing::shared_liner(screen); }
 /// The tongue raised and its front tipped up about a pivot at the back of the dorsum, so the
 /// blade and tip press through the ridge and the front of the vault.
 const std::vector<glm::vec3>& cloud() {

@@ -21,19 +21,8 @@
 namespace vl::head {
 namespace {
 
-const TriangleSet& roof() {
-  static const TriangleSet r = testing::synthetic_roof();
-  return r;
-}
-const Liner& liner(bool screen = true) {
-  static const Liner on(roof(), LinerOptions{});
-  static const Liner off(roof(), [] {
-    LinerOptions o;
-    o.voxel_screen = false;
-    return o;
-  }());
-  return screen ? on : off;
-}
+const TriangleSet& roof() { return testing::shared_roof(); }
+const Liner& liner(bool screen = true) { return testing::shared_liner(screen); }
 
 bool same_bits(const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

@@ -167,6 +167,21 @@ TriangleSet synthetic_roof(const glm::vec3& facing, int resolution) {
   return roof;
 }
 
+const TriangleSet& shared_roof() {
+  static const TriangleSet roof = synthetic_roof();
+  return roof;
+}
+
+const Liner& shared_liner(bool voxel_screen) {
+  auto build = [](bool screen) {
+    LinerOptions o;
+    o.voxel_screen = screen;
+    return Liner(shared_roof(), o);
+  };
+  static const Liner on = build(true), off = build(false);
+  return voxel_screen ? on : off;
+}
+
 double signed_distance_mm(const TriangleSet& roof, const glm::vec3& p) { return nearest(roof, p).signed_mm; }
 
 std::optional<double> first_hit_mm(const TriangleSet& roof, const glm::dvec3& o, const glm::dvec3& d) {

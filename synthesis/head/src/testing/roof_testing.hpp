@@ -27,6 +27,11 @@ namespace vl::head::testing {
 /// `facing` (counter-clockwise seen from it): pass the liner's origin.
 TriangleSet synthetic_roof(const glm::vec3& facing = {0.0f, 5.0f, -35.0f}, int resolution = 1);
 
+/// synthetic_roof() and a Liner over it with default options, voxel screen on or off, each
+/// built once per process (tests and the benchmark share them).
+const TriangleSet& shared_roof();
+const Liner& shared_liner(bool voxel_screen);
+
 /// Signed distance to the nearest triangle: positive on its front (the cavity side), negative
 /// beyond it. At an edge or vertex shared by several nearest triangles, the side is taken from
 /// the one whose normal is most nearly along p - closest point (the pseudo-normal test).
