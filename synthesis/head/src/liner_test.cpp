@@ -10,7 +10,6 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
 #include "roof_testing.hpp"
@@ -188,36 +187,6 @@ TEST(Liner, RigidlyMovedTongueCloudsCorrectedOntoTheRoof) {
   EXPECT_GT(moved, total / 10);
 }
 
-struct Deviation {
-  double beyond_mm = 0.0, nearer_mm = 0.0;  // liner farther from / nearer O than the roof
-  int compared = 0, over_edge = 0;
-};
-
-/// The liner against the true (triangulated) roof in directions drawn uniformly over the
-/// sphere's band of the ranges, wherever the liner covers them.
-Deviation deviation(const Liner& l, int samples) {
-  SeededRandom rng(77);
-  const LinerOptions& o = l.options();
-  const glm::dvec3 origin(o.origin_mm);
-  Deviation dev;
-  for (int k = 0; k < samples; ++k) {
-    const double lon = glm::radians(rng.uniform(o.lon_min_deg, o.lon_max_deg));
-    const double lat = std::asin(rng.uniform(std::sin(glm::radians(o.lat_min_deg)), std::sin(glm::radians(o.lat_max_deg))));
-    const glm::dvec3 d(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
-    const auto r = l.radius_mm(glm::vec3(origin + 10.0 * d));
-    if (!r) continue;
-    const auto ref = testing::first_hit_mm(roof(), origin, d);
-    if (!ref) {
-      ++dev.over_edge;  // a covered triangle reaching over an edge of the roof (the incisal edges)
-      continue;
-    }
-    dev.beyond_mm = std::max(dev.beyond_mm, *r - *ref);
-    dev.nearer_mm = std::max(dev.nearer_mm, *ref - *r);
-    ++dev.compared;
-  }
-  return dev;
-}
-
 // The default resolution (0.5 degree steps) keeps the liner within 0.1 mm of the roof; 5 degree
 // steps do not (the teeth's bulges are cut by the flat cells).
 TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
@@ -226,7 +195,7 @@ TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
     o.longitude_steps = static_cast<int>((o.lon_max_deg - o.lon_min_deg) / step_deg);
     o.latitude_steps = static_cast<int>((o.lat_max_deg - o.lat_min_deg) / step_deg);
     const Liner coarse(roof(), o);
-    const Deviation dev = deviation(step_deg == 0.5 ? liner() : coarse, 6000);
+    const testing::LinerDeviation dev = testing::liner_deviation(step_deg == 0.5 ? liner() : coarse, roof(), 6000);
     std::printf("%.1f degree steps: liner vs roof over %d directions: at most %.4f mm beyond, %.4f mm nearer O; %d over an edge\n",
                 step_deg, dev.compared, dev.beyond_mm, dev.nearer_mm, dev.over_edge);
     EXPECT_GT(dev.compared, 3000);

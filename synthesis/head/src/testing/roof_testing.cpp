@@ -9,6 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "visemelab/common/random.hpp"
+
 namespace vl::head::testing {
 namespace {
 
@@ -210,6 +212,29 @@ std::size_t project_onto_nearest(const TriangleSet& roof, std::span<glm::vec3> p
     }
   }
   return moved;
+}
+
+LinerDeviation liner_deviation(const Liner& liner, const TriangleSet& roof, int samples, std::uint64_t seed) {
+  SeededRandom rng(seed);
+  const LinerOptions& o = liner.options();
+  const dvec3 origin(o.origin_mm);
+  const double sin_lo = std::sin(o.lat_min_deg * kPi / 180.0), sin_hi = std::sin(o.lat_max_deg * kPi / 180.0);
+  LinerDeviation dev;
+  for (int k = 0; k < samples; ++k) {
+    const double lon = rng.uniform(o.lon_min_deg, o.lon_max_deg) * kPi / 180.0, lat = std::asin(rng.uniform(sin_lo, sin_hi));
+    const dvec3 d(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
+    const auto r = liner.radius_mm(glm::vec3(origin + 10.0 * d));
+    if (!r) continue;
+    const auto ref = first_hit_mm(roof, origin, d);
+    if (!ref) {
+      ++dev.over_edge;
+      continue;
+    }
+    dev.beyond_mm = std::max(dev.beyond_mm, *r - *ref);
+    dev.nearer_mm = std::max(dev.nearer_mm, *ref - *r);
+    ++dev.compared;
+  }
+  return dev;
 }
 
 std::vector<glm::vec3> tongue_cloud(int along, int across) {

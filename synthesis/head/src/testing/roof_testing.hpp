@@ -6,7 +6,9 @@
 //   TriangleSet roof = testing::synthetic_roof();
 //   double sd = testing::signed_distance_mm(roof, p);     // < 0: beyond the roof
 //   testing::project_onto_nearest(roof, points);          // the seed's slow method (~40 ms)
+//   testing::liner_deviation(liner, roof, 6000);          // the liner vs the roof it was cast on
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -43,6 +45,17 @@ std::optional<double> first_hit_mm(const TriangleSet& roof, const glm::dvec3& o,
 /// The seed's first strategy, by brute force: every point beyond its nearest triangle moves to
 /// the closest point of that triangle (parallel projection). Returns how many moved.
 std::size_t project_onto_nearest(const TriangleSet& roof, std::span<glm::vec3> points);
+
+/// How far the liner strays from the roof it was cast on, in `samples` directions drawn
+/// uniformly over the band of the options' ranges (those the liner covers), against the
+/// brute-force first hit. A covered direction whose ray misses the roof (a triangle reaching
+/// over an edge) counts in over_edge.
+struct LinerDeviation {
+  double beyond_mm = 0.0;  ///< largest (liner radius - roof's): the liner behind the roof
+  double nearer_mm = 0.0;  ///< largest (roof's - liner radius): the liner in front of it
+  int compared = 0, over_edge = 0;
+};
+LinerDeviation liner_deviation(const Liner& liner, const TriangleSet& roof, int samples, std::uint64_t seed = 77);
 
 /// A tongue dorsum as a grid of points: the upper half of an ellipsoid (semi-axes 19 x 12 x
 /// 27 mm) centred at (0, -3, -35), `along` x `across` points. Move it with transformed().
