@@ -37,6 +37,10 @@ void check_range(const char* min_field, double min, const char* max_field, doubl
 }
 
 /// Distance along the ray to the triangle (Moller-Trumbore), or a negative value for no hit.
+/// Barycentric bounds are widened by kEdgeSlack so a ray through an edge shared by two
+/// triangles cannot slip between them by rounding (a spurious miss would open a hole in the
+/// liner's coverage).
+constexpr double kEdgeSlack = 1e-9;
 double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
                     const glm::dvec3& c) {
   const glm::dvec3 e1 = b - a, e2 = c - a;
@@ -46,10 +50,10 @@ double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& 
   const double inv = 1.0 / det;
   const glm::dvec3 tv = o - a;
   const double u = glm::dot(tv, pv) * inv;
-  if (u < 0.0 || u > 1.0) return -1.0;
+  if (u < -kEdgeSlack || u > 1.0 + kEdgeSlack) return -1.0;
   const glm::dvec3 qv = glm::cross(tv, e1);
   const double v = glm::dot(d, qv) * inv;
-  if (v < 0.0 || u + v > 1.0) return -1.0;
+  if (v < -kEdgeSlack || u + v > 1.0 + kEdgeSlack) return -1.0;
   const double t = glm::dot(e2, qv) * inv;
   return t > 1e-9 ? t : -1.0;
 }
@@ -131,21 +135,30 @@ std::vector<glm::dvec3> hit_points(const LinerGrid& g) {
 /// steep is a jump from one surface to another behind it (a ray slipping between two teeth),
 /// not a surface: bridging it would put the liner in mid-air, beyond the nearer surface.
 std::size_t mark_cover(LinerGrid& g, const std::vector<glm::dvec3>& hits, double max_grazing_rad) {
-  const double min_cos = max_grazing_rad >= 0.5 * std::numbers::pi ? -1.0 : std::cos(max_grazing_rad);  // 90: never
+  const bool never = max_grazing_rad >= 0.5 * std::numbers::pi;  // 90 degrees: every surface is seen
+  const double min_cos = std::cos(max_grazing_rad);
   std::size_t jumps = 0;
   g.cover.assign(static_cast<std::size_t>(g.nlon) * static_cast<std::size_t>(g.nlat), 0);
   auto hit = [&](int i, int j) { return hits[static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat + 1) + static_cast<std::size_t>(j)]; };
   auto surface = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
     if (g.radius(i0, j0) < 0.0f || g.radius(i1, j1) < 0.0f || g.radius(i2, j2) < 0.0f) return false;
+    if (never) return true;
     const glm::dvec3 a = hit(i0, j0), b = hit(i1, j1), c = hit(i2, j2);
     const glm::dvec3 n = glm::cross(b - a, c - a);
     const double n_len = glm::length(n);
-    // Rays meeting at the pole span a sliver of no area: no evidence of a jump.
-    if (n_len <= 1e-12 * (glm::dot(b - a, b - a) + glm::dot(c - a, c - a))) return true;
     const glm::dvec3 ray = glm::normalize((a + b + c) / 3.0 - g.origin);
-    if (std::abs(glm::dot(n, ray)) >= min_cos * n_len) return true;
-    ++jumps;
-    return false;
+    bool seen = std::abs(glm::dot(n, ray)) >= min_cos * n_len;
+    if (n_len <= 1e-9 * (glm::dot(b - a, b - a) + glm::dot(c - a, c - a))) {
+      // Two rays meeting at the pole: the hits span a segment, not a triangle. It is a jump when
+      // no plane through it faces the ray within max_grazing, i.e. it runs nearly along the ray.
+      glm::dvec3 e = b - a;
+      if (glm::dot(c - a, c - a) > glm::dot(e, e)) e = c - a;
+      if (glm::dot(c - b, c - b) > glm::dot(e, e)) e = c - b;
+      const double e_len = glm::length(e);
+      seen = e_len == 0.0 || std::abs(glm::dot(e, ray)) <= std::sin(max_grazing_rad) * e_len;
+    }
+    if (!seen) ++jumps;
+    return seen;
   };
   for (int i = 0; i < g.nlon; ++i)
     for (int j = 0; j < g.nlat; ++j) {

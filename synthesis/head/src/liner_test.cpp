@@ -213,7 +213,8 @@ TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
 // A roof with a jump: a front plate at y = 15 and, behind the line straight above O, a back
 // plate at y = 20 (no riser between them). Liner cells across the line would bridge 5 mm of
 // air; taken for a jump (max_grazing_deg) they are left uncovered, and no corrected point ends
-// beyond the roof. With jumps bridged (90 degrees), corrections land in mid-air.
+// beyond the roof. With jumps bridged (90 degrees), corrections land in mid-air. The step runs
+// straight above O, through the pole where two rays of each top triangle meet.
 TEST(Liner, JumpsBetweenSurfacesAreNotBridged) {
   const glm::vec3 o(0.0f, 5.0f, -35.0f);
   TriangleSet step;
