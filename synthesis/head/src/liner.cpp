@@ -235,7 +235,7 @@ std::size_t Liner::correct(std::span<glm::vec3> points) const {
     double r;
     if (!g.radius_at(v, r)) continue;
     const double dist = std::sqrt(d2);
-    if (cls != VoxelClass::Outside && !(dist > r)) continue;  // Outside: beyond by construction
+    if (cls != VoxelClass::Outside && !(dist > r + kContactTolerance_mm)) continue;  // Outside: beyond by construction
     p = glm::vec3(g.origin + v * (r / dist));
     ++moved;
   }

@@ -28,6 +28,12 @@ inline double liner_atan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
+/// A point counts as beyond the liner when farther from O than the liner by more than this: a
+/// corrected point, rounded to float, may land a float step (under 4e-6 mm at the mouth's
+/// coordinates, below 64 mm) beyond the liner, and
+/// must not count as colliding again (correct() is idempotent).
+inline constexpr double kContactTolerance_mm = 1e-5;
+
 /// The angular grid of rays about O and the liner's radius along each ray (< 0: missed).
 struct LinerGrid {
   glm::dvec3 origin;

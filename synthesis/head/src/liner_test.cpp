@@ -37,6 +37,8 @@ PassResult check_pass(const std::vector<glm::vec3>& points) {
   PassResult res;
   res.moved = liner(true).correct(on);
   EXPECT_EQ(liner(false).correct(off), res.moved);
+  std::vector<glm::vec3> again = on;  // corrected points are on the liner, not beyond it
+  EXPECT_EQ(liner(true).correct(again), 0u);
   for (std::size_t k = 0; k < points.size(); ++k) {
     EXPECT_TRUE(same_bits(on[k], off[k])) << "point " << k;
     if (same_bits(on[k], points[k])) continue;

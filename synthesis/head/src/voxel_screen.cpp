@@ -146,7 +146,7 @@ Liner::VoxelClass classify(const LinerGrid& g, const CellBounds& cb, const glm::
     }
   }
   if (dmax + kRadiusMargin_mm <= f.rmin) return Liner::VoxelClass::Inside;
-  if (f.all_covered && dmin - kRadiusMargin_mm > f.rmax) return Liner::VoxelClass::Outside;
+  if (f.all_covered && dmin - kRadiusMargin_mm > f.rmax + kContactTolerance_mm) return Liner::VoxelClass::Outside;
   return Liner::VoxelClass::Borderline;
 }
 

@@ -90,8 +90,9 @@ class Liner {
   Liner(Liner&&) noexcept;
   Liner& operator=(Liner&&) noexcept;
 
-  /// Moves every point beyond the liner onto it along the line towards O; returns how many
-  /// moved. Points not beyond the liner are not written (bit-identical).
+  /// Moves every point beyond the liner (by more than 1e-5 mm, so a corrected point rounded to
+  /// float does not count again: a second pass moves nothing) onto it along the line towards
+  /// O; returns how many moved. Points not beyond the liner are not written (bit-identical).
   std::size_t correct(std::span<glm::vec3> points) const;
 
   /// The liner's distance from O in the direction of `point` (not normalised), if covered.
