@@ -15,23 +15,22 @@ namespace vl::head {
 
 /// atan2 from the polynomial of Abramowitz & Stegun 4.4.49 (atan t for 0 <= t <= 1, error at
 /// most 2e-8 rad, i.e. under 1e-6 mm at the liner's distances) after reducing to the first
-/// octant; about 4x cheaper than std::atan2 and the one angle function of the lookup.
+/// octant; cheaper than std::atan2, and the one angle function of the lookup.
 inline double liner_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
-  const double big = std::max(ax, ay);
-  if (big == 0.0) return 0.0;
-  const double t = std::min(ax, ay) / big, t2 = t * t;
+  const double t = std::min(ax, ay) / std::max(std::max(ax, ay), 1e-300), t2 = t * t;  // (0, 0) -> 0
   double r = t * (1.0 + t2 * (-0.3333314528 + t2 * (0.1999355085 + t2 * (-0.1420889944 + t2 * (0.1065626393 +
                  t2 * (-0.0752896400 + t2 * (0.0429096138 + t2 * (-0.0161657367 + t2 * 0.0028662257))))))));
-  if (ay > ax) r = 0.5 * std::numbers::pi - r;
-  if (x < 0.0) r = std::numbers::pi - r;
-  return y < 0.0 ? -r : r;
+  // Selects, not branches: directions of a point cloud change octant unpredictably.
+  r = ay > ax ? 0.5 * std::numbers::pi - r : r;
+  r = x < 0.0 ? std::numbers::pi - r : r;
+  return std::copysign(r, y);
 }
 
 /// A point counts as beyond the liner when farther from O than the liner by more than this: a
 /// corrected point, rounded to float, may land a float step (under 4e-6 mm at the mouth's
-/// coordinates, below 64 mm) beyond the liner, and
-/// must not count as colliding again (correct() is idempotent).
+/// coordinates, below 64 mm) beyond the liner, and must not count as colliding again
+/// (correct() is idempotent).
 inline constexpr double kContactTolerance_mm = 1e-5;
 
 /// The angular grid of rays about O and the liner's radius along each ray (< 0: missed).
