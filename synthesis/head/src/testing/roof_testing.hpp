@@ -19,9 +19,9 @@
 
 namespace vl::head::testing {
 
-/// A palate vault and a wall of upper teeth in the head's frame (mm; +x right, +y up, +z
+/// A palate vault and a wall of upper teeth in the head's frame (mm; +x to the viewer's right, +y up, +z
 /// forward). Vault: a height field over the inside of the dental arch, y = 9 at its rim (the
-/// gum line, on z = -14 - 0.09 x^2) rising to y = 20 along the midline behind z = -30, open at
+/// gum line, on z = -14 - 0.09 x^2) rising to y = 20 along the midline behind z = -32, open at
 /// the back (the hard palate's junction with the velum, z = -57); about 44 mm wide and 43 mm
 /// long. Teeth: the arch's lingual wall hanging from the rim down to the incisal edges (y = 0
 /// at the incisors, 2.5 at the molars), one smooth bulge per tooth (7 per side, widths of the

@@ -14,9 +14,10 @@
 // a voxel nearer O than the liner everywhere is skipped without any trigonometry, one beyond
 // the liner everywhere is corrected without the comparison. The screen changes no result.
 //
-// Frame: the head's (millimetres; +x right, +y up, +z forward). Longitude is measured about +y
-// from +z towards +x (-180..180 degrees; 0 straight forward, +90 towards +x, +-180 straight back);
-// latitude is the elevation above the x-z plane (-90..90, +90 straight up).
+// Frame: the head's (millimetres; +x to the viewer's right facing the head, +y up, +z out of
+// the face). Longitude is measured about +y from +z towards +x (-180..180 degrees; 0 straight
+// forward, +90 towards +x, +-180 straight back); latitude is the elevation above the x-z plane
+// (-90..90, +90 straight up).
 //
 // Liner radius between rays: linear in (longitude, latitude) over each cell's two triangles,
 // the cell (i, j) split along its diagonal from corner (i, j) to (i+1, j+1); exact on the rays.
@@ -30,7 +31,6 @@
 //   vl::head::Liner liner(roof, options);            // roof: the palate + teeth triangles
 //   std::size_t moved = liner.correct(tongue_points); // points beyond the roof pulled onto it
 #pragma once
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
