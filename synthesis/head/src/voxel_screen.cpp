@@ -10,8 +10,9 @@
 //                     the cone reaches: q is never beyond the liner (uncovered directions are
 //                     never corrected either);
 //   Outside (not ok): every triangle the cone reaches is covered, the cone lies inside the
-//                     angular ranges, and the nearest distance > the largest corner radius: q
-//                     is beyond the liner in whatever direction it has;
+//                     angular ranges, and the nearest distance > the largest corner radius
+//                     (plus the contact tolerance): q is beyond the liner in whatever
+//                     direction it has;
 //   Borderline:       the rest.
 // Bounds are widened (the box by 1/1000 of a voxel, the cone by 1e-6 rad, the radii by 1e-4 mm)
 // so float rounding in locating a point or in its distance cannot contradict the class: the
