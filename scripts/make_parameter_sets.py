@@ -9,7 +9,8 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   lips (lower lip raised against the upper, jaw nearly closed), /f v/ tuck the lower lip under
   the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~14 deg,
   about 15 mm between the incisal edges, dominant alpha 2.5; the upper lip rises 3 mm), /th dh/ put
-  the tongue tip between the teeth, /l/ raises
+  the tongue tip between the teeth, /m n ng/ lower the velum (velum_opening 1, every oral
+  sound 0, rest 0.3), /l/ raises
   the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
   6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
@@ -50,6 +51,10 @@ PARAMETERS = [  # name, min, max, neutral, unit
     ("tongue_tip_advance", -6.0, 14.0, 0.0, "mm"),
     ("tongue_body_height", -4.0, 12.0, 0.0, "mm"),
     ("tongue_body_advance", -8.0, 8.0, 0.0, "mm"),
+    # Neutral 0.3: at rest the speaker breathes through the nose, the velum partly lowered
+    # (docs/architecture.md, "Hard palate and velum"); "sil" keeps it. Every speech sound sets
+    # its own target (VELUM below), so the rest value shows only in pauses.
+    ("velum_opening", 0.0, 1.0, 0.3, "fraction"),
 ]
 
 # /p b m/ take 2 deg (teeth just apart): their lower_lip_raise of 4 mm overshoots the 3 mm at
@@ -103,6 +108,11 @@ TARGETS = {
                             "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0},
 }
 TARGETS["jaw_rotation"] = JAW
+# The velum is lowered (port open) for the nasals and raised (closed) for every oral sound.
+TARGETS["velum_opening"] = {ph: (1.0 if ph in ("m", "n", "ng") else 0.0) for ph in [
+    "aa", "ae", "ah", "ao", "aw", "ay", "b", "ch", "d", "dh", "eh", "er", "ey", "f", "g", "hh", "ih",
+    "iy", "jh", "k", "l", "m", "n", "ng", "ow", "oy", "p", "r", "s", "sh", "t", "th", "uh", "uw", "v",
+    "w", "y", "z", "zh"]}
 
 # Diphthong offglides: the second target of the moving vowel, per parameter (the onset is the
 # phoneme's ordinary row above). Every diphthong's onset peaks at 30 % of the segment and its
@@ -151,6 +161,12 @@ DOMINANCE = [
     (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
     (["t", "d", "n", "l", "s", "z"], ["tongue_tip_height"], 3.0),
     (["k", "g", "ng"], ["tongue_body_height"], 3.0),
+    # Velum: obstruents need a sealed port to build up oral pressure (strongly oral); vowels,
+    # glides, liquids and /hh/ are only weakly specified, so a following nasal's lowering is
+    # anticipated through them (anticipatory nasalisation of English vowels before nasals).
+    (["p", "b", "t", "d", "k", "g", "f", "v", "th", "dh", "s", "z", "sh", "zh", "ch", "jh"], ["velum_opening"], 2.0),
+    (["aa", "ae", "ah", "ao", "aw", "ay", "eh", "er", "ey", "ih", "iy", "ow", "oy", "uh", "uw", "w",
+      "y", "l", "r", "hh"], ["velum_opening"], 0.5),
 ]
 # Rounded vowels anticipate over weak consonants (seed Figure 1): a slower anticipatory rate.
 ANTICIPATORY = [(["uw", "w", "ow", "oy"], ["lip_protrusion", "lip_rounding", "mouth_width"], 10.0)]

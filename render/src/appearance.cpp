@@ -14,6 +14,8 @@ Appearance default_appearance() {
   a.material(Material::Iris) = {{0.33f, 0.22f, 0.14f}, 0.6f, 80.0f};
   a.material(Material::Pupil) = {{0.03f, 0.03f, 0.03f}, 0.8f, 100.0f};
   a.material(Material::Gums) = {{0.78f, 0.42f, 0.45f}, 0.3f, 40.0f};
+  // Hard palate and velum: oral mucosa, a paler, pinker red than the tongue, moist.
+  a.material(Material::Palate) = {{0.85f, 0.52f, 0.54f}, 0.3f, 35.0f};
   a.key = {{-0.45f, 0.55f, 0.70f}, {0.95f, 0.93f, 0.88f}};   // upper left, warm
   a.fill = {{0.65f, 0.05f, 0.75f}, {0.30f, 0.32f, 0.36f}};   // right, cool and dim
   a.ambient = {0.14f, 0.14f, 0.16f};

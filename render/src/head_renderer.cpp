@@ -159,7 +159,7 @@ void check_mesh(const head::HeadMesh& mesh) {
 
 bool is_interior(head::Material m) {
   return m == head::Material::Teeth || m == head::Material::Tongue || m == head::Material::Cavity ||
-         m == head::Material::Gums;
+         m == head::Material::Gums || m == head::Material::Palate;
 }
 
 }  // namespace

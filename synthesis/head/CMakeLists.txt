@@ -4,6 +4,7 @@ add_library(vl_head
   src/sculpt.cpp
   src/skin.cpp
   src/parts.cpp
+  src/palate.cpp
   src/fields.cpp
   src/head.cpp
   src/vertex_subset.cpp)

@@ -43,7 +43,22 @@ void build_teeth(Builder& b, Head::Impl& impl);   // parts.cpp
 void build_gums(Builder& b, Head::Impl& impl);    // parts.cpp
 void build_tongue(Builder& b, Head::Impl& impl);  // parts.cpp
 void build_eyes(Builder& b, Head::Impl& impl);    // parts.cpp
+void build_palate(Builder& b, Head::Impl& impl);  // palate.cpp: hard palate, then the velum
 void build_fields(Head::Impl& impl);              // fields.cpp: parameter weights and vectors
+
+/// One cross-section of a gum band (parts.cpp) at arc length s along its arch (s < 0: the
+/// head's right side, x < 0): the band's centre, the arch's tangent (pointing away from the
+/// midline) and outward (labial) directions, and the band's elliptical half-axes.
+struct GumStation {
+  glm::dvec3 centre{0.0}, tangent{0.0}, outward{0.0};
+  double half_width_mm = 0.0, half_height_mm = 0.0;
+};
+GumStation gum_station(bool upper, double s_mm);
+/// Incisal / occlusal edge centre of upper tooth k (0 = central incisor .. 5 = first molar,
+/// 6 = second molar) on the head's left side (x > 0).
+glm::dvec3 upper_tooth_edge_mm(int k);
+/// |s| of a gum band's last station (1 mm short of the last molar's distal face).
+double gum_band_end_mm(bool upper);
 
 /// z of the mouth's arch at x (the lips follow the dental arch; corners ~8 mm behind).
 double mouth_arch_z(double x_mm);

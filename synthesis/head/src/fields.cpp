@@ -4,8 +4,10 @@
 // Mechanisms (seed sections 1-2): translation with smooth falloff (jaw_thrust, mouth_width,
 // upper/lower_lip_raise, tongue), patch morph = per-vertex coefficient vectors (lip_protrusion,
 // lip_rounding, lip_retraction, lower_lip_tuck, lower_lip_roll, cheek_hollow, philtrum_indent),
-// and rotation about the jaw pivot (jaw_rotation). All falloffs have compact support, so the
-// skull (skin with y >= 55 mm or z <= -100 mm) and the eyes and upper teeth get no terms at all.
+// and rotation about the jaw pivot (jaw_rotation); velum_opening is a patch morph between the
+// velum's raised and lowered shapes (palate.cpp). All falloffs have compact support, so the
+// skull (skin with y >= 55 mm or z <= -100 mm), the eyes, the upper teeth and gums and the hard
+// palate get no terms at all.
 #include <algorithm>
 #include <cmath>
 
@@ -100,7 +102,15 @@ void build_fields(Head::Impl& impl) {
       add(Param::TongueBodyAdvance, dvec3(0, 0, body));
       continue;
     }
-    if (v.part != Part::Skin) continue;
+    if (v.part == Part::Velum) {
+      // Patch morph (seed section 4.1, Figure 4): the lowered shape minus the raised one, so
+      // velum_opening 0 is the raised velum (port closed) and 1 the lowered (port open). The
+      // junction ring is the same in both shapes: no entry, it never moves.
+      const std::uint32_t k = i - impl.part_vertices[static_cast<std::size_t>(Part::Velum)].begin;
+      add(Param::VelumOpening, dvec3(impl.velum_lowered_mm[k]) - p);
+      continue;
+    }
+    if (v.part != Part::Skin) continue;  // upper teeth and gums, eyes, hard palate: the skull
 
     const double phi = v.phi;
     const double lo = v.column >= 0 ? lower_side_weight(phi) : 0.5;

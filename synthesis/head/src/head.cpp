@@ -1,4 +1,4 @@
-// vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes) with OpenMesh, computes the
+// vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes, palate, velum) with OpenMesh, computes the
 // parameter fields once, and deforms per frame in one linear pass over the vertices followed
 // by the lip contact clamp (over the ~800 lip vertices near the midline) and the normals.
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "builder.hpp"
+#include "palate.hpp"
 #include <glm/common.hpp>
 
 #include "visemelab/common/error.hpp"
@@ -175,6 +176,7 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
   build_gums(b, im);
   build_tongue(b, im);
   build_eyes(b, im);
+  build_palate(b, im);
   im.base = b.flatten();
   im.info = std::move(b.info);
   // Triangle ranges per part follow from the vertex ranges (faces were added part by part).
@@ -187,6 +189,7 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
     im.part_triangles[part] = Range{first, tri};
   }
   build_fields(im);
+  im.build_roof();
   im.build_lip_contact();
   im.deform_params(im.to_params(im.neutral_values), im.neutral);
   measure_landmarks(im);
@@ -207,6 +210,9 @@ glm::vec3 Head::eye_centre_mm(bool right) const { return impl_->anatomy.eye_cent
 glm::vec3 Head::chin_mm() const { return impl_->anatomy.chin_mm; }
 glm::vec3 Head::nose_tip_mm() const { return impl_->anatomy.nose_tip_mm; }
 glm::vec3 Head::brow_mm() const { return impl_->anatomy.brow_mm; }
+const TriangleSet& Head::roof_surface() const { return impl_->roof; }
+glm::vec3 Head::palate_point_mm(double along, double across) const { return glm::vec3(palate_shape().oral(along, across)); }
+glm::vec3 Head::palate_normal(double along, double across) const { return glm::vec3(palate_shape().oral_normal(along, across)); }
 glm::vec3 Head::bounds_min_mm() const { return impl_->anatomy.bounds_min_mm; }
 glm::vec3 Head::bounds_max_mm() const { return impl_->anatomy.bounds_max_mm; }
 

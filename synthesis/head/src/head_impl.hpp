@@ -24,13 +24,13 @@ namespace vl::head {
 enum class Param : std::uint8_t {
   JawRotation, JawThrust, MouthWidth, LipProtrusion, LipRounding, LipRetraction, UpperLipRaise,
   LowerLipRaise, LowerLipTuck, LowerLipRoll, CheekHollow, PhiltrumIndent, TongueTipHeight,
-  TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, Count
+  TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, VelumOpening, Count
 };
 inline constexpr std::size_t kParamCount = static_cast<std::size_t>(Param::Count);
 std::string_view param_name(Param p);
 
 /// Parts in build order (the mesh holds them as consecutive vertex and triangle ranges).
-enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Count };
+enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Palate, Velum, Count };
 inline constexpr std::size_t kPartCount = static_cast<std::size_t>(Part::Count);
 
 /// Where a skin vertex lies along its column (from the cavity pole out to the back pole).
@@ -98,6 +98,14 @@ struct Head::Impl {
   std::vector<float> lip_contact_weight;   ///< per column: 1 near the midline, fading to the corners
   std::uint32_t lip_contact_stride = 0;
 
+  // Palate and velum (palate.cpp). The palate's grid: vertex `first` is the front pole, then
+  // `rings` rings of `columns` vertices (the first `oral_columns` of each on the oral surface),
+  // then the back pole.
+  struct PalateGrid { std::uint32_t first = 0; int rings = 0, columns = 0, oral_columns = 0; };
+  PalateGrid palate_grid;
+  std::vector<glm::vec3> velum_lowered_mm;  ///< per velum vertex: its position at velum_opening 1
+  TriangleSet roof;                         ///< Head::roof_surface(), built once
+
   std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
   std::vector<double> neutral_values;     ///< set order
 
@@ -118,6 +126,8 @@ struct Head::Impl {
   /// Deforms with values indexed by Param (not set order).
   void deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const;
   std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
+  /// Collects roof (Head::roof_surface) from the sculpt (palate.cpp).
+  void build_roof();
   /// Pairs the lip columns for apply_lip_contact (after the skin is built).
   void build_lip_contact();
   /// Moves every lower-lip vertex that rose above the upper lip's lower surface (in its

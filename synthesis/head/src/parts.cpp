@@ -161,65 +161,86 @@ void build_teeth(Builder& b, Head::Impl& impl) {
   }
 }
 
+namespace {
+
+// Tooth dimensions at arc length s along an arch: linear between tooth centres.
+ToothSpec spec_at(const ToothSpec* specs, double s) {
+  double start = 0.0;
+  for (int k = 0; k < 7; ++k) {
+    const double centre = start + 0.5 * specs[k].width;
+    if (s <= centre || k == 6) {
+      if (k == 0 || s >= centre) return specs[k];
+      const ToothSpec& a = specs[k - 1];
+      const double ca = start - 0.5 * a.width, t = (s - ca) / (centre - ca);
+      ToothSpec m = a;
+      m.height = a.height + t * (specs[k].height - a.height);
+      m.thickness = a.thickness + t * (specs[k].thickness - a.thickness);
+      m.tilt = a.tilt + t * (specs[k].tilt - a.tilt);
+      m.edge_y = a.edge_y + t * (specs[k].edge_y - a.edge_y);
+      return m;
+    }
+    start += specs[k].width;
+  }
+  return specs[6];
+}
+
+}  // namespace
+
+glm::dvec3 upper_tooth_edge_mm(int k) {
+  double s = 0.0;
+  for (int j = 0; j < k; ++j) s += kUpper[j].width;
+  double x, z;
+  dvec3 tan, out;
+  kUpperArch.at(s + 0.5 * kUpper[k].width, x, z, tan, out);
+  return dvec3(x, kUpper[k].edge_y, z);
+}
+
+double gum_band_end_mm(bool upper) {
+  const ToothSpec* specs = upper ? kUpper : kLower;
+  double total = 0.0;
+  for (int k = 0; k < 7; ++k) total += specs[k].width;
+  return total - 1.0;
+}
+
+GumStation gum_station(bool upper, double s) {
+  const ToothSpec* specs = upper ? kUpper : kLower;
+  const Arch& arch = upper ? kUpperArch : kLowerArch;
+  const dvec3 up(0, upper ? 1 : -1, 0);
+  GumStation g;
+  double x, z;
+  arch.at(std::abs(s), x, z, g.tangent, g.outward);
+  if (s < 0) { x = -x; g.tangent.z = -g.tangent.z; g.outward.x = -g.outward.x; g.tangent = -g.tangent; }
+  const ToothSpec t = spec_at(specs, std::abs(s));
+  const double h = t.height + 1.0;  // band centre 1 mm beyond the crown's neck
+  g.centre = dvec3(x, t.edge_y, z) + up * h - g.outward * (t.tilt * h);
+  g.half_width_mm = 0.5 * t.thickness * 0.9 + 0.6;
+  g.half_height_mm = 3.0;
+  return g;
+}
+
 void build_gums(Builder& b, Head::Impl& impl) {
   // A closed band along each arch over the necks of the teeth: elliptical cross-sections
   // (0.6 mm proud of the crown's labial face, 6 mm high) from the last molar on one side to the
   // last molar on the other, capped at both ends.
   for (int jaw = 0; jaw < 2; ++jaw) {
     const bool is_upper = jaw == 0;
-    const ToothSpec* specs = is_upper ? kUpper : kLower;
-    const Arch& arch = is_upper ? kUpperArch : kLowerArch;
-    double total = 0.0;
-    for (int k = 0; k < 7; ++k) total += specs[k].width;
-    auto spec_at = [&](double s) {  // linear between tooth centres
-      double start = 0.0;
-      for (int k = 0; k < 7; ++k) {
-        const double centre = start + 0.5 * specs[k].width;
-        if (s <= centre || k == 6) {
-          if (k == 0 || s >= centre) return specs[k];
-          const ToothSpec& a = specs[k - 1];
-          const double ca = start - 0.5 * a.width, t = (s - ca) / (centre - ca);
-          ToothSpec m = a;
-          m.height = a.height + t * (specs[k].height - a.height);
-          m.thickness = a.thickness + t * (specs[k].thickness - a.thickness);
-          m.tilt = a.tilt + t * (specs[k].tilt - a.tilt);
-          m.edge_y = a.edge_y + t * (specs[k].edge_y - a.edge_y);
-          return m;
-        }
-        start += specs[k].width;
-      }
-      return specs[6];
-    };
     const int stations = 70, cols = 14;
     const dvec3 up(0, is_upper ? 1 : -1, 0);
     Builder::Grid g;
-    auto station = [&](double s, dvec3& centre, dvec3& tangent, dvec3& out, ToothSpec& t) {
-      double x, z;
-      arch.at(std::abs(s), x, z, tangent, out);
-      if (s < 0) { x = -x; tangent.z = -tangent.z; out.x = -out.x; tangent = -tangent; }
-      t = spec_at(std::abs(s));
-      const double h = t.height + 1.0;  // band centre 1 mm beyond the crown's neck
-      centre = dvec3(x, t.edge_y, z) + up * h - out * (t.tilt * h);
-    };
-    const double end = total - 1.0;
+    const double end = gum_band_end_mm(is_upper);
     for (int r = 0; r < stations; ++r) {
       const double s = -end + 2.0 * end * r / (stations - 1);
-      dvec3 c, tan, out;
-      ToothSpec t;
-      station(s, c, tan, out, t);
+      const GumStation st = gum_station(is_upper, s);
       std::vector<dvec3> ring;
       for (int k = 0; k < cols; ++k) {
         const double a = 2.0 * kPi * k / cols;
-        ring.push_back(c + out * ((0.5 * t.thickness * 0.9 + 0.6) * std::cos(a)) + up * (3.0 * std::sin(a)));
+        ring.push_back(st.centre + st.outward * (st.half_width_mm * std::cos(a)) + up * (st.half_height_mm * std::sin(a)));
       }
       g.rings.push_back(std::move(ring));
     }
-    dvec3 c, tan, out;
-    ToothSpec t;
-    station(-end, c, tan, out, t);
-    g.pole0 = c + tan * 1.5;  // tangent points away from the midline on both sides
-    station(end, c, tan, out, t);
-    g.pole1 = c + tan * 1.5;
+    const GumStation first = gum_station(is_upper, -end), last = gum_station(is_upper, end);
+    g.pole0 = first.centre + first.tangent * 1.5;  // tangent points away from the midline on both sides
+    g.pole1 = last.centre + last.tangent * 1.5;
     VertexInfo vi;
     vi.part = is_upper ? Part::UpperGums : Part::LowerGums;
     impl.part_vertices[static_cast<std::size_t>(vi.part)] =

@@ -4,7 +4,7 @@
 // Units follow the mechanism (seed sections 1-2; synthesis/head/src/fields.cpp): the jaw
 // rotates by `deg` about its pivot; translations (jaw thrust, mouth width, lip raising, lip
 // protrusion, tongue) move `mm`; patch morphs (rounding, retraction, tuck, roll, cheek hollow,
-// philtrum indent) blend a shape by a `fraction` (0 = rest, 1 = full shape). The parameter-set
+// philtrum indent, velum opening) blend a shape by a `fraction` (0 = rest, 1 = full shape). The parameter-set
 // loader refuses a set that declares another unit for one of these (e.g. `rad` for
 // jaw_rotation: the head would turn it by the wrong factor); the head takes its names from here.
 //
@@ -20,7 +20,7 @@ struct HeadParameter {
   std::string_view unit;  ///< "deg", "mm" or "fraction"
 };
 
-inline constexpr std::array<HeadParameter, 16> kHeadParameters{{
+inline constexpr std::array<HeadParameter, 17> kHeadParameters{{
     {"jaw_rotation", "deg"},
     {"jaw_thrust", "mm"},
     {"mouth_width", "mm"},
@@ -37,6 +37,9 @@ inline constexpr std::array<HeadParameter, 16> kHeadParameters{{
     {"tongue_tip_advance", "mm"},
     {"tongue_body_height", "mm"},
     {"tongue_body_advance", "mm"},
+    // Velum (soft palate): 0 = raised against the pharyngeal wall (velopharyngeal port closed,
+    // oral sounds), 1 = lowered (port open, nasals); a patch morph between the two shapes.
+    {"velum_opening", "fraction"},
 }};
 
 /// The head's parameter of this name, or nullptr.

@@ -1,5 +1,5 @@
 // The canonical talking head: a procedurally modelled mesh (skin, lips, teeth, tongue, eyes,
-// mouth cavity) in millimetres, moved by the control parameters of a parameter set.
+// mouth cavity, hard palate and velum) in millimetres, moved by the control parameters of a parameter set.
 //
 // Coordinates: millimetres; +x to the viewer's right when facing the head, +y up, +z out of the
 // face towards the viewer; origin at the midline point where the lips meet at rest.
@@ -8,7 +8,7 @@
 // jaw pivot axis with smooth weights (jaw_rotation; lower teeth and tongue follow), translation
 // with smooth falloff (lip raising, jaw thrust, mouth width), or per-vertex coefficient vectors
 // scaled by the value (patch morph: rounding, retraction, protrusion, tuck, roll, cheek hollow,
-// philtrum indent). Weights and vectors are computed once in the constructor; deform() is one
+// philtrum indent, velum opening). Weights and vectors are computed once in the constructor; deform() is one
 // linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
 // interpenetrate) moves any lower-lip vertex that rose above the upper lip down onto it, so
 // /p b m/ targets may overshoot into a press and still close without passing through.
@@ -37,7 +37,7 @@
 
 namespace vl::head {
 
-enum class Material : std::uint8_t { Skin, Lips, Teeth, Tongue, Cavity, EyeWhite, Iris, Pupil, Gums, Count };
+enum class Material : std::uint8_t { Skin, Lips, Teeth, Tongue, Cavity, EyeWhite, Iris, Pupil, Gums, Palate, Count };
 
 /// Indexed triangle mesh ready to draw: per-vertex position, normal and material.
 struct HeadMesh {
@@ -45,6 +45,14 @@ struct HeadMesh {
   std::vector<glm::vec3> normals;
   std::vector<Material> materials;          ///< per vertex
   std::vector<std::uint32_t> indices;       ///< 3 per triangle, counter-clockwise seen from outside
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+/// A fixed surface as an indexed triangle set: positions in head coordinates (mm), 3 indices per
+/// triangle, counter-clockwise seen from the side the surface faces (into the mouth).
+struct TriangleSet {
+  std::vector<glm::vec3> positions_mm;
+  std::vector<std::uint32_t> indices;
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
@@ -70,6 +78,20 @@ class Head {
   glm::vec3 chin_mm() const;       ///< menton: lowest midline point of the chin's front (z > -20 mm)
   glm::vec3 nose_tip_mm() const;   ///< most forward skin point
   glm::vec3 brow_mm() const;       ///< most forward midline skin point between the eyebrows
+  /// The roof of the mouth the tongue may touch, for collision handling and synthetic EPG (seed
+  /// section 4.3): the hard palate's oral surface, the lingual side of the upper gums, and the
+  /// lingual and occlusal/incisal faces of the upper teeth, all facing into the mouth. Fixed:
+  /// no parameter moves the palate, the upper gums or the upper teeth.
+  const TriangleSet& roof_surface() const;
+  /// A point of the hard palate's oral surface (the vault the tongue touches), for electrode
+  /// placement: `along` 0 just behind the upper central incisors (at the gum line) .. 1 at the
+  /// hard/soft palate junction, equal steps in z (the palate is 46 mm long); `across` -1 at the
+  /// gum line on the head's right (x < 0, the viewer's left) .. 0 on the midline .. 1 at the gum
+  /// line on its left. Values outside are clamped. The mesh's palate vertices lie on this surface.
+  glm::vec3 palate_point_mm(double along, double across) const;
+  /// Unit normal of the palate's oral surface at (along, across), pointing down into the mouth.
+  glm::vec3 palate_normal(double along, double across) const;
+
   /// Axis-aligned bounds of the neutral mesh (all parts).
   glm::vec3 bounds_min_mm() const;
   glm::vec3 bounds_max_mm() const;
