@@ -12,7 +12,8 @@ View view_from_name(const std::string& name) {
   if (name == "front") return View::Front;
   if (name == "three-quarter") return View::ThreeQuarter;
   if (name == "side") return View::Side;
-  throw OptionError("view", "unknown view '" + name + "' (front, three-quarter, side)");
+  if (name == "cutaway") return View::Cutaway;
+  throw OptionError("view", "unknown view '" + name + "' (front, three-quarter, side, cutaway)");
 }
 
 std::string view_name(View view) {
@@ -20,13 +21,37 @@ std::string view_name(View view) {
     case View::Front: return "front";
     case View::ThreeQuarter: return "three-quarter";
     case View::Side: return "side";
+    case View::Cutaway: return "cutaway";
   }
   return "front";
 }
 
-std::vector<std::string> view_names() { return {"front", "three-quarter", "side"}; }
+std::vector<std::string> view_names() { return {"front", "three-quarter", "side", "cutaway"}; }
+
+namespace {
+
+// The mid-sagittal cutaway: looking from +x at the plane x = 0, the mouth cavity framed from
+// in front of the lips to behind the velum (about 120 mm wide at 4:3).
+Camera cutaway_camera(const FaceLandmarks& marks, double aspect) {
+  const float half_height_mm = 45.0f, fov_deg = 18.0f;
+  const float distance_mm = half_height_mm / std::tan(glm::radians(0.5f * fov_deg));
+  const glm::vec3 target = marks.mouth_centre_mm + glm::vec3(0.0f, 2.0f, -42.0f);
+  Camera cam;
+  cam.position_mm = target + glm::vec3(distance_mm, 0.0f, 0.0f);
+  cam.view = glm::lookAt(cam.position_mm, target, glm::vec3(0.0f, 1.0f, 0.0f));
+  cam.projection = glm::perspective(glm::radians(fov_deg), static_cast<float>(aspect), 0.5f * distance_mm, distance_mm + 300.0f);
+  const glm::mat4 inverse = glm::inverse(cam.view);
+  cam.right = glm::vec3(inverse[0]);
+  cam.up = glm::vec3(inverse[1]);
+  cam.forward = -glm::vec3(inverse[2]);
+  cam.clip_plane_mm = glm::vec4(-1.0f, 0.0f, 0.0f, marks.mouth_centre_mm.x);  // keeps x <= the midline
+  return cam;
+}
+
+}  // namespace
 
 Camera make_camera(View view, const FaceLandmarks& marks, double aspect) {
+  if (view == View::Cutaway) return cutaway_camera(marks, aspect);
   // Framing in units of d, the mouth-to-eye height: the picture spans 3.6 d, from 1.15 d below
   // the mouth (chin and upper neck) to 1.45 d above the eyes (top of the skull), as a
   // lipreading video frames a head; the mouth sits 0.65 d below the centre (about 68% down).

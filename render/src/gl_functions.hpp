@@ -51,6 +51,7 @@ namespace vl::render::gl {
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                                   \
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv)                                   \
   X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                               \
+  X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                               \
   X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                               \
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                                 \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                     \

@@ -32,6 +32,7 @@ uniform vec3 u_fill_colour;
 uniform vec3 u_ambient;
 uniform vec3 u_mouth_mm;
 uniform float u_interior_depth_mm;
+uniform float u_occlusion;  // 1: interior darkens with depth behind the lips; 0: cutaway, lit as seen
 
 vec3 shade(vec3 n, vec3 v, vec3 l, vec3 colour, vec3 albedo, float ks, float shininess) {
   float diffuse = max(dot(n, l), 0.0);
@@ -48,17 +49,18 @@ vec3 lit(vec3 position_mm, vec3 n, vec3 albedo, vec3 surface, bool front_facing)
          + shade(n, v, u_key_dir, u_key_colour, albedo, surface.x, surface.y)
          + shade(n, v, u_fill_dir, u_fill_colour, albedo, surface.x, surface.y);
   float depth = max(u_mouth_mm.z - position_mm.z, 0.0);
-  c *= mix(1.0, clamp(1.0 - 0.85 * depth / u_interior_depth_mm, 0.15, 1.0), surface.z);
+  c *= mix(1.0, clamp(1.0 - 0.85 * depth / u_interior_depth_mm, 0.15, 1.0), surface.z * u_occlusion);
   return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2));
 }
 )";
 
 constexpr const char* kVertexShader = R"(
-const int kMaterials = 9;
+const int kMaterials = VL_MATERIALS;     // head::Material::Count, defined by compile()
 layout(location = 0) in vec3 a_position_mm;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in uint a_material;
 uniform mat4 u_view_projection;
+uniform vec4 u_clip_plane;              // keeps dot(plane, (p, 1)) >= 0 while GL_CLIP_DISTANCE0 is on
 uniform vec3 u_albedo[kMaterials];      // linear
 uniform float u_specular[kMaterials];
 uniform float u_shininess[kMaterials];
@@ -86,6 +88,7 @@ void main() {
   v_surface = surface;
 #endif
   gl_Position = u_view_projection * vec4(a_position_mm, 1.0);
+  gl_ClipDistance[0] = dot(u_clip_plane, vec4(a_position_mm, 1.0));
 }
 )";
 
@@ -111,9 +114,10 @@ void main() {
 
 GLuint compile(GLenum type, const char* body, bool per_vertex) {
   const GLuint shader = gl::CreateShader(type);
-  const char* sources[] = {"#version 330 core\n", per_vertex ? "#define VL_PER_VERTEX\n" : "",
+  const std::string materials = "#define VL_MATERIALS " + std::to_string(kMaterialCount) + "\n";
+  const char* sources[] = {"#version 330 core\n", materials.c_str(), per_vertex ? "#define VL_PER_VERTEX\n" : "",
                            type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
-  gl::ShaderSource(shader, 4, sources, nullptr);
+  gl::ShaderSource(shader, 5, sources, nullptr);
   gl::CompileShader(shader);
   GLint ok = 0;
   gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -265,6 +269,12 @@ void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const
   gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_dir"), 1, glm::value_ptr(fill));
   gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_colour"), 1, glm::value_ptr(appearance_.fill.colour));
   gl::Uniform3fv(gl::GetUniformLocation(program_, "u_mouth_mm"), 1, glm::value_ptr(mouth_mm_));
+  // Cutaway: the clip plane removes the near half; the inside is lit as it is seen, not darkened.
+  const bool cut = camera.clip_plane_mm.has_value();
+  if (cut) gl::Enable(GL_CLIP_DISTANCE0); else gl::Disable(GL_CLIP_DISTANCE0);
+  const glm::vec4 plane = cut ? *camera.clip_plane_mm : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  gl::Uniform4fv(gl::GetUniformLocation(program_, "u_clip_plane"), 1, glm::value_ptr(plane));
+  gl::Uniform1f(gl::GetUniformLocation(program_, "u_occlusion"), cut ? 0.0f : 1.0f);
 
   gl::BindVertexArray(vao_);
   gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);

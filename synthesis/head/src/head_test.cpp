@@ -14,6 +14,8 @@
 #include <glm/geometric.hpp>
 
 #include "head_impl.hpp"
+#include "builder.hpp"
+#include "palate.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
@@ -656,6 +658,211 @@ TEST(head_subset, every_vertex_at_once_equals_full_deform) {
 TEST(head_subset, unknown_vertex_is_out_of_range) {
   const auto n = static_cast<std::uint32_t>(head().neutral().positions_mm.size());
   EXPECT_THROW(VertexSubset(head(), {0, n}), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace vl::head
+
+namespace vl::head {
+namespace {
+
+// Hard palate and velum (seed section 4.1, Figures 3-4; dimensions in palate.hpp).
+
+std::vector<double> with_velum(double value) { return neutral_with("velum_opening", value); }
+
+TEST(head_palate, palate_and_velum_are_closed_and_outward_at_every_opening) {
+  for (double v : {0.0, 0.5, 1.0}) {
+    const HeadMesh m = deformed(with_velum(v));
+    for (Part p : {Part::Palate, Part::Velum}) {
+      const ClosedCheck c = check_closed(m, p);
+      EXPECT_TRUE(c.all_faces_added) << static_cast<int>(p) << " at " << v;
+      EXPECT_EQ(c.boundary_halfedges, 0u) << static_cast<int>(p) << " at " << v;  // every edge in two triangles
+      EXPECT_EQ(c.non_manifold_vertices, 0u) << static_cast<int>(p);
+      EXPECT_EQ(c.euler, 2);
+      EXPECT_GT(c.volume, 0.0) << static_cast<int>(p) << " at " << v;  // outward normals
+    }
+  }
+  for (std::uint32_t i = part(Part::Palate).begin; i < part(Part::Velum).end; ++i)
+    EXPECT_EQ(head().neutral().materials[i], Material::Palate);
+}
+
+TEST(head_palate, dimensions_are_typical_adult_values) {
+  const Head& h = head();
+  const PalateShape& s = palate_shape();
+  const double length = s.front_z() - s.junction_z();
+  const double at_molar = (s.front_z() - s.first_molar_z()) / length;
+  const double at_canine = (s.front_z() - upper_tooth_edge_mm(2).z) / length;
+  const float depth = h.palate_point_mm(at_molar, 0.0).y - static_cast<float>(s.occlusal_y());
+  const float molar_width = h.palate_point_mm(at_molar, 1.0).x - h.palate_point_mm(at_molar, -1.0).x;
+  const float canine_width = h.palate_point_mm(at_canine, 1.0).x - h.palate_point_mm(at_canine, -1.0).x;
+  std::printf("palate: length %.1f mm, depth at the first molars %.1f mm, width at the gum line: first molars %.1f mm, canines %.1f mm\n",
+              length, depth, molar_width, canine_width);
+  EXPECT_NEAR(length, 47.5, 2.5);       // 45-50 mm
+  EXPECT_GE(depth, 15.0f);              // 15-20 mm
+  EXPECT_LE(depth, 20.0f);
+  EXPECT_GE(molar_width, 28.0f);        // ~30-35 mm between the molars' lingual gum margins
+  EXPECT_LE(molar_width, 38.0f);
+  EXPECT_LT(canine_width, molar_width);
+  // The palate is wider than the velum hangs: the velum measured on the mesh.
+  const HeadMesh raised = deformed(with_velum(0.0));
+  float thick = 0.0f;
+  for (std::uint32_t a = part(Part::Velum).begin; a < part(Part::Velum).end; ++a)
+    for (std::uint32_t b = a; b < part(Part::Velum).end; ++b) {
+      const glm::vec3 p = raised.positions_mm[a], q = raised.positions_mm[b];
+      if (std::abs(p.x) < 0.5f && std::abs(q.x) < 0.5f) thick = std::max(thick, glm::distance(p, q) < 11.0f ? glm::distance(p, q) : 0.0f);
+    }
+  EXPECT_GE(thick, 8.0f);  // the velum is ~8-10 mm thick somewhere along its midline
+}
+
+TEST(head_palate, no_parameter_moves_the_palate_and_only_velum_opening_moves_the_velum) {
+  const HeadMesh& n = head().neutral();
+  const HeadMesh& base = head().impl().base;
+  for (const ParameterSpec& spec : baseline().parameters())
+    for (double value : {spec.min, spec.max}) {
+      const HeadMesh m = deformed(neutral_with(spec.name, value));
+      std::size_t palate_moved = 0, velum_moved = 0;
+      for (std::uint32_t i = part(Part::Palate).begin; i < part(Part::Palate).end; ++i) palate_moved += m.positions_mm[i] == base.positions_mm[i] ? 0 : 1;
+      for (std::uint32_t i = part(Part::Velum).begin; i < part(Part::Velum).end; ++i) velum_moved += m.positions_mm[i] == n.positions_mm[i] ? 0 : 1;
+      EXPECT_EQ(palate_moved, 0u) << spec.name << "=" << value;
+      if (spec.name != "velum_opening") {
+        EXPECT_EQ(velum_moved, 0u) << spec.name << "=" << value;
+      }
+    }
+  // velum_opening moves the uvula by centimetres: down when lowered.
+  const HeadMesh up = deformed(with_velum(0.0)), down = deformed(with_velum(1.0));
+  const std::uint32_t tip = part(Part::Velum).end - 1;  // the uvula's pole
+  std::printf("uvula tip raised (%.1f %.1f %.1f) lowered (%.1f %.1f %.1f)\n", up.positions_mm[tip].x, up.positions_mm[tip].y,
+              up.positions_mm[tip].z, down.positions_mm[tip].x, down.positions_mm[tip].y, down.positions_mm[tip].z);
+  EXPECT_GT(glm::distance(up.positions_mm[tip], down.positions_mm[tip]), 8.0f);
+  EXPECT_LT(down.positions_mm[tip].y, up.positions_mm[tip].y);
+  EXPECT_GT(down.positions_mm[tip].z, up.positions_mm[tip].z);  // raised: pulled back to the pharyngeal wall
+}
+
+TEST(head_palate, velum_junction_is_fixed_and_continuous_with_the_palate) {
+  const auto& g = head().impl().palate_grid;
+  const std::uint32_t palate_last = g.first + 1u + static_cast<std::uint32_t>((g.rings - 1) * g.columns);
+  const std::uint32_t velum_first = part(Part::Velum).begin + 1u;
+  for (double v : {0.0, 0.3, 0.5, 1.0}) {
+    const HeadMesh m = deformed(with_velum(v));
+    float worst = 0.0f;
+    for (int c = 0; c < g.columns; ++c) {
+      const glm::vec3 q = m.positions_mm[velum_first + static_cast<std::uint32_t>(c)];
+      EXPECT_EQ(q, head().impl().base.positions_mm[velum_first + static_cast<std::uint32_t>(c)]) << v;
+      float best = 1e9f;
+      for (int k = 0; k < g.columns; ++k) best = std::min(best, glm::distance(q, m.positions_mm[palate_last + static_cast<std::uint32_t>(k)]));
+      worst = std::max(worst, best);
+    }
+    EXPECT_LT(worst, 0.5f) << "velum_opening " << v;
+  }
+}
+
+TEST(head_palate, lies_above_the_neutral_tongue_and_inside_the_head) {
+  const HeadMesh& m = head().neutral();
+  const PalateShape& s = palate_shape();
+  const double length = s.front_z() - s.junction_z();
+  std::size_t under = 0;
+  float closest = 1e9f;
+  for (std::uint32_t i = part(Part::Tongue).begin; i < part(Part::Tongue).end; ++i) {
+    const glm::vec3 t = m.positions_mm[i];
+    if (t.z > s.front_z() || t.z < s.junction_z()) continue;
+    double half_width, rim_y;
+    s.rim(t.z, half_width, rim_y);
+    if (std::abs(t.x) >= half_width) continue;
+    ++under;
+    const glm::vec3 roof = head().palate_point_mm((s.front_z() - t.z) / length, t.x / half_width);
+    closest = std::min(closest, roof.y - t.y);
+  }
+  std::printf("neutral tongue: %zu vertices under the palate, closest %.1f mm below it\n", under, closest);
+  EXPECT_GT(under, 200u);
+  EXPECT_GT(closest, 0.0f);
+  for (double v : {0.0, 1.0}) {
+    const HeadMesh d = deformed(with_velum(v));
+    for (Part p : {Part::Palate, Part::Velum})
+      for (std::uint32_t i = part(p).begin; i < part(p).end; ++i)
+        EXPECT_LT(head_sdf(glm::dvec3(d.positions_mm[i])), 0.0) << static_cast<int>(p) << " vertex " << i << " at " << v;
+  }
+}
+
+TEST(head_palate, rim_sits_in_the_upper_gums) {
+  // Along the teeth, the palate's rim lies within 3 mm of the upper gum band, on its lingual side.
+  const HeadMesh& m = head().neutral();
+  const PalateShape& s = palate_shape();
+  const double length = s.front_z() - s.junction_z();
+  const double last_molar = (s.front_z() - upper_tooth_edge_mm(6).z) / length;
+  for (double along = 0.0; along <= last_molar; along += 0.05)
+    for (double across : {-1.0, 1.0}) {
+      const glm::vec3 rim = head().palate_point_mm(along, across);
+      float best = 1e9f;
+      for (std::uint32_t i = part(Part::UpperGums).begin; i < part(Part::UpperGums).end; ++i) best = std::min(best, glm::distance(rim, m.positions_mm[i]));
+      EXPECT_LT(best, 3.0f) << "along " << along << " across " << across;
+    }
+}
+
+TEST(head_palate, roof_surface_faces_into_the_mouth_and_never_moves) {
+  const TriangleSet& roof = head().roof_surface();
+  ASSERT_GT(roof.triangle_count(), 1000u);
+  const glm::vec3 inside(0.0f, -5.0f, -35.0f);
+  std::size_t facing = 0;
+  for (std::size_t t = 0; t < roof.triangle_count(); ++t) {
+    const glm::vec3 a = roof.positions_mm[roof.indices[3 * t]], b = roof.positions_mm[roof.indices[3 * t + 1]], c = roof.positions_mm[roof.indices[3 * t + 2]];
+    facing += glm::dot(face_normal(a, b, c), inside - (a + b + c) / 3.0f) > 0.0f ? 1 : 0;
+  }
+  // (The rest are the sides of teeth facing their neighbours.)
+  std::printf("roof: %zu triangles, %zu facing into the mouth\n", roof.triangle_count(), facing);
+  EXPECT_GT(facing, roof.triangle_count() * 88 / 100);
+  // Its points are vertices of the palate and upper teeth and gums, which no parameter moves.
+  const HeadMesh moved = deformed(targets(Phoneme::AA));
+  std::size_t found = 0;
+  for (const glm::vec3& p : roof.positions_mm)
+    for (Part part_ : {Part::Palate, Part::UpperTeeth, Part::UpperGums}) {
+      bool hit = false;
+      for (std::uint32_t i = part(part_).begin; i < part(part_).end && !hit; ++i) hit = moved.positions_mm[i] == p;
+      if (hit) { ++found; break; }
+    }
+  EXPECT_EQ(found, roof.positions_mm.size());
+  // The palate accessor: points down at the midline, starts behind the upper incisors.
+  EXPECT_LT(head().palate_normal(0.5, 0.0).y, -0.95f);
+  EXPECT_LT(head().palate_normal(0.5, 0.9).x, -0.3f);  // near the left rim (x > 0) the wall faces the midline
+  const glm::vec3 front = head().palate_point_mm(0.0, 0.0);
+  EXPECT_LT(front.z, head().impl().anatomy.upper_incisal_edge_mm.z);
+  EXPECT_GT(front.z, head().impl().anatomy.upper_incisal_edge_mm.z - 12.0f);
+}
+
+TEST(head_palate, sets_without_velum_opening_load_and_keep_the_velum_raised) {
+  nlohmann::ordered_json doc = baseline().to_json();
+  doc["parameters"].erase("velum_opening");
+  for (auto& [ph, entry] : doc["segments"].items()) {
+    entry.erase("velum_opening");
+    if (entry.contains("offglide")) entry["offglide"]["definitions"].erase("velum_opening");
+  }
+  const ParameterSet old = ParameterSet::from_json(doc, "old.json");
+  ASSERT_FALSE(old.index_of("velum_opening").has_value());
+  const Head h(old);
+  for (std::uint32_t i = part(Part::Velum).begin; i < part(Part::Velum).end; ++i)
+    ASSERT_EQ(h.neutral().positions_mm[i], h.impl().base.positions_mm[i]);  // velum_opening 0: raised
+}
+
+// Anticipatory nasalisation falls out of the dominance functions (Cohen & Massaro): vowels are
+// weakly specified for the velum (alpha 0.5), so the velum of "bean" is already lowering during
+// /iy/, well before /n/ begins, while the /b/ (strongly oral, alpha 2) keeps it raised.
+TEST(head_palate, bean_lowers_the_velum_during_the_vowel_before_n) {
+  const Segments segs = {{Phoneme::SIL, 0.0, 0.15}, {Phoneme::B, 0.15, 0.23}, {Phoneme::IY, 0.23, 0.43},
+                         {Phoneme::N, 0.43, 0.53}, {Phoneme::SIL, 0.53, 0.70}};
+  const std::vector<double> times{segs[1].centre_s(), 0.25, 0.33, 0.41, segs[3].centre_s()};
+  const Tracks tr = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), segs, times);
+  const std::size_t k = baseline().index_of("velum_opening").value();
+  std::printf("bean velum_opening: /b/ %.2f, /iy/ 10%% %.2f, 50%% %.2f, 90%% %.2f, /n/ %.2f\n", tr.value(0, k), tr.value(1, k),
+              tr.value(2, k), tr.value(3, k), tr.value(4, k));
+  EXPECT_LT(tr.value(0, k), 0.15);                   // raised for /b/
+  EXPECT_GT(tr.value(2, k), tr.value(1, k));         // rising through the vowel
+  EXPECT_GT(tr.value(3, k), tr.value(2, k));
+  EXPECT_GT(tr.value(3, k), 0.4);                    // well open before /n/ starts
+  EXPECT_GT(tr.value(4, k), 0.7);                    // lowered for /n/
+  // "bead" for contrast: no nasal, the velum stays raised through the vowel.
+  Segments bead = segs;
+  bead[3].phoneme = Phoneme::D;
+  const Tracks td = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), bead, times);
+  EXPECT_LT(td.value(3, k), 0.15);
 }
 
 }  // namespace

@@ -4,21 +4,26 @@
 // of the picture (about 68% of the way down) and a long lens (18° vertical field of view, like a
 // camera a couple of metres away). `three-quarter` turns the camera 35° and `side` 90° about the
 // head's vertical axis towards the head's left (+x), keeping the same framing distance.
+// `cutaway` is the mid-sagittal section (seed section 4.1, Figure 4; a textbook view of the
+// articulators): the head's left half (x > 0) is clipped away and the camera looks from +x at
+// the cut, framed on the mouth cavity from the lips to the velum; the inside is not darkened.
 //
 //   vl::render::FaceLandmarks marks{head.mouth_centre_mm(), head.eye_centre_mm(false), head.eye_centre_mm(true)};
 //   vl::render::Camera cam = vl::render::make_camera(vl::render::view_from_name("front"), marks, 640.0 / 480.0);
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace vl::render {
 
-enum class View { Front, ThreeQuarter, Side };
+enum class View { Front, ThreeQuarter, Side, Cutaway };
 
-/// "front", "three-quarter" or "side"; anything else is OptionError("view", ...).
+/// "front", "three-quarter", "side" or "cutaway"; anything else is OptionError("view", ...).
 View view_from_name(const std::string& name);
 std::string view_name(View view);
 std::vector<std::string> view_names();
@@ -35,6 +40,8 @@ struct Camera {
   glm::mat4 projection{1.0f};  ///< eye space -> clip space
   glm::vec3 position_mm{0.0f}; ///< eye point in head coordinates
   glm::vec3 right{1.0f, 0.0f, 0.0f}, up{0.0f, 1.0f, 0.0f}, forward{0.0f, 0.0f, -1.0f};  ///< world axes of the camera
+  /// Cutaway only: draw the points p with dot(plane, (p, 1)) >= 0 (head mm).
+  std::optional<glm::vec4> clip_plane_mm;
 };
 
 Camera make_camera(View view, const FaceLandmarks& marks, double aspect);
