@@ -805,11 +805,13 @@ TEST(head_palate, roof_surface_faces_into_the_mouth_and_never_moves) {
   std::size_t facing = 0;
   for (std::size_t t = 0; t < roof.triangle_count(); ++t) {
     const glm::vec3 a = roof.positions_mm[roof.indices[3 * t]], b = roof.positions_mm[roof.indices[3 * t + 1]], c = roof.positions_mm[roof.indices[3 * t + 2]];
-    facing += glm::dot(face_normal(a, b, c), inside - (a + b + c) / 3.0f) > 0.0f ? 1 : 0;
+    const bool f = glm::dot(face_normal(a, b, c), inside - (a + b + c) / 3.0f) > 0.0f;
+    facing += f ? 1 : 0;
+    if (!f && std::getenv("VL_ROOF_DEBUG")) { const glm::vec3 q = (a + b + c) / 3.0f; std::printf("away %zu (%.1f %.1f %.1f)\n", t, q.x, q.y, q.z); }
   }
   // (The rest are the sides of teeth facing their neighbours.)
   std::printf("roof: %zu triangles, %zu facing into the mouth\n", roof.triangle_count(), facing);
-  EXPECT_GT(facing, roof.triangle_count() * 88 / 100);
+  EXPECT_GT(facing, roof.triangle_count() * 92 / 100);
   // Its points are vertices of the palate and upper teeth and gums, which no parameter moves.
   const HeadMesh moved = deformed(targets(Phoneme::AA));
   std::size_t found = 0;

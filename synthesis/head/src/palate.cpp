@@ -213,8 +213,8 @@ void build_palate(Builder& b, Head::Impl& impl) {
 void Head::Impl::build_roof() {
   // The roof the tongue may touch, for collisions and synthetic EPG: the palate's oral
   // triangles, and the triangles of the upper teeth and gums that face into the mouth (towards
-  // a point on the midline 15 mm behind them, or down: lingual and occlusal faces), not those
-  // facing the lips and cheeks or up into the bone.
+  // a point on the midline 15 mm behind them: lingual faces; or down: the teeth's occlusal and
+  // incisal faces), not those facing the lips and cheeks or up into the bone.
   roof = TriangleSet{};
   std::unordered_map<std::uint32_t, std::uint32_t> local;
   auto add = [&](const std::uint32_t* tri) {
@@ -245,8 +245,12 @@ void Head::Impl::build_roof() {
       if (len <= 0.0f) continue;
       const glm::vec3 u = n / len, centre = (a + b + c) / 3.0f;
       const glm::vec3 inward = glm::normalize(glm::vec3(-centre.x, 0.0f, -15.0f));
-      const bool down = u.y < -0.5f, lingual = u.y < 0.5f && glm::dot(u, inward) > 0.2f;
-      if (down || lingual) add(tri);
+      const float towards = glm::dot(u, inward);
+      // Occlusal and incisal faces of the teeth face down (not their buccal slopes, towards the
+      // cheeks); teeth and gums face the midline on their lingual side.
+      const bool occlusal = part == Part::UpperTeeth && u.y < -0.5f && towards > -0.1f;
+      const bool lingual = u.y < 0.5f && towards > 0.2f;
+      if (occlusal || lingual) add(tri);
     }
   }
 }
