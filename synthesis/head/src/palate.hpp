@@ -63,7 +63,7 @@ struct VelumDimensions {
   double uvula_thickness_mm = 5.5;
   /// Centreline angle (deg, + up, 0 = straight back along the palatal plane) at the keys
   /// t = 0, 0.2, 0.5, 0.75, 1 (t = arc length fraction), raised and lowered.
-  double raised_deg[5] = {0.0, 28.0, 10.0, -55.0, -80.0};
+  double raised_deg[5] = {0.0, 24.0, 14.0, -25.0, -65.0};
   double lowered_deg[5] = {0.0, -40.0, -52.0, -58.0, -62.0};
 };
 
