@@ -213,6 +213,10 @@ TEST(ParameterSet, BaselineIsPhoneticallySensible) {
   }
   EXPECT_GT(target(Phoneme::IY, "mouth_width"), neutral("mouth_width") + 3);
   EXPECT_GT(target(Phoneme::AA, "jaw_rotation"), 3 * target(Phoneme::IY, "jaw_rotation"));
+  // The velum is lowered for the nasals only; oral sounds raise it above the rest value.
+  for (Phoneme p : {Phoneme::M, Phoneme::N, Phoneme::NG}) EXPECT_EQ(target(p, "velum_opening"), 1.0);
+  for (Phoneme p : {Phoneme::B, Phoneme::D, Phoneme::S, Phoneme::IY, Phoneme::AA, Phoneme::L})
+    EXPECT_LT(target(p, "velum_opening"), neutral("velum_opening"));
   EXPECT_GT(target(Phoneme::TH, "tongue_tip_advance"), 10);
   EXPECT_GT(target(Phoneme::L, "tongue_tip_height"), 10);
   EXPECT_GT(target(Phoneme::K, "tongue_body_height"), 8);

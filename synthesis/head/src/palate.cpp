@@ -23,17 +23,14 @@
 
 #include "builder.hpp"
 #include "palate.hpp"
+#include "shaping.hpp"
 
 namespace vl::head {
 namespace {
 
 using glm::dvec3;
+using shaping::smoothstep;
 constexpr double kPi = std::numbers::pi;
-
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
 
 // Grid layout of the palate rings: oral columns at across = -cos(pi c / (n-1)) (dense at the
 // steep rims), then the top surface's interior columns back from left to right.
