@@ -6,6 +6,9 @@
 #                                    a diphthong's two targets: the frames nearest its onset and
 #                                    offglide peaks (the fractions of the set's offglide block),
 #                                    from a clip rendered at 100 frames/s
+#   head-cutaway-velum.png           the mid-sagittal cutaway (`--view cutaway`, 800x600, cropped
+#                                    to the mouth) at velum_opening 0, 0.5 and 1, side by side
+#                                    (ImageMagick)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 vl="$here/build/app/visemelab"
@@ -36,4 +39,16 @@ EOF
   cp "$tmp/$word/onset.png" "$here/docs/head-$word-$ph-onset.png"
   cp "$tmp/$word/offglide.png" "$here/docs/head-$word-$ph-offglide.png"
 done
+# The cutaway at three velum openings: the baseline set with velum_opening's neutral changed.
+printf 'phoneme,start_s,end_s\nsil,0,0.2\n' > "$tmp/rest.csv"
+tiles=()
+for v in 0 0.5 1; do
+  python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["parameters"]["velum_opening"]["neutral"] = float(sys.argv[2]); json.dump(d, open(sys.argv[3], "w"))' \
+    "$set_json" "$v" "$tmp/velum-$v.json"
+  "$vl" render --segments "$tmp/rest.csv" --params "$tmp/velum-$v.json" --view cutaway --size 800x600 \
+    --still neutral --no-frames -o "$tmp/cutaway-$v" >/dev/null 2>&1
+  convert "$tmp/cutaway-$v/still-neutral.png" -crop 620x400+150+60 +repage -resize 66% "$tmp/tile-$v.png"
+  tiles+=("$tmp/tile-$v.png")
+done
+convert "${tiles[@]}" +append +repage "$here/docs/head-cutaway-velum.png"
 echo "stills written to $here/docs/head-*.png"
