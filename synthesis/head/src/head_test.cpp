@@ -775,6 +775,15 @@ TEST(head_palate, lies_above_the_neutral_tongue_and_inside_the_head) {
   std::printf("neutral tongue: %zu vertices under the palate, closest %.1f mm below it\n", under, closest);
   EXPECT_GT(under, 200u);
   EXPECT_GT(closest, 0.0f);
+  // The velum at rest (neutral 0.3) and lowered hangs clear of the neutral tongue's back.
+  for (double v : {0.3, 1.0}) {
+    const HeadMesh d = deformed(with_velum(v));
+    float gap = 1e9f;
+    for (std::uint32_t i = part(Part::Tongue).begin; i < part(Part::Tongue).end; ++i)
+      for (std::uint32_t j = part(Part::Velum).begin; j < part(Part::Velum).end; ++j) gap = std::min(gap, glm::distance(d.positions_mm[i], d.positions_mm[j]));
+    std::printf("velum_opening %.1f: closest velum vertex %.1f mm from a tongue vertex\n", v, gap);
+    EXPECT_GT(gap, 1.0f) << v;
+  }
   for (double v : {0.0, 1.0}) {
     const HeadMesh d = deformed(with_velum(v));
     for (Part p : {Part::Palate, Part::Velum})
