@@ -34,7 +34,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--talker", o->talker, "NAME=synthetic:PARAMS.json or NAME=video:FOLDER")->required();
   cmd.add_option("--fps", o->fps, "Synthetic: frames per second")->capture_default_str();
   cmd.add_option("--size", o->size, "Synthetic: frame size WxH")->capture_default_str();
-  cmd.add_option("--view", o->view, "Synthetic: camera view (front, three-quarter, side)")->capture_default_str();
+  cmd.add_option("--view", o->view, "Synthetic: camera view (front, three-quarter, side, cutaway)")->capture_default_str();
   cmd.add_option("--workers", o->workers, "Synthetic: render threads, one GL context each")->capture_default_str();
   cmd.add_flag("--frames", o->frames, "Synthetic: keep every frame as PNG too");
   cmd.add_flag("--allow-missing", o->allow_missing, "Video: build the set without words that have no recording");
