@@ -793,18 +793,21 @@ TEST(head_palate, lies_above_the_neutral_tongue_and_inside_the_head) {
 }
 
 TEST(head_palate, rim_sits_in_the_upper_gums) {
-  // Along the teeth, the palate's rim lies within 3 mm of the upper gum band, on its lingual side.
+  // Along the teeth, the palate's rim lies within 2 mm of an upper gum vertex (inside the band).
   const HeadMesh& m = head().neutral();
   const PalateShape& s = palate_shape();
   const double length = s.front_z() - s.junction_z();
   const double last_molar = (s.front_z() - upper_tooth_edge_mm(6).z) / length;
+  float worst = 0.0f;
   for (double along = 0.0; along <= last_molar; along += 0.05)
     for (double across : {-1.0, 1.0}) {
       const glm::vec3 rim = head().palate_point_mm(along, across);
       float best = 1e9f;
       for (std::uint32_t i = part(Part::UpperGums).begin; i < part(Part::UpperGums).end; ++i) best = std::min(best, glm::distance(rim, m.positions_mm[i]));
-      EXPECT_LT(best, 3.0f) << "along " << along << " across " << across;
+      EXPECT_LT(best, 2.0f) << "along " << along << " across " << across;
+      worst = std::max(worst, best);
     }
+  std::printf("palate rim: at most %.2f mm from an upper gum vertex along the teeth\n", worst);
 }
 
 TEST(head_palate, roof_surface_faces_into_the_mouth_and_never_moves) {

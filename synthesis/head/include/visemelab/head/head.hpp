@@ -19,6 +19,11 @@
 //   std::vector<double> values = ...;              // one per set parameter, set order, set units
 //   head.deform(values, mesh);                     // positions and normals updated
 //
+// The roof of the mouth (hard palate, upper gums and teeth) never moves; collision handling and
+// synthetic EPG read it once:
+//   const vl::head::TriangleSet& roof = head.roof_surface();
+//   glm::vec3 electrode = head.palate_point_mm(0.3, -0.5), n = head.palate_normal(0.3, -0.5);
+//
 // VertexSubset computes the same positions and normals for a few chosen vertices (stage-1
 // marker fitting deforms ~500 times per frame and needs ~20 vertices):
 //   vl::head::VertexSubset markers(head, {812, 1301});
