@@ -6,6 +6,7 @@
 //     of the head is clipped away, and lowering the velum (velum_opening 0 -> 1) moves it down.
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -55,80 +56,72 @@ Found count(const Image& img) {
   return f;
 }
 
+// The GL context and the head are built once for the suite (a context per test is slow on
+// llvmpipe); members are destroyed in reverse order of construction by reset().
 class RenderPalate : public ::testing::Test {
  protected:
+  struct Suite {
+    OffscreenContext context;  // before every GL object below
+    ParameterSet set = ParameterSet::load(ParameterSet::bundled_path("baseline"));
+    head::Head head{set};
+    head::HeadMesh mesh = head.neutral();
+    std::vector<double> neutral;
+    std::size_t velum = *set.index_of("velum_opening");
+    std::unique_ptr<HeadRenderer> renderer;
+
+    Suite() {
+      for (const auto& p : set.parameters()) neutral.push_back(p.neutral);
+      // The velum: the vertices velum_opening moves (the junction ring stays Palate).
+      std::vector<double> v = neutral;
+      v[velum] = 1.0;
+      head::HeadMesh lowered = head.neutral();
+      head.deform(v, lowered);
+      for (std::size_t i = 0; i < mesh.positions_mm.size(); ++i) {
+        if (mesh.materials[i] == kVelumLabel) mesh.materials[i] = Material::EyeWhite;
+        if (lowered.positions_mm[i] != mesh.positions_mm[i]) mesh.materials[i] = kVelumLabel;
+      }
+      renderer = std::make_unique<HeadRenderer>(mesh, false_colours());
+      renderer->set_mouth_centre(head.mouth_centre_mm());
+    }
+  };
   static void SetUpTestSuite() {
     ::unsetenv("DISPLAY");
-    context_ = new OffscreenContext();
-    set_ = new ParameterSet(ParameterSet::load(ParameterSet::bundled_path("baseline")));
-    head_ = new head::Head(*set_);
-    mesh_ = new head::HeadMesh(head_->neutral());
-    velum_ = *set_->index_of("velum_opening");
-    // The velum: the vertices velum_opening moves (the junction ring stays Palate).
-    std::vector<double> v = neutral();
-    v[velum_] = 1.0;
-    head::HeadMesh lowered = head_->neutral();
-    head_->deform(v, lowered);
-    for (std::size_t i = 0; i < mesh_->positions_mm.size(); ++i) {
-      if (mesh_->materials[i] == kVelumLabel) mesh_->materials[i] = Material::EyeWhite;
-      if (lowered.positions_mm[i] != mesh_->positions_mm[i]) mesh_->materials[i] = kVelumLabel;
-    }
-    renderer_ = new HeadRenderer(*mesh_, false_colours());
-    renderer_->set_mouth_centre(head_->mouth_centre_mm());
+    suite_ = std::make_unique<Suite>();
   }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete mesh_;
-    delete head_;
-    delete set_;
-    delete context_;
-  }
-  static std::vector<double> neutral() {
-    std::vector<double> v;
-    for (const auto& p : set_->parameters()) v.push_back(p.neutral);
+  static void TearDownTestSuite() { suite_.reset(); }
+
+  static std::vector<double> with_velum(double value) {
+    std::vector<double> v = suite_->neutral;
+    v[suite_->velum] = value;
     return v;
   }
   static Image draw(View view, const std::vector<double>& values, const std::string& name) {
-    head_->deform(values, *mesh_);
-    renderer_->update(*mesh_);
-    const FaceLandmarks marks{head_->mouth_centre_mm(), head_->eye_centre_mm(false), head_->eye_centre_mm(true)};
+    Suite& s = *suite_;
+    s.head.deform(values, s.mesh);
+    s.renderer->update(s.mesh);
+    const FaceLandmarks marks{s.head.mouth_centre_mm(), s.head.eye_centre_mm(false), s.head.eye_centre_mm(true)};
     FrameTarget target(kW, kH);
     target.bind();
-    renderer_->draw(make_camera(view, marks, double(kW) / kH), kW, kH);
+    s.renderer->draw(make_camera(view, marks, double(kW) / kH), kW, kH);
     Image img = target.read();
     if (const char* dir = std::getenv("VL_RENDER_TEST_OUTPUT")) write_png(std::filesystem::path(dir) / (name + ".png"), img, 6);
     return img;
   }
-  static OffscreenContext* context_;
-  static ParameterSet* set_;
-  static head::Head* head_;
-  static head::HeadMesh* mesh_;
-  static HeadRenderer* renderer_;
-  static std::size_t velum_;
+  static std::unique_ptr<Suite> suite_;
 };
-OffscreenContext* RenderPalate::context_ = nullptr;
-ParameterSet* RenderPalate::set_ = nullptr;
-head::Head* RenderPalate::head_ = nullptr;
-head::HeadMesh* RenderPalate::mesh_ = nullptr;
-HeadRenderer* RenderPalate::renderer_ = nullptr;
-std::size_t RenderPalate::velum_ = 0;
+std::unique_ptr<RenderPalate::Suite> RenderPalate::suite_;
 
 TEST_F(RenderPalate, NothingOfThePalateShowsFromTheFrontAtNeutral) {
   for (double velum : {0.0, 0.3, 1.0}) {
-    std::vector<double> v = neutral();
-    v[velum_] = velum;
-    const Found f = count(draw(View::Front, v, "palate-front-neutral"));
+    const Found f = count(draw(View::Front, with_velum(velum), "palate-front-neutral"));
     EXPECT_EQ(f.palate, 0) << "velum_opening " << velum;
     EXPECT_EQ(f.velum, 0) << "velum_opening " << velum;
   }
 }
 
 TEST_F(RenderPalate, CutawayShowsThePalateAndTheVelumLowering) {
-  std::vector<double> v = neutral();
-  v[velum_] = 0.0;
-  const Found raised = count(draw(View::Cutaway, v, "palate-cutaway-raised"));
-  v[velum_] = 1.0;
-  const Found lowered = count(draw(View::Cutaway, v, "palate-cutaway-lowered"));
+  const Found raised = count(draw(View::Cutaway, with_velum(0.0), "palate-cutaway-raised"));
+  const Found lowered = count(draw(View::Cutaway, with_velum(1.0), "palate-cutaway-lowered"));
   std::printf("cutaway: palate %d px; velum raised %d px at row %.1f, lowered %d px at row %.1f\n", raised.palate,
               raised.velum, raised.velum_row, lowered.palate, lowered.velum_row);
   EXPECT_GT(raised.palate, 3000);
@@ -136,7 +129,7 @@ TEST_F(RenderPalate, CutawayShowsThePalateAndTheVelumLowering) {
   EXPECT_GT(lowered.velum, 1500);
   EXPECT_GT(lowered.velum_row, raised.velum_row + 30.0);  // lowered: further down the picture
   // The same frame from the side without the cut shows neither (the cheek hides them).
-  const Found side = count(draw(View::Side, v, "palate-side"));
+  const Found side = count(draw(View::Side, with_velum(1.0), "palate-side"));
   EXPECT_EQ(side.palate + side.velum, 0);
 }
 
