@@ -123,7 +123,7 @@ TEST_F(RenderPalate, CutawayShowsThePalateAndTheVelumLowering) {
   const Found raised = count(draw(View::Cutaway, with_velum(0.0), "palate-cutaway-raised"));
   const Found lowered = count(draw(View::Cutaway, with_velum(1.0), "palate-cutaway-lowered"));
   std::printf("cutaway: palate %d px; velum raised %d px at row %.1f, lowered %d px at row %.1f\n", raised.palate,
-              raised.velum, raised.velum_row, lowered.palate, lowered.velum_row);
+              raised.velum, raised.velum_row, lowered.velum, lowered.velum_row);
   EXPECT_GT(raised.palate, 3000);
   EXPECT_GT(raised.velum, 1500);
   EXPECT_GT(lowered.velum, 1500);
