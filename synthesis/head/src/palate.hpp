@@ -13,9 +13,10 @@
 
 namespace vl::head {
 
-/// Typical adult values. Where each comes from is given per field; the widths are set by this
-/// head's own upper arch (the palate's rim lies in the upper gums, parts.cpp), and are measured
-/// and checked against the literature range in head_test (head_palate.*).
+/// Typical adult values: round numbers inside the ranges the cited kinds of study report (the
+/// sources are named per field for where to check; their tables were not copied here). The
+/// widths are set by this head's own upper arch (the palate's rim lies in the upper gums,
+/// parts.cpp); head_test (head_palate.*) measures them and every other dimension on the mesh.
 struct PalateDimensions {
   /// Palatal depth: height of the midline vault above the occlusal plane at the first molars.
   /// Adults: ~15-20 mm, measured on dental casts from the plane through the first molars'
