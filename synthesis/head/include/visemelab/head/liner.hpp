@@ -40,16 +40,9 @@
 
 #include <glm/vec3.hpp>
 
-namespace vl::head {
+#include "visemelab/head/triangle_set.hpp"
 
-/// An indexed triangle set (3 indices per triangle), in millimetres. For the roof, triangles
-/// face the mouth cavity: counter-clockwise seen from the side O is on (only the brute-force
-/// reference reads the orientation; the liner does not).
-struct TriangleSet {
-  std::vector<glm::vec3> positions_mm;
-  std::vector<std::uint32_t> indices;
-  std::size_t triangle_count() const { return indices.size() / 3; }
-};
+namespace vl::head {
 
 struct LinerOptions {
   glm::vec3 origin_mm{0.0f, 5.0f, -35.0f};  ///< O: inside the mouth, below the palate vault
