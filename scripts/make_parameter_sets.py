@@ -46,10 +46,15 @@ PARAMETERS = [  # name, min, max, neutral, unit
     ("lower_lip_roll", 0.0, 1.0, 0.0, "fraction"),
     ("cheek_hollow", 0.0, 1.0, 0.0, "fraction"),
     ("philtrum_indent", 0.0, 1.0, 0.0, "fraction"),
-    ("tongue_tip_height", -4.0, 14.0, 0.0, "mm"),
+    ("tongue_tip_height", -4.0, 18.0, 0.0, "mm"),
     ("tongue_tip_advance", -6.0, 14.0, 0.0, "mm"),
-    ("tongue_body_height", -4.0, 12.0, 0.0, "mm"),
+    ("tongue_body_height", -4.0, 16.0, 0.0, "mm"),
     ("tongue_body_advance", -8.0, 8.0, 0.0, "mm"),
+    ("tongue_tip_width", -8.0, 4.0, 0.0, "mm"),
+    ("tongue_groove", 0.0, 6.0, 0.0, "mm"),
+    ("tongue_sides_height", -6.0, 8.0, 0.0, "mm"),
+    ("tongue_root_advance", -8.0, 6.0, 0.0, "mm"),
+    ("tongue_dorsum_bunch", 0.0, 1.0, 0.0, "fraction"),
 ]
 
 # /p b m/ take 2 deg (teeth just apart): their lower_lip_raise of 4 mm overshoots the 3 mm at
@@ -86,13 +91,13 @@ TARGETS = {
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
     "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
     "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
-    "tongue_tip_height": {"t": 10.0, "d": 10.0, "n": 10.0, "l": 12.0, "s": 9.0, "z": 9.0,
-                          "sh": 8.0, "zh": 8.0, "ch": 9.0, "jh": 9.0, "th": 4.0, "dh": 4.0,
+    "tongue_tip_height": {"t": 15.0, "d": 15.0, "n": 15.0, "l": 16.0, "s": 11.0, "z": 11.0,
+                          "sh": 11.0, "zh": 11.0, "ch": 14.0, "jh": 14.0, "th": 4.0, "dh": 4.0,
                           "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
     "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 3.0, "d": 3.0, "n": 3.0, "l": 3.0,
                            "s": 3.0, "z": 3.0, "iy": 2.0, "aa": -2.0, "ao": -2.0, "k": -3.0,
                            "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0, "er": -3.0},
-    "tongue_body_height": {"k": 10.0, "g": 10.0, "ng": 10.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
+    "tongue_body_height": {"k": 14.0, "g": 14.0, "ng": 14.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
                            "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
                            "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
                            "w": 8.0, "sh": 6.0, "zh": 6.0, "ch": 6.0, "jh": 6.0, "aa": -2.0,
@@ -101,6 +106,28 @@ TARGETS = {
                             "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
                             "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0,
                             "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0},
+    # Tip narrowed for the apical and grooved consonants, spread between the teeth for /th dh/.
+    "tongue_tip_width": {"t": -2.0, "d": -2.0, "n": -2.0, "s": -3.0, "z": -3.0, "l": -3.0,
+                         "sh": -2.0, "zh": -2.0, "ch": -2.0, "jh": -2.0, "r": -2.0, "er": -2.0,
+                         "th": 2.0, "dh": 2.0},
+    # Central groove: /s z/ narrow and deep, /sh zh ch jh/ wider and deeper (Stone et al. 1992).
+    "tongue_groove": {"s": 3.5, "z": 3.5, "sh": 5.0, "zh": 5.0, "ch": 4.5, "jh": 4.5, "r": 1.5,
+                      "er": 1.5, "th": 0.5, "dh": 0.5, "iy": 1.0, "ey": 0.5, "y": 1.0},
+    # Lateral margins up to the upper molars (the seal of /t d n s z sh/, the sides of /iy/),
+    # down for the lateral /l/.
+    "tongue_sides_height": {"t": 5.0, "d": 5.0, "n": 5.0, "s": 6.0, "z": 6.0, "sh": 6.0,
+                            "zh": 6.0, "ch": 6.0, "jh": 6.0, "iy": 5.0, "ih": 3.5, "ey": 4.0,
+                            "eh": 2.0, "ae": 1.0, "y": 5.0, "k": 3.0, "g": 3.0, "ng": 3.0,
+                            "r": 3.0, "er": 3.0, "th": 2.0, "dh": 2.0, "l": -4.0, "aa": -1.0,
+                            "ao": -1.0},
+    # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones.
+    "tongue_root_advance": {"iy": 4.0, "ih": 2.0, "ey": 2.0, "y": 4.0, "eh": 1.0, "uw": 1.0,
+                            "aa": -6.0, "ao": -5.0, "ah": -2.0, "ae": -2.0, "oy": -3.0,
+                            "aw": -4.0, "ay": -4.0, "ow": -3.0, "uh": -1.0, "er": -2.0,
+                            "r": -3.0, "k": -1.0, "g": -1.0, "ng": -1.0},
+    # Bunching of the dorsum: the bunched /r er/, the raised blade of the post-alveolars.
+    "tongue_dorsum_bunch": {"r": 0.8, "er": 0.9, "sh": 0.4, "zh": 0.4, "ch": 0.35, "jh": 0.35,
+                            "k": 0.2, "g": 0.2, "ng": 0.2, "uw": 0.2},
 }
 TARGETS["jaw_rotation"] = JAW
 
@@ -111,16 +138,21 @@ TARGETS["jaw_rotation"] = JAW
 OFFGLIDE_TIMING = {"onset_peak_fraction": 0.3, "peak_fraction": 0.8}
 OFFGLIDES = {
     "ay": {"jaw_rotation": 4.5, "mouth_width": 4.0, "lip_retraction": 0.5, "tongue_body_height": 6.0,
-           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0},
+           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0, "tongue_sides_height": 4.0,
+           "tongue_root_advance": 3.0},
     "aw": {"jaw_rotation": 5.0, "mouth_width": -11.0, "lip_protrusion": 5.5, "lip_rounding": 0.7,
-           "cheek_hollow": 0.2, "tongue_body_height": 5.0, "tongue_body_advance": -4.0},
+           "cheek_hollow": 0.2, "tongue_body_height": 5.0, "tongue_body_advance": -4.0,
+           "tongue_root_advance": 0.5, "tongue_dorsum_bunch": 0.2},
     "oy": {"jaw_rotation": 4.5, "mouth_width": 3.0, "lip_protrusion": 1.0, "lip_rounding": 0.1,
            "lip_retraction": 0.4, "cheek_hollow": 0.0, "tongue_body_height": 6.0,
-           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0},
+           "tongue_body_advance": 4.0, "tongue_tip_height": 2.0, "tongue_sides_height": 4.0,
+           "tongue_root_advance": 3.0},
     "ey": {"jaw_rotation": 3.5, "mouth_width": 4.5, "lip_retraction": 0.6, "tongue_body_height": 7.5,
-           "tongue_body_advance": 5.0, "tongue_tip_height": 3.0},
+           "tongue_body_advance": 5.0, "tongue_tip_height": 3.0, "tongue_sides_height": 5.0,
+           "tongue_root_advance": 3.5},
     "ow": {"jaw_rotation": 4.5, "mouth_width": -13.0, "lip_protrusion": 7.0, "lip_rounding": 0.85,
-           "cheek_hollow": 0.4, "tongue_body_height": 5.0, "tongue_body_advance": -4.0},
+           "cheek_hollow": 0.4, "tongue_body_height": 5.0, "tongue_body_advance": -4.0,
+           "tongue_root_advance": 1.0, "tongue_dorsum_bunch": 0.2},
 }
 # (phonemes, parameters, alpha) for offglide definitions, over the inherited onset dominance:
 # the spread or rounded end of a diphthong is a visible goal like that of /iy/ or /uw/.

@@ -4,6 +4,7 @@ add_library(vl_head
   src/sculpt.cpp
   src/skin.cpp
   src/parts.cpp
+  src/tongue.cpp
   src/fields.cpp
   src/head.cpp
   src/vertex_subset.cpp)

@@ -41,9 +41,12 @@ double signed_volume(const Builder::Grid& g);
 void build_skin(Builder& b, Head::Impl& impl);    // skin.cpp
 void build_teeth(Builder& b, Head::Impl& impl);   // parts.cpp
 void build_gums(Builder& b, Head::Impl& impl);    // parts.cpp
-void build_tongue(Builder& b, Head::Impl& impl);  // parts.cpp
+void build_tongue(Builder& b, Head::Impl& impl);  // tongue.cpp
 void build_eyes(Builder& b, Head::Impl& impl);    // parts.cpp
 void build_fields(Head::Impl& impl);              // fields.cpp: parameter weights and vectors
+/// The tongue parameters' terms per tongue vertex (tongue part order), tongue.cpp: fields.cpp
+/// stores them as the tongue's entries.
+std::vector<std::vector<FieldEntry>> tongue_fields(const Head::Impl& impl);
 
 /// z of the mouth's arch at x (the lips follow the dental arch; corners ~8 mm behind).
 double mouth_arch_z(double x_mm);

@@ -2,9 +2,11 @@
 // vector) terms, computed once from the sculpt (every parameter 0). deform() then needs only
 //   p = rest + sum_k value[param_k] * vector_k;   p += jaw_weight * (R(jaw) (p - pivot) + pivot - p)
 // Mechanisms (seed sections 1-2): translation with smooth falloff (jaw_thrust, mouth_width,
-// upper/lower_lip_raise, tongue), patch morph = per-vertex coefficient vectors (lip_protrusion,
+// upper/lower_lip_raise), patch morph = per-vertex coefficient vectors (lip_protrusion,
 // lip_rounding, lip_retraction, lower_lip_tuck, lower_lip_roll, cheek_hollow, philtrum_indent),
-// and rotation about the jaw pivot (jaw_rotation). All falloffs have compact support, so the
+// rotation about the jaw pivot (jaw_rotation), and the tongue's B-spline control-point motions
+// (tongue.cpp: each a fixed vector per vertex, sum of basis weight x control-point motion).
+// All falloffs have compact support, so the
 // skull (skin with y >= 55 mm or z <= -100 mm) and the eyes and upper teeth get no terms at all.
 #include <algorithm>
 #include <cmath>
@@ -77,6 +79,8 @@ void build_fields(Head::Impl& impl) {
   impl.row_start.assign(n + 1, 0);
   impl.entries.clear();
   impl.jaw_weight.assign(n, 0.0f);
+  const std::vector<std::vector<FieldEntry>> tongue = tongue_fields(impl);
+  const std::uint32_t tongue_first = impl.part_vertices[static_cast<std::size_t>(Part::Tongue)].begin;
 
   for (std::uint32_t i = 0; i < n; ++i) {
     impl.row_start[i] = static_cast<std::uint32_t>(impl.entries.size());
@@ -91,13 +95,8 @@ void build_fields(Head::Impl& impl) {
       add(Param::JawThrust, dvec3(0, 0, 1));
     }
     if (v.part == Part::Tongue) {
-      // Translation with smooth falloff along the tongue: tip = front 20 mm, body = dorsum.
-      const double tip = smoothstep(a.tongue_tip_mm.z - 24.0, a.tongue_tip_mm.z - 4.0, p.z);
-      const double body = falloff(std::abs(p.z - (a.tongue_tip_mm.z - 28.0)), 24.0);
-      add(Param::TongueTipHeight, dvec3(0, tip, 0));
-      add(Param::TongueTipAdvance, dvec3(0, 0, tip));
-      add(Param::TongueBodyHeight, dvec3(0, body, 0));
-      add(Param::TongueBodyAdvance, dvec3(0, 0, body));
+      // B-spline control-point motions (tongue.cpp), one fixed vector per parameter.
+      for (const FieldEntry& e : tongue[i - tongue_first]) impl.entries.push_back(e);
       continue;
     }
     if (v.part != Part::Skin) continue;

@@ -24,7 +24,8 @@ namespace vl::head {
 enum class Param : std::uint8_t {
   JawRotation, JawThrust, MouthWidth, LipProtrusion, LipRounding, LipRetraction, UpperLipRaise,
   LowerLipRaise, LowerLipTuck, LowerLipRoll, CheekHollow, PhiltrumIndent, TongueTipHeight,
-  TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, Count
+  TongueTipAdvance, TongueBodyHeight, TongueBodyAdvance, TongueTipWidth, TongueGroove,
+  TongueSidesHeight, TongueRootAdvance, TongueDorsumBunch, Count
 };
 inline constexpr std::size_t kParamCount = static_cast<std::size_t>(Param::Count);
 std::string_view param_name(Param p);

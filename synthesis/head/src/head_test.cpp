@@ -581,7 +581,6 @@ TEST(head_deform, neutral_equals_deform_of_neutral_values_and_is_repeatable) {
   head().deform(head().impl().neutral_values, b);
   EXPECT_EQ(b.positions_mm, head().neutral().positions_mm);
 }
-
 }  // namespace
 }  // namespace vl::head
 
@@ -656,6 +655,222 @@ TEST(head_subset, every_vertex_at_once_equals_full_deform) {
 TEST(head_subset, unknown_vertex_is_out_of_range) {
   const auto n = static_cast<std::uint32_t>(head().neutral().positions_mm.size());
   EXPECT_THROW(VertexSubset(head(), {0, n}), std::out_of_range);
+}
+
+// The B-spline tongue (tongue.cpp): geometry, the direction of each shape parameter, the volume.
+struct TongueStats {
+  glm::vec3 tip{0, 0, -1e9f};  // most anterior point
+  float back_z = 1e9f, max_y = -1e9f, half_width = 0.0f;
+};
+TongueStats tongue_stats(const HeadMesh& m) {
+  TongueStats s;
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) {
+    const glm::vec3 p = m.positions_mm[v];
+    if (p.z > s.tip.z) s.tip = p;
+    s.back_z = std::min(s.back_z, p.z);
+    s.max_y = std::max(s.max_y, p.y);
+    s.half_width = std::max(s.half_width, std::abs(p.x));
+  }
+  return s;
+}
+/// Highest tongue point with |x| in [x0, x1) and z in [z0, z1) (the upper surface there).
+float tongue_top(const HeadMesh& m, float x0, float x1, float z0, float z1) {
+  float top = -1e9f;
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) {
+    const glm::vec3 p = m.positions_mm[v];
+    if (std::abs(p.x) >= x0 && std::abs(p.x) < x1 && p.z >= z0 && p.z < z1) top = std::max(top, p.y);
+  }
+  return top;
+}
+std::vector<double> neutral_with(std::initializer_list<std::pair<const char*, double>> values) {
+  std::vector<double> v = head().impl().neutral_values;
+  for (const auto& [name, value] : values) v[baseline().index_of(name).value()] = value;
+  return v;
+}
+
+TEST(head_tongue, is_a_closed_manifold_grid_of_2000_vertices_with_outward_normals) {
+  const HeadMesh& m = head().neutral();
+  EXPECT_GE(part(Part::Tongue).size(), 2000u);
+  const ClosedCheck c = check_closed(m, Part::Tongue);
+  EXPECT_TRUE(c.all_faces_added);
+  EXPECT_EQ(c.boundary_halfedges, 0u);
+  EXPECT_EQ(c.non_manifold_vertices, 0u);
+  EXPECT_EQ(c.euler, 2);
+  EXPECT_GT(c.volume, 10000.0);  // outward: positive, of the order of a tongue (10-30 cm^3)
+  EXPECT_LT(c.volume, 30000.0);
+  EXPECT_NEAR(tongue_volume_mm3(head(), m), c.volume, 1e-6 * c.volume);
+  // Vertex normals point away from the tongue's centroid (it is convex at rest but for the
+  // root's hollow, so nearly all of them).
+  glm::vec3 centroid(0.0f);
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) centroid += m.positions_mm[v];
+  centroid /= static_cast<float>(part(Part::Tongue).size());
+  std::size_t outward = 0;
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v)
+    outward += glm::dot(m.normals[v], m.positions_mm[v] - centroid) > 0.0f ? 1 : 0;
+  EXPECT_GT(outward, 0.97 * part(Part::Tongue).size());
+  // The neutral shape: tip behind the lower incisors at the anatomy's tongue tip, ~55 mm long,
+  // ~27-34 mm wide (inside the lower arch).
+  const TongueStats s = tongue_stats(m);
+  const glm::vec3 tip = head().impl().anatomy.tongue_tip_mm;
+  EXPECT_NEAR(s.tip.z, tip.z, 1.0f);
+  EXPECT_NEAR(s.tip.y, tip.y, 2.0f);
+  EXPECT_NEAR(s.tip.x, 0.0f, 1e-4f);
+  EXPECT_NEAR(s.tip.z - s.back_z, 55.0f, 3.0f);
+  EXPECT_GT(2.0f * s.half_width, 27.0f);
+  EXPECT_LT(2.0f * s.half_width, 36.0f);
+}
+
+TEST(head_tongue, parameters_move_it_in_their_documented_directions) {
+  const HeadMesh n = head().neutral();
+  const TongueStats s0 = tongue_stats(n);
+  const float tz = s0.tip.z;
+  // The four older ones: tip up / forward, dorsum up / forward.
+  EXPECT_GT(tongue_stats(deformed(neutral_with({{"tongue_tip_height", 8.0}}))).tip.y, s0.tip.y + 6.0f);
+  EXPECT_GT(tongue_stats(deformed(neutral_with({{"tongue_tip_advance", 6.0}}))).tip.z, tz + 5.0f);
+  EXPECT_GT(tongue_top(deformed(neutral_with({{"tongue_body_height", 8.0}})), 0, 3, tz - 40, tz - 25),
+            tongue_top(n, 0, 3, tz - 40, tz - 25) + 6.0f);
+  EXPECT_GT(tongue_stats(deformed(neutral_with({{"tongue_body_advance", 5.0}}))).back_z, s0.back_z + 2.0f);
+  // tongue_groove: the midline of the front half sinks relative to the dorsum beside it.
+  auto groove = [&](const HeadMesh& m) { return tongue_top(m, 6, 9, tz - 30, tz - 10) - tongue_top(m, 0, 1.5, tz - 30, tz - 10); };
+  const float g0 = groove(n), g4 = groove(deformed(neutral_with({{"tongue_groove", 4.0}})));
+  std::printf("groove (side - midline, front half): neutral %.2f mm, tongue_groove 4: %.2f mm\n", g0, g4);
+  EXPECT_GT(g4, g0 + 2.5f);
+  // tongue_sides_height: the lateral margins rise (+) or fall (-) against the neutral.
+  auto margin = [&](const HeadMesh& m) {  // mean height of the outermost points (|x| > 90 % of the widest)
+    float widest = 0.0f, sum = 0.0f;
+    int count = 0;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) {
+        const glm::vec3 p = m.positions_mm[v];
+        if (p.z < tz - 40 || p.z >= tz - 15) continue;
+        if (pass == 0) widest = std::max(widest, std::abs(p.x));
+        else if (std::abs(p.x) > 0.9f * widest) { sum += p.y; ++count; }
+      }
+    return sum / static_cast<float>(count);
+  };
+  const float m0 = margin(n);
+  std::printf("lateral margin height: neutral %.2f, +5: %.2f, -4: %.2f mm\n", m0, margin(deformed(neutral_with({{"tongue_sides_height", 5.0}}))),
+              margin(deformed(neutral_with({{"tongue_sides_height", -4.0}}))));
+  EXPECT_GT(margin(deformed(neutral_with({{"tongue_sides_height", 5.0}}))), m0 + 3.0f);
+  EXPECT_LT(margin(deformed(neutral_with({{"tongue_sides_height", -4.0}}))), m0 - 2.0f);
+  // tongue_tip_width: the tip's x-extent (the front 8 mm) narrows (-) or widens (+).
+  auto tip_width = [&](const HeadMesh& m) {
+    const float front = tongue_stats(m).tip.z;
+    float w = 0.0f;
+    for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v)
+      if (m.positions_mm[v].z > front - 8.0f) w = std::max(w, 2.0f * std::abs(m.positions_mm[v].x));
+    return w;
+  };
+  const float w0 = tip_width(n);
+  const float w_narrow = tip_width(deformed(neutral_with({{"tongue_tip_width", -5.0}})));
+  const float w_wide = tip_width(deformed(neutral_with({{"tongue_tip_width", 3.0}})));
+  std::printf("tip width (front 8 mm): neutral %.2f, -5: %.2f, +3: %.2f mm\n", w0, w_narrow, w_wide);
+  EXPECT_NEAR(w_narrow, w0 - 5.0f, 1.5f);  // about the value in mm
+  EXPECT_NEAR(w_wide, w0 + 3.0f, 1.0f);
+  // tongue_root_advance: the back of the tongue moves forward (+) or back (-).
+  EXPECT_GT(tongue_stats(deformed(neutral_with({{"tongue_root_advance", 5.0}}))).back_z, s0.back_z + 3.0f);
+  EXPECT_LT(tongue_stats(deformed(neutral_with({{"tongue_root_advance", -5.0}}))).back_z, s0.back_z - 3.0f);
+  // tongue_dorsum_bunch: shorter and higher.
+  const TongueStats b = tongue_stats(deformed(neutral_with({{"tongue_dorsum_bunch", 1.0}})));
+  EXPECT_LT(b.tip.z - b.back_z, s0.tip.z - s0.back_z - 3.0f);
+  EXPECT_GT(b.max_y, s0.max_y + 2.0f);
+}
+
+TEST(head_tongue, parameters_move_nothing_but_the_tongue_and_it_follows_the_jaw) {
+  const HeadMesh& n = head().neutral();
+  const Range t = part(Part::Tongue);
+  for (std::size_t k = 0; k < baseline().parameter_count(); ++k) {
+    const std::string name = baseline().parameters()[k].name;
+    if (name.rfind("tongue_", 0) != 0) continue;
+    const HeadMesh m = deformed(neutral_with(name, 0.5 * baseline().parameters()[k].max + 0.5));
+    std::size_t moved_tongue = 0;
+    for (std::uint32_t v = 0; v < n.positions_mm.size(); ++v) {
+      const bool tongue = v >= t.begin && v < t.end;
+      if (!tongue) ASSERT_EQ(m.positions_mm[v], n.positions_mm[v]) << name << " moved vertex " << v;
+      else moved_tongue += glm::distance(m.positions_mm[v], n.positions_mm[v]) > 0.05f ? 1 : 0;
+    }
+    EXPECT_GT(moved_tongue, 100u) << name;
+  }
+  // Rigidly with the lower teeth: the tongue-to-incisor distances stay, the tip drops.
+  const HeadMesh open = deformed(neutral_with("jaw_rotation", 15.0));
+  const std::uint32_t tooth = part(Part::LowerTeeth).begin;
+  for (std::uint32_t v = t.begin; v < t.end; v += 97)
+    EXPECT_NEAR(glm::distance(open.positions_mm[v], open.positions_mm[tooth]), glm::distance(n.positions_mm[v], n.positions_mm[tooth]), 1e-3f);
+  EXPECT_LT(tongue_stats(open).tip.y, tongue_stats(n).tip.y - 10.0f);
+}
+
+TEST(head_tongue, stays_mirror_symmetric_at_every_phoneme_target) {
+  const HeadMesh& n = head().neutral();
+  const Range t = part(Part::Tongue);
+  std::vector<std::uint32_t> mirror(t.size(), 0);
+  for (std::uint32_t a = t.begin; a < t.end; ++a) {
+    const glm::vec3 pa = n.positions_mm[a] * glm::vec3(-1, 1, 1);
+    float best = 1e9f;
+    for (std::uint32_t b = t.begin; b < t.end; ++b)
+      if (const float d = glm::distance(pa, n.positions_mm[b]); d < best) { best = d; mirror[a - t.begin] = b; }
+    ASSERT_LT(best, 1e-4f) << "vertex " << a << " has no mirror image";
+  }
+  float worst = 0.0f;
+  for (std::size_t k = 0; k < kPhonemeCount; ++k) {
+    const HeadMesh m = deformed(targets(static_cast<Phoneme>(k)));
+    for (std::uint32_t a = t.begin; a < t.end; ++a)
+      worst = std::max(worst, glm::distance(m.positions_mm[a] * glm::vec3(-1, 1, 1), m.positions_mm[mirror[a - t.begin]]));
+  }
+  EXPECT_LT(worst, 1e-3f);
+}
+
+TEST(head_tongue, subset_equals_full_deform_on_every_tongue_vertex) {
+  std::vector<std::uint32_t> all;
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) all.push_back(v);
+  const VertexSubset subset(head(), all);
+  for (Phoneme p : {Phoneme::T, Phoneme::S, Phoneme::SH, Phoneme::L, Phoneme::K, Phoneme::IY, Phoneme::AA, Phoneme::R})
+    expect_subset_matches(subset, targets(p));
+}
+
+TEST(head_tongue, volume_stays_within_10_percent_at_every_phoneme_target_of_both_sets) {
+  double worst = 0.0;
+  std::string where;
+  for (const char* name : {"baseline", "revised"}) {
+    const ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
+    const Head h(set);
+    const double v0 = tongue_volume_mm3(h, h.neutral());
+    for (std::size_t k = 0; k < kPhonemeCount; ++k) {
+      const Phoneme p = static_cast<Phoneme>(k);
+      std::vector<double> v;
+      for (std::size_t j = 0; j < set.parameter_count(); ++j) v.push_back(set.definition(p, j).target);
+      std::vector<std::pair<std::string, std::vector<double>>> cases{{std::string(arpabet(p)), v}};
+      if (set.offglide(p)) cases.emplace_back(std::string(arpabet(p)) + " offglide", offglide_targets(set, p));
+      for (const auto& [label, values] : cases) {
+        HeadMesh m = h.neutral();
+        h.deform(values, m);
+        const double change = 100.0 * (tongue_volume_mm3(h, m) - v0) / v0;
+        if (std::abs(change) > std::abs(worst)) { worst = change; where = label + " (" + name + ")"; }
+      }
+    }
+  }
+  std::printf("tongue volume: worst change %+.2f %% at /%s\n", worst, where.c_str());
+  EXPECT_LT(std::abs(worst), 10.0) << where;
+}
+
+TEST(head_tongue, sets_without_the_shape_parameters_keep_working) {
+  nlohmann::ordered_json doc = baseline().to_json();
+  const char* added[] = {"tongue_tip_width", "tongue_groove", "tongue_sides_height", "tongue_root_advance", "tongue_dorsum_bunch"};
+  for (const char* name : added) {
+    doc["parameters"].erase(name);
+    for (auto& [ph, seg] : doc["segments"].items()) {
+      seg.erase(name);
+      if (seg.contains("offglide")) seg["offglide"]["definitions"].erase(name);
+    }
+  }
+  const ParameterSet older = ParameterSet::from_json(doc, "older.json");
+  const Head h(older);
+  std::vector<double> v, full = targets(Phoneme::T);
+  for (std::size_t k = 0; k < older.parameter_count(); ++k) v.push_back(older.definition(Phoneme::T, k).target);
+  for (const char* name : added) full[baseline().index_of(name).value()] = 0.0;
+  HeadMesh m = h.neutral();
+  h.deform(v, m);
+  const HeadMesh expected = deformed(full);
+  for (std::uint32_t i = part(Part::Tongue).begin; i < part(Part::Tongue).end; ++i) ASSERT_EQ(m.positions_mm[i], expected.positions_mm[i]);
 }
 
 }  // namespace

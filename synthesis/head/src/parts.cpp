@@ -1,12 +1,11 @@
-// Teeth, tongue and eyes: separate closed meshes inside the mouth pocket and the eye openings,
-// plus the Builder's OpenMesh plumbing.
+// Teeth, gums and eyes: separate closed meshes inside the mouth pocket and the eye openings,
+// plus the Builder's OpenMesh plumbing (the tongue is in tongue.cpp).
 //
 // Teeth (typical adult dimensions, docs/architecture.md): 7 per quadrant placed by arc length
 // along parabolic arches; upper central incisors 10 mm tall and 8.5 mm wide, the upper incisal
 // edge 2.5 mm below the lower (overbite) and in front of it (overjet), arch about 54 mm wide
 // across the molars. Each tooth is a rounded box (superellipsoid) tapered to a thin incisal
-// edge for incisors. Tongue: an elongated rounded body with its tip resting behind the lower
-// incisors. Eyes: spheres of radius 12 mm with iris and pupil rings around the gaze axis (+z).
+// edge for incisors. Eyes: spheres of radius 12 mm with iris and pupil rings around the gaze axis (+z).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -225,35 +224,6 @@ void build_gums(Builder& b, Head::Impl& impl) {
     impl.part_vertices[static_cast<std::size_t>(vi.part)] =
         b.add_closed_grid(g, [](int, int) { return Material::Gums; }, [vi](int, int) { return vi; });
   }
-}
-
-void build_tongue(Builder& b, Head::Impl& impl) {
-  const dvec3 tip = dvec3(impl.anatomy.tongue_tip_mm);
-  const double length = 55.0;
-  const int rings = 26, cols = 28;
-  Builder::Grid g;
-  g.pole0 = tip;
-  for (int r = 0; r < rings; ++r) {
-    const double s = (r + 1.0) / (rings + 1.0);
-    const double front = std::sqrt(1.0 - std::pow(1.0 - std::min(s / 0.3, 1.0), 2));
-    const double back = std::sqrt(std::max(0.0, 1.0 - std::pow(std::max(0.0, (s - 0.8) / 0.2), 2)));
-    const double w = (12.0 + 5.0 * s) * front * back;
-    const double h = (4.0 + 4.5 * s) * front * back;
-    const double yc = tip.y - 5.0 * s - 1.5 * (1.0 - front);
-    const double z = tip.z - length * s;
-    std::vector<dvec3> ring;
-    for (int c = 0; c < cols; ++c) {
-      const double a = 2.0 * kPi * c / cols;
-      const double sy = std::sin(a);
-      ring.emplace_back(w * signed_pow(std::cos(a), 0.8), yc + h * (sy > 0 ? signed_pow(sy, 0.7) : 1.3 * sy), z);
-    }
-    g.rings.push_back(std::move(ring));
-  }
-  g.pole1 = dvec3(0.0, tip.y - 6.0, tip.z - length);
-  VertexInfo vi;
-  vi.part = Part::Tongue;
-  impl.part_vertices[static_cast<std::size_t>(Part::Tongue)] =
-      b.add_closed_grid(g, [](int, int) { return Material::Tongue; }, [vi](int, int) { return vi; });
 }
 
 void build_eyes(Builder& b, Head::Impl& impl) {

@@ -3,8 +3,10 @@
 //
 // Units follow the mechanism (seed sections 1-2; synthesis/head/src/fields.cpp): the jaw
 // rotates by `deg` about its pivot; translations (jaw thrust, mouth width, lip raising, lip
-// protrusion, tongue) move `mm`; patch morphs (rounding, retraction, tuck, roll, cheek hollow,
-// philtrum indent) blend a shape by a `fraction` (0 = rest, 1 = full shape). The parameter-set
+// protrusion, the tongue's control points) move `mm`; patch morphs (rounding, retraction, tuck,
+// roll, cheek hollow, philtrum indent, tongue dorsum bunching) blend a shape by a `fraction`
+// (0 = rest, 1 = full shape). The tongue parameters move B-spline control points of the
+// tongue surface (seed section 4.2); the ranges in comments are the bundled sets'. The parameter-set
 // loader refuses a set that declares another unit for one of these (e.g. `rad` for
 // jaw_rotation: the head would turn it by the wrong factor); the head takes its names from here.
 //
@@ -20,7 +22,7 @@ struct HeadParameter {
   std::string_view unit;  ///< "deg", "mm" or "fraction"
 };
 
-inline constexpr std::array<HeadParameter, 16> kHeadParameters{{
+inline constexpr std::array<HeadParameter, 21> kHeadParameters{{
     {"jaw_rotation", "deg"},
     {"jaw_thrust", "mm"},
     {"mouth_width", "mm"},
@@ -37,6 +39,12 @@ inline constexpr std::array<HeadParameter, 16> kHeadParameters{{
     {"tongue_tip_advance", "mm"},
     {"tongue_body_height", "mm"},
     {"tongue_body_advance", "mm"},
+    // The tongue's B-spline shape controls (synthesis/head/src/tongue.cpp; docs/formats.md):
+    {"tongue_tip_width", "mm"},      ///< front coronal section's full width, + wider (-8..4)
+    {"tongue_groove", "mm"},         ///< central groove depth along the front and middle (0..6)
+    {"tongue_sides_height", "mm"},   ///< lateral margins up (+, to the upper molars) or down (-, /l/) (-6..8)
+    {"tongue_root_advance", "mm"},   ///< root and pharyngeal surface forward (+) or back (-) (-8..6)
+    {"tongue_dorsum_bunch", "fraction"},  ///< 1 = dorsum fully bunched: shortened and heaped up (0..1)
 }};
 
 /// The head's parameter of this name, or nullptr.

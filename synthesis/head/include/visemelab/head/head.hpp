@@ -120,4 +120,12 @@ class VertexSubset {
   std::vector<ContactColumn> contact_;
 };
 
+/// Volume enclosed by the tongue of `mesh` (a mesh of `head`: its neutral() or a deform()
+/// output), mm^3, by the divergence theorem over the tongue's closed, outward-oriented triangles:
+/// V = 1/6 sum a . (b x c). About 4,000 triangles: cheap enough per frame. The tongue
+/// parameters conserve it to first order (tongue.cpp), so it stays near the neutral volume
+/// (within 10 % at every phoneme target of the bundled sets, head_test). A mesh of another
+/// size is std::invalid_argument.
+double tongue_volume_mm3(const Head& head, const HeadMesh& mesh);
+
 }  // namespace vl::head
