@@ -13,6 +13,20 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
   6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
+- Tongue (the B-spline tongue's control parameters, docs/formats.md "The tongue"): alveolars
+  /t d n/ raise the tip 15 mm to the alveolar ridge (y 8-10 mm, z -12..-15 mm, just behind the
+  upper incisors) with the tip narrowed and the sides raised 5 mm against the upper molars (a
+  full seal); /s z/ bring the tip near the ridge (11 mm) with a 3.5 mm central groove and the
+  sides up 6 mm; /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched 0.35-0.4)
+  with a wider, deeper groove (4.5-5 mm); /l/ raises the tip (16 mm) and lowers the sides 4 mm
+  (lateral airflow); /k g ng/ raise the dorsum 14 mm against the velum and draw it back; /iy/
+  is front and high with the sides up and the root advanced; /aa ao/ low and back with the root
+  drawn into the pharynx (-6, -5 mm); /r er/ bunched (0.8, 0.9); the other vowels by height
+  (tongue_body_height) and backness (tongue_body_advance, tongue_root_advance). Contact targets
+  overshoot the hard palate (a vault about 15-20 mm above the upper occlusal plane, the
+  junction with the soft palate 45-50 mm behind the incisors) by 1-3 mm, like the lips' press
+  for /p b m/: the tongue-palate collision clamps the tongue onto the palate, so the
+  coarticulated value in running speech (short of the target) still makes contact.
 - What the front view shows was checked on rendered frames (render/src/render_articulation_test):
   /uw w/ close the lips round the protrusion (jaw 1.5 deg, lower lip +5 / +3.5, upper lip -1.5,
   dominant) so the incisors hide; /f v/ raise the lower lip 4 mm with a dominant jaw (alpha 8)
