@@ -20,8 +20,9 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   sides up 6 mm; /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched 0.35-0.4)
   with a wider, deeper groove (4.5-5 mm); /l/ raises the tip (16 mm) and lowers the sides 4 mm
   (lateral airflow); /k g ng/ raise the dorsum 14 mm against the velum and draw it back; /iy/
-  is front and high with the sides up and the root advanced; /aa ao/ low and back with the root
-  drawn into the pharynx (-6, -5 mm); /r er/ bunched (0.8, 0.9); the other vowels by height
+  is front and high with the sides up and the root advanced; /aa ao/ low and back with the
+  root drawn into the pharynx (-3.5, -3 mm; the open jaw itself carries the root to about
+  86 mm behind the lips); /r er/ bunched (0.8, 0.9); the other vowels by height
   (tongue_body_height) and backness (tongue_body_advance, tongue_root_advance). Contact targets
   overshoot the hard palate (a vault about 15-20 mm above the upper occlusal plane, the
   junction with the soft palate 45-50 mm behind the incisors) by 1-3 mm, like the lips' press
@@ -136,8 +137,8 @@ TARGETS = {
                             "ao": -1.0},
     # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones.
     "tongue_root_advance": {"iy": 4.0, "ih": 2.0, "ey": 2.0, "y": 4.0, "eh": 1.0, "uw": 1.0,
-                            "aa": -6.0, "ao": -5.0, "ah": -2.0, "ae": -2.0, "oy": -3.0,
-                            "aw": -4.0, "ay": -4.0, "ow": -3.0, "uh": -1.0, "er": -2.0,
+                            "aa": -3.5, "ao": -3.0, "ah": -1.5, "ae": -1.5, "oy": -2.0,
+                            "aw": -2.5, "ay": -2.5, "ow": -2.0, "uh": -1.0, "er": -2.0,
                             "r": -3.0, "k": -1.0, "g": -1.0, "ng": -1.0},
     # Bunching of the dorsum: the bunched /r er/, the raised blade of the post-alveolars.
     "tongue_dorsum_bunch": {"r": 0.8, "er": 0.9, "sh": 0.4, "zh": 0.4, "ch": 0.35, "jh": 0.35,
