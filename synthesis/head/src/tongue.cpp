@@ -15,7 +15,7 @@
 //     ones (4..8, 6 = bottom midline), (D + F)/2 for the lateral margins (3, 9); K_sj are the
 //     coronal profiles' offsets (x, y) of section s; b_s(u) the quadratic Bernstein weights
 //     (1-u')^2, 2u'(1-u'), u'^2 with u' = clamp((u - 0.15)/0.85), a partition of unity that
-//     blends back, middle and front; t(u) a fixed taper (1 - s^2 over the last 40 % towards the
+//     blends back, middle and front; t(u) a fixed taper (1 - s^2 over the last 32 % towards the
 //     tip and the first 20 % towards the root) that closes the surface onto R and T.
 //   vertex (u, v) = sum_j beta(v - j) Q_j(u)   (beta: centred cubic B-spline, j mod 12)
 // Every vertex is therefore a fixed linear combination of the 52 control points (R, D1..D7,
@@ -92,7 +92,7 @@ double beta(double x) {
   return 0.0;
 }
 double taper(double u) {
-  if (u > 0.6) { const double s = (u - 0.6) / 0.4; return 1.0 - s * s; }
+  if (u > 0.68) { const double s = (u - 0.68) / 0.32; return 1.0 - s * s; }
   if (u < 0.2) { const double s = (0.2 - u) / 0.2; return 1.0 - s * s; }
   return 1.0;
 }
@@ -150,10 +150,10 @@ Controls neutral_controls(const Anatomy& a) {
   c[kRoot] = at(-11.0, -50.0);
   // Upper: from the root up the pharyngeal surface, over the dorsum, to the tip.
   const double upper[7][2] = {{-3.5, -55.5}, {3.5, -50.5}, {5.5, -41.0}, {5.0, -29.0},
-                              {4.0, -18.0}, {3.2, -8.5}, {2.8, 0.0}};
+                              {4.0, -18.0}, {2.8, -8.5}, {1.8, 0.0}};
   // Lower: the floor from the root forward under the blade to just below the tip.
   const double lower[7][2] = {{-14.5, -43.0}, {-14.5, -35.0}, {-13.5, -28.0}, {-12.0, -20.0},
-                              {-10.0, -12.0}, {-7.0, -5.0}, {-3.6, 0.0}};
+                              {-10.0, -12.0}, {-6.0, -5.5}, {-2.4, 0.0}};
   for (int i = 1; i <= 7; ++i) {
     c[upper_index(i)] = at(upper[i - 1][0], upper[i - 1][1]);
     c[lower_index(i)] = at(lower[i - 1][0], lower[i - 1][1]);
@@ -191,23 +191,26 @@ std::array<Motion, kTongueParams> parameter_motions(const Controls& n) {
   std::array<Motion, kTongueParams> m{};
   const dvec3 Y(0, 1, 0), Z(0, 0, 1);
   // tongue_tip_height (mm): the tip pair and the blade up, fading over D6..D4 (the front
-  // ~20 mm); compensated by narrowing the front section.
+  // ~20 mm); compensated by narrowing the whole tongue a little.
   {
     Controls& d = m[tp(Param::TongueTipHeight)].primary;
     d[kTip] += Y;
     const double w[] = {0.0, 0.0, 0.0, 0.0, 0.1, 0.35, 0.75, 1.0};
     for (int i = 4; i <= 7; ++i) add_pair(d, i, w[i] * Y, w[i] * Y);
-    narrow(m[tp(Param::TongueTipHeight)].compensation, n, {kFront});
+    narrow(m[tp(Param::TongueTipHeight)].compensation, n, {kBack, kMiddle, kFront});
   }
-  // tongue_tip_advance (mm): the tip pair forward, the body behind it less and less (a
-  // stretch spread over the whole length loses less volume at large values than one over the
-  // blade); the front section narrows.
+  // tongue_tip_advance (mm): the tip and the blade (D5..D7, F5..F7) forward rigidly, so the
+  // tip keeps its shape, the body behind them less and less down to 0.3 at the root (the whole
+  // tongue pushed forward and stretched a little: a stretch of 0.7 of the value spread over the
+  // length loses less volume at large values, second order, than a stretch of the blade); the stretched middle and back
+  // narrow (narrowing the front instead would make a long advance pointed).
   {
     Controls& d = m[tp(Param::TongueTipAdvance)].primary;
     d[kTip] += Z;
-    const double w[] = {0.0, 0.1, 0.2, 0.3, 0.45, 0.65, 0.85, 1.0};
+    d[kRoot] += 0.3 * Z;
+    const double w[] = {0.0, 0.4, 0.5, 0.65, 0.8, 1.0, 1.0, 1.0};
     for (int i = 1; i <= 7; ++i) add_pair(d, i, w[i] * Z, w[i] * Z);
-    narrow(m[tp(Param::TongueTipAdvance)].compensation, n, {kFront});
+    narrow(m[tp(Param::TongueTipAdvance)].compensation, n, {kBack, kMiddle});
   }
   // tongue_body_height (mm): the dorsum (D2..D6) up, the floor under it 0.9 as much; the
   // middle and back narrow.
