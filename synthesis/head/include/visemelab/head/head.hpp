@@ -8,8 +8,10 @@
 // jaw pivot axis with smooth weights (jaw_rotation; lower teeth and tongue follow), translation
 // with smooth falloff (lip raising, jaw thrust, mouth width), or per-vertex coefficient vectors
 // scaled by the value (patch morph: rounding, retraction, protrusion, tuck, roll, cheek hollow,
-// philtrum indent). Weights and vectors are computed once in the constructor; deform() is one
-// linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
+// philtrum indent), and for the tongue B-spline control points moved by the tongue parameters
+// (seed section 4.2; the surface is linear in its control points, so each parameter is again a
+// fixed vector per vertex; docs/formats.md "The tongue"). Weights and vectors are computed
+// once in the constructor; deform() is one linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
 // interpenetrate) moves any lower-lip vertex that rose above the upper lip down onto it, so
 // /p b m/ targets may overshoot into a press and still close without passing through.
 //
