@@ -699,15 +699,14 @@ TEST(head_tongue, is_a_closed_manifold_grid_of_2000_vertices_with_outward_normal
   EXPECT_GT(c.volume, 10000.0);  // outward: positive, of the order of a tongue (10-30 cm^3)
   EXPECT_LT(c.volume, 30000.0);
   EXPECT_NEAR(tongue_volume_mm3(head(), m), c.volume, 1e-6 * c.volume);
-  // Vertex normals point away from the tongue's centroid (it is convex at rest but for the
-  // root's hollow, so nearly all of them).
+  // Vertex normals point away from the tongue's centroid (all of them: star-shaped at rest).
   glm::vec3 centroid(0.0f);
   for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) centroid += m.positions_mm[v];
   centroid /= static_cast<float>(part(Part::Tongue).size());
   std::size_t outward = 0;
   for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v)
     outward += glm::dot(m.normals[v], m.positions_mm[v] - centroid) > 0.0f ? 1 : 0;
-  EXPECT_GT(outward, 0.97 * part(Part::Tongue).size());
+  EXPECT_EQ(outward, part(Part::Tongue).size());
   // The neutral shape: tip behind the lower incisors at the anatomy's tongue tip, ~55 mm long,
   // ~27-34 mm wide (inside the lower arch).
   const TongueStats s = tongue_stats(m);
