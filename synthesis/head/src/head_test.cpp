@@ -827,6 +827,7 @@ TEST(head_tongue, subset_equals_full_deform_on_every_tongue_vertex) {
 }
 
 TEST(head_tongue, volume_stays_within_10_percent_at_every_phoneme_target_of_both_sets) {
+  // Each phoneme's full target vector (and offglide), no coarticulation, before any collision.
   double worst = 0.0;
   std::string where;
   for (const char* name : {"baseline", "revised"}) {
@@ -837,8 +838,18 @@ TEST(head_tongue, volume_stays_within_10_percent_at_every_phoneme_target_of_both
       const Phoneme p = static_cast<Phoneme>(k);
       std::vector<double> v;
       for (std::size_t j = 0; j < set.parameter_count(); ++j) v.push_back(set.definition(p, j).target);
-      std::vector<std::pair<std::string, std::vector<double>>> cases{{std::string(arpabet(p)), v}};
-      if (set.offglide(p)) cases.emplace_back(std::string(arpabet(p)) + " offglide", offglide_targets(set, p));
+      std::vector<std::pair<std::string, std::vector<double>>> cases{{"/" + std::string(arpabet(p)) + "/", v}};
+      if (set.offglide(p)) cases.emplace_back("/" + std::string(arpabet(p)) + "/ offglide", offglide_targets(set, p));
+      if (k == 0)  // and every tongue parameter alone at either end of its range
+        for (std::size_t j = 0; j < set.parameter_count(); ++j) {
+          const ParameterSpec& spec = set.parameters()[j];
+          if (spec.name.rfind("tongue_", 0) != 0) continue;
+          for (const double end : {spec.min, spec.max}) {
+            std::vector<double> alone = h.impl().neutral_values;
+            alone[j] = end;
+            cases.emplace_back(spec.name + " = " + std::to_string(end), alone);
+          }
+        }
       for (const auto& [label, values] : cases) {
         HeadMesh m = h.neutral();
         h.deform(values, m);
@@ -847,7 +858,7 @@ TEST(head_tongue, volume_stays_within_10_percent_at_every_phoneme_target_of_both
       }
     }
   }
-  std::printf("tongue volume: worst change %+.2f %% at /%s\n", worst, where.c_str());
+  std::printf("tongue volume: worst change %+.2f %% at %s\n", worst, where.c_str());
   EXPECT_LT(std::abs(worst), 10.0) << where;
 }
 
