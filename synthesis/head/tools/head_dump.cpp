@@ -1,10 +1,15 @@
 // vl_head_dump: debug tool for the canonical head. Deforms the head to a phoneme's targets (or
 // the neutral), prints landmark and lip measurements, and optionally writes an OBJ. For
-// pictures use the real renderer: `visemelab render --text bin --still b -o DIR`.
+// pictures use the real renderer: `visemelab render --text bin --still b -o DIR`; for what the
+// renderer cannot show (the tongue inside the closed mouth) --section writes the mesh's
+// section by the plane x = X (default 0: mid-sagittal) as a PPM picture, one colour per part
+// (tongue blue, teeth white, gums pink, skin and cavity beige), z to the right, y up, 8 px per
+// mm (`oiiotool section.ppm -o section.png` converts it).
 //
 //   vl_head_dump [--set data/parameter_sets/baseline.json] [--phoneme b] [--param jaw_rotation=25]
-//                [--obj head.obj]
+//                [--obj head.obj] [--section section.ppm] [--section-x 0]
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,15 +25,62 @@
 using namespace vl;
 using namespace vl::head;
 
+namespace {
+
+/// The segments where mesh's triangles cross the plane x = x0, drawn into a binary PPM of the
+/// mouth region (z -95..5 mm to the right, y 35..-40 mm down, 8 px per mm, a 10 mm grid), one
+/// colour per part.
+void write_section(const Head::Impl& im, const HeadMesh& mesh, double x0, const std::string& path) {
+  constexpr int width = 800, height = 600;
+  constexpr double scale = 8.0, z_min = -95.0, y_max = 35.0;
+  using Rgb = std::array<unsigned char, 3>;
+  const Rgb colour[kPartCount] = {{200, 180, 150}, {255, 255, 255}, {230, 230, 230}, {255, 150, 150},
+                                  {255, 150, 150}, {70, 70, 255},   {0, 200, 0},     {0, 200, 0}};
+  std::vector<Rgb> image(static_cast<std::size_t>(width * height), Rgb{0, 0, 0});
+  auto put = [&](double px, double py, Rgb c) {
+    const int x = static_cast<int>(px), y = static_cast<int>(py);
+    if (x >= 0 && x < width && y >= 0 && y < height) image[static_cast<std::size_t>(y * width + x)] = c;
+  };
+  for (int g = -90; g <= 0; g += 10)
+    for (int y = 0; y < height; ++y) put((g - z_min) * scale, y, Rgb{48, 48, 48});
+  for (int g = -40; g <= 30; g += 10)
+    for (int x = 0; x < width; ++x) put(x, (y_max - g) * scale, Rgb{48, 48, 48});
+  for (std::size_t part = 0; part < kPartCount; ++part) {
+    const Range tr = im.part_triangles[part];
+    for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
+      glm::dvec3 hit[2];
+      int n = 0;
+      for (int k = 0; k < 3 && n < 2; ++k) {
+        const glm::dvec3 a(mesh.positions_mm[mesh.indices[3 * t + k]]), b(mesh.positions_mm[mesh.indices[3 * t + (k + 1) % 3]]);
+        if ((a.x < x0) != (b.x < x0)) hit[n++] = a + (b - a) * ((x0 - a.x) / (b.x - a.x));
+      }
+      if (n < 2) continue;
+      const double steps = 2.0 * scale * glm::distance(hit[0], hit[1]) + 1.0;
+      for (double s = 0.0; s <= steps; s += 1.0) {
+        const glm::dvec3 q = hit[0] + (hit[1] - hit[0]) * (s / steps);
+        put((q.z - z_min) * scale, (y_max - q.y) * scale, colour[part]);
+      }
+    }
+  }
+  std::ofstream f(path, std::ios::binary);
+  f << "P6 " << width << ' ' << height << " 255\n";
+  f.write(reinterpret_cast<const char*>(image.data()), static_cast<std::streamsize>(image.size() * 3));
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string set_path = ParameterSet::bundled_path("baseline").string();
-  std::string phoneme, obj;
+  std::string phoneme, obj, section;
+  double section_x = 0.0;
   std::vector<std::pair<std::string, double>> overrides;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
     if (k == "--set") set_path = v;
     else if (k == "--phoneme") phoneme = v;
     else if (k == "--obj") obj = v;
+    else if (k == "--section") section = v;
+    else if (k == "--section-x") section_x = std::stod(v);
     else if (k == "--param") {
       const auto eq = v.find('=');
       overrides.emplace_back(v.substr(0, eq), std::stod(v.substr(eq + 1)));
@@ -87,5 +139,6 @@ int main(int argc, char** argv) {
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
       f << "f " << mesh.indices[t] + 1 << ' ' << mesh.indices[t + 1] + 1 << ' ' << mesh.indices[t + 2] + 1 << '\n';
   }
+  if (!section.empty()) write_section(im, mesh, section_x, section);
   return 0;
 }
