@@ -1,6 +1,6 @@
-// Head benchmarks: build (start-up cost) and deform (per-frame cost), with a baseline measured
-// in the same run: copying the mesh's positions and normals, which any per-frame update must
-// at least write.
+// Head benchmarks: build (start-up cost), deform and the tongue volume (per-frame costs), with
+// a baseline measured in the same run: copying the mesh's positions and normals, which any
+// per-frame update must at least write.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -47,6 +47,14 @@ void BM_Deform(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(mesh.triangle_count());
 }
 BENCHMARK(BM_Deform)->Unit(benchmark::kMicrosecond);
+
+// The tongue's volume of a deformed mesh (divergence theorem over its ~4,200 triangles), as a
+// per-frame check or fitting term would compute it.
+void BM_TongueVolume(benchmark::State& state) {
+  const vl::head::HeadMesh& mesh = head().neutral();
+  for (auto _ : state) benchmark::DoNotOptimize(vl::head::tongue_volume_mm3(head(), mesh));
+}
+BENCHMARK(BM_TongueVolume)->Unit(benchmark::kMicrosecond);
 
 void BM_BaselineCopyPositionsAndNormals(benchmark::State& state) {
   const vl::head::HeadMesh& src = head().neutral();

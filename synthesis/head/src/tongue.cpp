@@ -18,7 +18,9 @@
 //     blends back, middle and front; t(u) a fixed taper (1 - s^2 over the last 32 % towards the
 //     tip and the first 20 % towards the root) that closes the surface onto R and T.
 //   vertex (u, v) = sum_j beta(v - j) Q_j(u)   (beta: centred cubic B-spline, j mod 12)
-// Every vertex is therefore a fixed linear combination of the 52 control points (R, D1..D7,
+// The seed's Baldi has "9 sagittal and 3*7 coronal parameters"; here the sagittal curves have 9
+// control points each and every coronal section 7 independent ones (j = 0..6; 7..11 mirror
+// 5..1). Every vertex is a fixed linear combination of the 52 control points (R, D1..D7,
 // T, F1..F7 and the 3 x 12 coronal offsets):  p = sum_k w_k C_k,  the weights w_k depending on
 // (u, v) only. A parameter moves control points linearly, C_k += value * dC_k, so its effect on
 // a vertex is the fixed vector  sum_k w_k dC_k : the fields (fields.cpp) store it as an ordinary
