@@ -719,6 +719,32 @@ TEST(head_tongue, is_a_closed_manifold_grid_of_2000_vertices_with_outward_normal
   EXPECT_LT(2.0f * s.half_width, 36.0f);
 }
 
+// At rest the tongue fills the lower arch: its sides touch the lingual faces of the lower teeth
+// but do not pass into them by more than 1 mm (each tooth is a convex closed grid: a point is
+// inside when it is behind all its triangles' planes; depth = the least distance behind one).
+TEST(head_tongue, rests_inside_the_lower_arch) {
+  const HeadMesh& m = head().neutral();
+  const Range teeth = part(Part::LowerTeeth), tris = part_tris(Part::LowerTeeth);
+  const std::uint32_t per_tooth = teeth.size() / 14;
+  float deepest = 0.0f;
+  for (std::uint32_t tooth = 0; tooth < 14; ++tooth) {
+    std::vector<std::pair<glm::vec3, glm::vec3>> planes;  // point, unit outward normal
+    for (std::uint32_t t = tris.begin; t < tris.end; ++t) {
+      const std::uint32_t* idx = &m.indices[3 * t];
+      if ((idx[0] - teeth.begin) / per_tooth != tooth) continue;
+      const glm::vec3 a = m.positions_mm[idx[0]];
+      planes.emplace_back(a, glm::normalize(face_normal(a, m.positions_mm[idx[1]], m.positions_mm[idx[2]])));
+    }
+    for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) {
+      float depth = 1e9f;
+      for (const auto& [a, n] : planes) depth = std::min(depth, -glm::dot(m.positions_mm[v] - a, n));
+      deepest = std::max(deepest, depth);
+    }
+  }
+  std::printf("tongue at rest: at most %.2f mm inside a lower tooth\n", deepest);
+  EXPECT_LT(deepest, 1.0f);
+}
+
 TEST(head_tongue, parameters_move_it_in_their_documented_directions) {
   const HeadMesh n = head().neutral();
   const TongueStats s0 = tongue_stats(n);

@@ -15,7 +15,7 @@
 //     ones (4..8, 6 = bottom midline), (D + F)/2 for the lateral margins (3, 9); K_sj are the
 //     coronal profiles' offsets (x, y) of section s; b_s(u) the quadratic Bernstein weights
 //     (1-u')^2, 2u'(1-u'), u'^2 with u' = clamp((u - 0.15)/0.85), a partition of unity that
-//     blends back, middle and front; t(u) a fixed taper (1 - s^2 over the last 32 % towards the
+//     blends back, middle and front; t(u) a fixed taper (1 - s^2 over the last 45 % towards the
 //     tip and the first 20 % towards the root) that closes the surface onto R and T.
 //   vertex (u, v) = sum_j beta(v - j) Q_j(u)   (beta: centred cubic B-spline, j mod 12)
 // The seed's Baldi has "9 sagittal and 3*7 coronal parameters"; here the sagittal curves have 9
@@ -94,7 +94,7 @@ double beta(double x) {
   return 0.0;
 }
 double taper(double u) {
-  if (u > 0.68) { const double s = (u - 0.68) / 0.32; return 1.0 - s * s; }
+  if (u > 0.55) { const double s = (u - 0.55) / 0.45; return 1.0 - s * s; }
   if (u < 0.2) { const double s = (0.2 - u) / 0.2; return 1.0 - s * s; }
   return 1.0;
 }
@@ -143,8 +143,9 @@ void add_pair(Controls& c, int i, dvec3 upper, dvec3 lower) {  // D_i and F_i
 }
 
 /// The neutral control points (mm). Mid-sagittal points are offsets from the tip T =
-/// anatomy.tongue_tip_mm; the tongue is ~57 mm long and ~34 mm wide, fitting inside the lower
-/// dental arch with its margins below the molars' occlusal level.
+/// anatomy.tongue_tip_mm; the tongue is ~53 mm long and ~30 mm wide, filling the lower dental
+/// arch (its sides within 1 mm of the lingual faces of the canines and premolars, which the
+/// parabolic taper of the front follows) with its margins below the molars' occlusal level.
 Controls neutral_controls(const Anatomy& a) {
   const dvec3 tip(a.tongue_tip_mm);
   Controls c{};
@@ -162,16 +163,17 @@ Controls neutral_controls(const Anatomy& a) {
   }
   c[kTip] = tip;
   // Coronal profiles (x, y offsets from their base): a convex dorsum falling to rounded lateral
-  // margins and a flatter underside. Half-widths of the back, middle and front sections.
-  const double half_width[kSections] = {15.5, 12.8, 13.5};
+  // margins and a narrower, flatter underside (the front and middle clear the lingual faces of
+  // the lower canines and premolars, which reach down to y = -9 mm). Half-widths of the back, middle and front sections.
+  const double half_width[kSections] = {15.5, 11.8, 13.0};
   for (int s = 0; s < kSections; ++s) {
     const double W = half_width[s];
     set_offset(c, s, 0, dvec3(0.0, 0.9, 0.0));
     set_offset(c, s, 1, dvec3(0.45 * W, 0.3, 0.0));
     set_offset(c, s, 2, dvec3(0.85 * W, -1.2, 0.0));
-    set_offset(c, s, 3, dvec3(1.1 * W, 1.0, 0.0));
-    set_offset(c, s, 4, dvec3(0.85 * W, 1.0, 0.0));
-    set_offset(c, s, 5, dvec3(0.45 * W, -0.2, 0.0));
+    set_offset(c, s, 3, dvec3(1.1 * W, 2.0, 0.0));
+    set_offset(c, s, 4, dvec3(0.7 * W, 1.0, 0.0));
+    set_offset(c, s, 5, dvec3(0.35 * W, -0.2, 0.0));
     set_offset(c, s, 6, dvec3(0.0, -0.3, 0.0));
   }
   return c;
