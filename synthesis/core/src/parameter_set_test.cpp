@@ -218,7 +218,8 @@ TEST(ParameterSet, BaselineIsPhoneticallySensible) {
   EXPECT_GT(target(Phoneme::K, "tongue_body_height"), 8);
 }
 
-// Vowel height, /er/ and /w/ in both bundled sets: each check fails on the tables as they were.
+// Vowel height, /er/, /w/ and the tongue's shape in both bundled sets: each check fails on the
+// tables as they were.
 TEST(ParameterSet, BundledTongueShapesFollowThePhonetics) {
   for (const char* name : {"baseline", "revised"}) {
     ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
@@ -236,6 +237,24 @@ TEST(ParameterSet, BundledTongueShapesFollowThePhonetics) {
     // /w/ is labio-velar: rounded lips and the back of the tongue raised towards the velum, as /uw/.
     EXPECT_GT(target(Phoneme::W, "tongue_body_height"), neutral("tongue_body_height") + 5.0) << name;
     EXPECT_LT(target(Phoneme::W, "tongue_body_advance"), neutral("tongue_body_advance")) << name;
+    // The tongue's shape (scripts/make_parameter_sets.py): /s z/ grooved with the sides up,
+    // /sh zh/ grooved deeper and bunched, the alveolar stops sealed at the sides, /l/ with its
+    // sides lowered, /iy/ root forward and /aa/ root back, /r er/ bunched, /th/ tip spread.
+    for (Phoneme p : {Phoneme::S, Phoneme::Z}) {
+      EXPECT_GT(target(p, "tongue_groove"), 2.0) << name;
+      EXPECT_GT(target(p, "tongue_sides_height"), 3.0) << name;
+      EXPECT_LT(target(p, "tongue_tip_width"), 0.0) << name;
+    }
+    for (Phoneme p : {Phoneme::SH, Phoneme::ZH}) {
+      EXPECT_GT(target(p, "tongue_groove"), target(Phoneme::S, "tongue_groove")) << name;
+      EXPECT_GT(target(p, "tongue_dorsum_bunch"), 0.2) << name;
+    }
+    for (Phoneme p : {Phoneme::T, Phoneme::D, Phoneme::N}) EXPECT_GT(target(p, "tongue_sides_height"), 3.0) << name;
+    EXPECT_LT(target(Phoneme::L, "tongue_sides_height"), -2.0) << name;
+    EXPECT_GT(target(Phoneme::IY, "tongue_root_advance"), 2.0) << name;
+    EXPECT_LT(target(Phoneme::AA, "tongue_root_advance"), -2.0) << name;
+    for (Phoneme p : {Phoneme::R, Phoneme::ER}) EXPECT_GT(target(p, "tongue_dorsum_bunch"), 0.5) << name;
+    EXPECT_GT(target(Phoneme::TH, "tongue_tip_width"), 0.0) << name;
     // Every diphthong has a moving target; no monophthong has one.
     for (Phoneme p : all_phonemes()) {
       const bool diphthong = p == Phoneme::AY || p == Phoneme::AW || p == Phoneme::OY || p == Phoneme::EY || p == Phoneme::OW;
