@@ -9,7 +9,7 @@
 //     N_i: clamped uniform cubic B-spline basis, knots 0,0,0,0,1/6,..,5/6,1,1,1,1. D7 and F7
 //     are the pair just above and below the tip (the seed's points E and F): moving them
 //     forward extends the tip, moving them towards each other thins it.
-//   coronal section: a closed periodic cubic B-spline through 12 ring control points
+//   coronal section: a closed periodic cubic B-spline over 12 ring control points
 //     Q_j(u) = base_j(u) + t(u) sum_s b_s(u) K_sj       (s = back, middle, front)
 //     base_j = D(u) for the upper controls (j = 0 top midline, 1, 2, 10, 11), F(u) for the lower
 //     ones (4..8, 6 = bottom midline), (D + F)/2 for the lateral margins (3, 9); K_sj are the
@@ -33,8 +33,12 @@
 // the divergence-theorem volume 1/6 sum a . (b x c)). The seed (section 4.4) likewise keeps the
 // tongue volume constant while fitting.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
+#include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -103,7 +107,7 @@ std::array<double, kSections> section_weights(double u) {
   return {(1.0 - w) * (1.0 - w), 2.0 * w * (1.0 - w), w * w};
 }
 /// u of grid ring r (0..kRings-1), denser towards both poles.
-double ring_u(int r) { return 0.5 - 0.5 * std::cos(3.14159265358979323846 * (r + 1.0) / (kRings + 1.0)); }
+double ring_u(int r) { return 0.5 - 0.5 * std::cos(std::numbers::pi * (r + 1.0) / (kRings + 1.0)); }
 
 using Weights = std::array<double, kControls>;
 /// The fixed weights w_k of the vertex at (u, v) (v in ring-control units, 0..12).
