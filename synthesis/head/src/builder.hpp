@@ -41,10 +41,13 @@ double signed_volume(const Builder::Grid& g);
 void build_skin(Builder& b, Head::Impl& impl);    // skin.cpp
 void build_teeth(Builder& b, Head::Impl& impl);   // parts.cpp
 void build_gums(Builder& b, Head::Impl& impl);    // parts.cpp
-void build_tongue(Builder& b, Head::Impl& impl);  // parts.cpp
+void build_tongue(Builder& b, Head::Impl& impl);  // tongue.cpp
 void build_eyes(Builder& b, Head::Impl& impl);    // parts.cpp
 void build_palate(Builder& b, Head::Impl& impl);  // palate.cpp: hard palate, then the velum
 void build_fields(Head::Impl& impl);              // fields.cpp: parameter weights and vectors
+/// The tongue parameters' terms per tongue vertex (tongue part order), tongue.cpp: fields.cpp
+/// stores them as the tongue's entries.
+std::vector<std::vector<FieldEntry>> tongue_fields(const Head::Impl& impl);
 
 /// One cross-section of a gum band (parts.cpp) at arc length s along its arch (s < 0: the
 /// head's right side, x < 0): the band's centre, the arch's tangent (pointing away from the

@@ -8,8 +8,10 @@
 // jaw pivot axis with smooth weights (jaw_rotation; lower teeth and tongue follow), translation
 // with smooth falloff (lip raising, jaw thrust, mouth width), or per-vertex coefficient vectors
 // scaled by the value (patch morph: rounding, retraction, protrusion, tuck, roll, cheek hollow,
-// philtrum indent, velum opening). Weights and vectors are computed once in the constructor; deform() is one
-// linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
+// philtrum indent, velum opening), and for the tongue B-spline control points moved by the tongue parameters
+// (seed section 4.2; the surface is linear in its control points, so each parameter is again a
+// fixed vector per vertex; docs/formats.md "The tongue"). Weights and vectors are computed
+// once in the constructor; deform() is one linear pass over the vertices, then a lip contact constraint (seed section 4.3: parts do not
 // interpenetrate) moves any lower-lip vertex that rose above the upper lip down onto it, so
 // /p b m/ targets may overshoot into a press and still close without passing through.
 //
@@ -139,5 +141,13 @@ class VertexSubset {
   };
   std::vector<ContactColumn> contact_;
 };
+
+/// Volume enclosed by the tongue of `mesh` (a mesh of `head`: its neutral() or a deform()
+/// output), mm^3, by the divergence theorem over the tongue's closed, outward-oriented triangles:
+/// V = 1/6 sum a . (b x c). About 4,000 triangles: cheap enough per frame. The tongue
+/// parameters conserve it to first order (tongue.cpp), so it stays near the neutral volume
+/// (within 10 % at every phoneme target of the bundled sets, head_test). A mesh of another
+/// size is std::invalid_argument.
+double tongue_volume_mm3(const Head& head, const HeadMesh& mesh);
 
 }  // namespace vl::head
