@@ -8,7 +8,8 @@ add_library(vl_head
   src/tongue.cpp
   src/fields.cpp
   src/head.cpp
-  src/vertex_subset.cpp)
+  src/vertex_subset.cpp
+  src/tongue_collision.cpp)
 target_include_directories(vl_head PUBLIC include PRIVATE src)
 target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE OpenMeshCore)
 

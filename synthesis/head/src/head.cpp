@@ -59,6 +59,8 @@ void Head::Impl::deform_params(const std::array<double, kParamCount>& v, HeadMes
   glm::vec3* dst = out.positions_mm.data();
   for (std::size_t i = 0; i < n; ++i) dst[i] = deformed_vertex(i, f);
   apply_lip_contact(out);
+  const Range tongue = part_vertices[static_cast<std::size_t>(Part::Tongue)];
+  apply_tongue_collision(std::span<glm::vec3>(out.positions_mm).subspan(tongue.begin, tongue.size()));
   compute_normals(out);
 }
 
@@ -190,6 +192,7 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
   }
   build_fields(im);
   im.build_roof();
+  im.build_liner();
   im.build_lip_contact();
   im.deform_params(im.to_params(im.neutral_values), im.neutral);
   measure_landmarks(im);

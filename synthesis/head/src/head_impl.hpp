@@ -6,6 +6,7 @@
 // their ring/column so that the parameter fields (fields.cpp) can tell lips from skin.
 #pragma once
 #include <array>
+#include <optional>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -17,6 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include "visemelab/head/head.hpp"
+#include "visemelab/head/liner.hpp"
 
 namespace vl::head {
 
@@ -106,6 +108,9 @@ struct Head::Impl {
   PalateGrid palate_grid;
   std::vector<glm::vec3> velum_lowered_mm;  ///< per velum vertex: its position at velum_opening 1
   TriangleSet roof;                         ///< Head::roof_surface(), built once
+  /// Tongue collision with the roof (seed section 4.3), built once from `roof` by build_liner()
+  /// (tongue_collision.cpp); deform() pulls tongue vertices beyond it back onto it.
+  std::optional<Liner> liner;
 
   std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
   std::vector<double> neutral_values;     ///< set order
@@ -129,12 +134,19 @@ struct Head::Impl {
   std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
   /// Collects roof (Head::roof_surface) from the sculpt (palate.cpp).
   void build_roof();
+  /// The liner over `roof`, its origin inside the mouth (tongue_collision.cpp).
+  void build_liner();
+  /// Moves every tongue vertex of `positions` that lies beyond the roof onto it; returns how many.
+  std::size_t apply_tongue_collision(std::span<glm::vec3> tongue_positions) const;
   /// Pairs the lip columns for apply_lip_contact (after the skin is built).
   void build_lip_contact();
   /// Moves every lower-lip vertex that rose above the upper lip's lower surface (in its
   /// column, at its z) down onto that surface: the lips press instead of passing through.
   void apply_lip_contact(HeadMesh& out) const;
 };
+
+/// Where the head's liner sits and what it covers (tongue_collision.cpp).
+LinerOptions head_liner_options();
 
 /// The signed distance of the sculpted head surface (negative inside), sculpt.cpp.
 double head_sdf(const glm::dvec3& p);

@@ -89,7 +89,7 @@ ClosedCheck check_closed(const HeadMesh& m, Part p) {
 TEST(head_mesh, triangle_count_in_range) {
   const std::size_t n = head().neutral().triangle_count();
   EXPECT_GE(n, 10000u);
-  EXPECT_LE(n, 60000u);
+  EXPECT_LE(n, 70000u);  // with palate, velum and the B-spline tongue: ~62k (real-time drawing budget)
   EXPECT_EQ(head().neutral().positions_mm.size(), head().neutral().normals.size());
   EXPECT_EQ(head().neutral().positions_mm.size(), head().neutral().materials.size());
 }

@@ -54,6 +54,11 @@ VertexSubset::VertexSubset(const Head& head, std::vector<std::uint32_t> vertices
     }
   for (ContactColumn& col : contact_)
     for (std::size_t k = 0; k < stride; ++k) col.upper.push_back(support_index(im.lip_contact_upper[col.column * stride + k]));
+  // Tongue collision is per vertex (a point and the fixed liner), so the support's tongue
+  // vertices need nothing else.
+  const Range tongue = im.part_vertices[static_cast<std::size_t>(Part::Tongue)];
+  for (std::size_t s = 0; s < support_.size(); ++s)
+    if (support_[s] >= tongue.begin && support_[s] < tongue.end) tongue_.push_back(static_cast<std::uint32_t>(s));
 }
 
 void VertexSubset::deform(std::span<const double> values, SubsetMesh& out) const {
@@ -68,6 +73,7 @@ void VertexSubset::deform(std::span<const double> values, SubsetMesh& out) const
     for (std::size_t k = 0; k < col.upper.size(); ++k) upper[k] = pos[col.upper[k]];
     for (std::uint32_t s : col.lower) pos[s] = im.lip_contact_clamped(pos[s], upper.data(), col.column);
   }
+  for (const std::uint32_t s : tongue_) im.apply_tongue_collision(std::span<glm::vec3>(&pos[s], 1));
   out.positions_mm.resize(vertices_.size());
   out.normals.resize(vertices_.size());
   for (std::size_t i = 0; i < vertices_.size(); ++i) {

@@ -104,7 +104,8 @@ class Head {
 };
 
 /// Positions and normals of chosen vertices, bit-identical to Head::deform's at those vertices
-/// (the same per-vertex code: linear terms, jaw blend, lip contact, area-weighted normals), from
+/// (the same per-vertex code: linear terms, jaw blend, lip contact, tongue collision,
+/// area-weighted normals), from
 /// only the vertices they depend on: the chosen ones, their triangles' other corners (normals),
 /// and for a lower-lip vertex under the contact constraint its column's upper-lip vertices.
 /// Holds a pointer to the head's internals: the Head must outlive it (moving the Head is fine).
@@ -140,6 +141,7 @@ class VertexSubset {
     std::vector<std::uint32_t> upper, lower;
   };
   std::vector<ContactColumn> contact_;
+  std::vector<std::uint32_t> tongue_;  ///< support_ indices of tongue vertices (collision)
 };
 
 /// Volume enclosed by the tongue of `mesh` (a mesh of `head`: its neutral() or a deform()

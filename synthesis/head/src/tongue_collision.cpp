@@ -1,0 +1,50 @@
+// The tongue against the roof of the mouth (seed section 4.3): where the head puts its liner.
+//
+// The roof (palate oral surface, the lingual side of the upper gums, the lingual and occlusal
+// faces of the upper teeth; palate.cpp) never moves, so one liner built with the head serves
+// every frame. Its origin O sits on the midline 5 mm above the occlusal plane, under the middle
+// of the hard palate (60 % of the way from the incisors to the junction): from there every part
+// of the roof is seen head-on or nearly, forwards to the incisors' lingual faces, up into the
+// vault, sideways to the molars and back to the hard/soft palate junction (longitude over the
+// whole circle: the back of the palate lies behind O). Rays towards the open pharynx, the floor
+// of the mouth and between the teeth hit nothing: no tongue vertex is moved in those directions.
+// The velum moves (velum_opening), so it is not part of the roof; the tongue is not kept off it.
+//
+// The head is mirror-symmetric about x = 0 and so must the correction be (a symmetric tongue
+// gives mirror-symmetric EPG contacts), but a liner is not quite: its cells are split along one
+// diagonal, and a ray that grazes a tooth on one side may slip past its mirror image. So the
+// liner covers only the head's left half (x >= 0, longitudes 0..180), and a point on the right is
+// corrected as its mirror image and mirrored back. Negating x is exact, so points that are not
+// moved stay bit-identical.
+#include <cmath>
+
+#include "head_impl.hpp"
+#include "palate.hpp"
+
+namespace vl::head {
+
+LinerOptions head_liner_options() {
+  const PalateShape& s = palate_shape();
+  LinerOptions o;
+  const double z = s.front_z() + 0.6 * (s.junction_z() - s.front_z());
+  o.origin_mm = glm::vec3(0.0f, static_cast<float>(s.occlusal_y() + 5.0), static_cast<float>(z));
+  o.lon_min_deg = 0.0;
+  o.lon_max_deg = 180.0;
+  o.longitude_steps = 360;  // 0.5 degree steps, as the liner's defaults
+  return o;
+}
+
+void Head::Impl::build_liner() { liner.emplace(roof, head_liner_options()); }
+
+std::size_t Head::Impl::apply_tongue_collision(std::span<glm::vec3> tongue_positions) const {
+  std::size_t moved = 0;
+  for (glm::vec3& p : tongue_positions) {
+    const bool right = std::signbit(p.x);
+    if (right) p.x = -p.x;
+    moved += liner->correct(std::span<glm::vec3>(&p, 1));
+    if (right) p.x = -p.x;
+  }
+  return moved;
+}
+
+}  // namespace vl::head
