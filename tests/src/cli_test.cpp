@@ -9,6 +9,7 @@
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/test/process.hpp"
 #include "visemelab/common/csv.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 #include "visemelab/synthesis/tracks.hpp"
 
 namespace vl {
@@ -55,7 +56,7 @@ TEST(Cli, TracksFromSegmentsFile) {
   Tracks t = read_tracks_csv(dir + "/t.csv");
   EXPECT_EQ(t.frames(), 71u);  // 0 .. 0.70 s at 100 fps inclusive
   EXPECT_EQ(t.names.front(), "jaw_rotation");
-  EXPECT_EQ(t.columns(), 16u);
+  EXPECT_EQ(t.columns(), kHeadParameters.size());  // the bundled baseline lists every head parameter
   // At least 9 significant digits in printed values.
   std::ifstream in(dir + "/t.csv");
   std::string header, row;
