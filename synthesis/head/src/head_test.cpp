@@ -853,39 +853,46 @@ TEST(head_tongue, subset_equals_full_deform_on_every_tongue_vertex) {
 }
 
 TEST(head_tongue, volume_stays_within_10_percent_at_every_phoneme_target_of_both_sets) {
-  // Each phoneme's full target vector (and offglide), no coarticulation, before any collision.
-  double worst = 0.0;
-  std::string where;
+  // Each phoneme's full target vector (and offglide), no coarticulation, before any collision;
+  // then every tongue parameter alone at either end of its range.
+  struct Worst {
+    double percent = 0.0;
+    std::string where;
+    void update(double change, const std::string& label) {
+      if (std::abs(change) > std::abs(percent)) { percent = change; where = label; }
+    }
+  } phonemes, alone;
   for (const char* name : {"baseline", "revised"}) {
     const ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/" + name + ".json");
     const Head h(set);
     const double v0 = tongue_volume_mm3(h, h.neutral());
+    auto change = [&](const std::vector<double>& values) {
+      HeadMesh m = h.neutral();
+      h.deform(values, m);
+      return 100.0 * (tongue_volume_mm3(h, m) - v0) / v0;
+    };
     for (std::size_t k = 0; k < kPhonemeCount; ++k) {
       const Phoneme p = static_cast<Phoneme>(k);
       std::vector<double> v;
       for (std::size_t j = 0; j < set.parameter_count(); ++j) v.push_back(set.definition(p, j).target);
-      std::vector<std::pair<std::string, std::vector<double>>> cases{{"/" + std::string(arpabet(p)) + "/", v}};
-      if (set.offglide(p)) cases.emplace_back("/" + std::string(arpabet(p)) + "/ offglide", offglide_targets(set, p));
-      if (k == 0)  // and every tongue parameter alone at either end of its range
-        for (std::size_t j = 0; j < set.parameter_count(); ++j) {
-          const ParameterSpec& spec = set.parameters()[j];
-          if (spec.name.rfind("tongue_", 0) != 0) continue;
-          for (const double end : {spec.min, spec.max}) {
-            std::vector<double> alone = h.impl().neutral_values;
-            alone[j] = end;
-            cases.emplace_back(spec.name + " = " + std::to_string(end), alone);
-          }
-        }
-      for (const auto& [label, values] : cases) {
-        HeadMesh m = h.neutral();
-        h.deform(values, m);
-        const double change = 100.0 * (tongue_volume_mm3(h, m) - v0) / v0;
-        if (std::abs(change) > std::abs(worst)) { worst = change; where = label + " (" + name + ")"; }
+      const std::string label = "/" + std::string(arpabet(p)) + "/";
+      phonemes.update(change(v), label + " (" + name + ")");
+      if (set.offglide(p)) phonemes.update(change(offglide_targets(set, p)), label + " offglide (" + name + ")");
+    }
+    for (std::size_t j = 0; j < set.parameter_count(); ++j) {
+      const ParameterSpec& spec = set.parameters()[j];
+      if (spec.name.rfind("tongue_", 0) != 0) continue;
+      for (const double end : {spec.min, spec.max}) {
+        std::vector<double> v = h.impl().neutral_values;
+        v[j] = end;
+        alone.update(change(v), spec.name + " = " + std::to_string(end) + " (" + name + ")");
       }
     }
   }
-  std::printf("tongue volume: worst change %+.2f %% at %s\n", worst, where.c_str());
-  EXPECT_LT(std::abs(worst), 10.0) << where;
+  std::printf("tongue volume: worst change %+.2f %% at the phoneme target %s; %+.2f %% with %s alone\n", phonemes.percent,
+              phonemes.where.c_str(), alone.percent, alone.where.c_str());
+  EXPECT_LT(std::abs(phonemes.percent), 10.0) << phonemes.where;
+  EXPECT_LT(std::abs(alone.percent), 10.0) << alone.where;
 }
 
 TEST(head_tongue, sets_without_the_shape_parameters_keep_working) {
