@@ -35,6 +35,12 @@ if(VISEMELAB_BUILD_TESTS OR VISEMELAB_BUILD_BENCH)
   target_include_directories(vl_head_testing PUBLIC src/testing)
   target_link_libraries(vl_head_testing PUBLIC vl_head glm::glm)
 endif()
+vl_add_test(NAME tongue_collision_test
+  SOURCES src/tongue_collision_test.cpp
+  LIBS vl_head vl_head_testing)
+if(TARGET tongue_collision_test)
+  target_include_directories(tongue_collision_test PRIVATE src)
+endif()
 vl_add_test(NAME liner_test
   SOURCES src/liner_test.cpp
   LIBS vl_head vl_head_testing vl_test_support)

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <regex>
 
-#include "visemelab/synthesis/head_parameters.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/test/process.hpp"
 #include "visemelab/common/csv.hpp"

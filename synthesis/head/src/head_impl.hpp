@@ -147,6 +147,9 @@ struct Head::Impl {
 
 /// Where the head's liner sits and what it covers (tongue_collision.cpp).
 LinerOptions head_liner_options();
+/// `liner` (built with head_liner_options) applied to the head's left half, right-half points
+/// as their mirror images (tongue_collision.cpp); returns how many moved.
+std::size_t correct_mirrored(const Liner& liner, std::span<glm::vec3> points);
 
 /// The signed distance of the sculpted head surface (negative inside), sculpt.cpp.
 double head_sdf(const glm::dvec3& p);

@@ -36,15 +36,19 @@ LinerOptions head_liner_options() {
 
 void Head::Impl::build_liner() { liner.emplace(roof, head_liner_options()); }
 
-std::size_t Head::Impl::apply_tongue_collision(std::span<glm::vec3> tongue_positions) const {
+std::size_t correct_mirrored(const Liner& liner, std::span<glm::vec3> points) {
   std::size_t moved = 0;
-  for (glm::vec3& p : tongue_positions) {
+  for (glm::vec3& p : points) {
     const bool right = std::signbit(p.x);
     if (right) p.x = -p.x;
-    moved += liner->correct(std::span<glm::vec3>(&p, 1));
+    moved += liner.correct(std::span<glm::vec3>(&p, 1));
     if (right) p.x = -p.x;
   }
   return moved;
+}
+
+std::size_t Head::Impl::apply_tongue_collision(std::span<glm::vec3> tongue_positions) const {
+  return correct_mirrored(*liner, tongue_positions);
 }
 
 }  // namespace vl::head
