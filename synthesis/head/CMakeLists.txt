@@ -6,7 +6,8 @@ add_library(vl_head
   src/parts.cpp
   src/fields.cpp
   src/head.cpp
-  src/vertex_subset.cpp)
+  src/vertex_subset.cpp
+  src/proximity.cpp)
 target_include_directories(vl_head PUBLIC include PRIVATE src)
 target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE OpenMeshCore)
 
@@ -18,6 +19,10 @@ target_link_libraries(vl_head_dump PRIVATE vl_head)
 vl_add_test(NAME head_test
   SOURCES src/head_test.cpp
   LIBS vl_head OpenMeshCore)
+vl_add_test(NAME head_proximity_test
+  SOURCES src/proximity_test.cpp
+  LIBS vl_head)
+
 if(TARGET head_test)
   target_include_directories(head_test PRIVATE src)
 endif()
