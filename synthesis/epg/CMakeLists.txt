@@ -16,3 +16,16 @@ target_link_libraries(vl_epg PUBLIC vl_common PRIVATE nlohmann_json::nlohmann_js
 vl_add_test(NAME epg_test
   SOURCES src/layout_test.cpp src/epg_csv_test.cpp src/indices_test.cpp src/palatogram_test.cpp
   LIBS vl_epg vl_test_support PkgConfig::CAIRO)
+
+# vl_epg_synthetic: the geometry half, the layout's electrodes on the head's palate and the
+# tongue's contacts per frame (synthetic_epg.hpp). Separate so that vl_epg (read, index, draw)
+# stays free of the head.
+if(TARGET vl_head)
+  add_library(vl_epg_synthetic src/synthetic_epg.cpp)
+  target_include_directories(vl_epg_synthetic PUBLIC include)
+  target_link_libraries(vl_epg_synthetic PUBLIC vl_epg vl_head vl_synthesis)
+
+  vl_add_test(NAME epg_synthetic_test
+    SOURCES src/synthetic_epg_test.cpp
+    LIBS vl_epg_synthetic)
+endif()

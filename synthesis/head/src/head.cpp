@@ -211,6 +211,10 @@ glm::vec3 Head::chin_mm() const { return impl_->anatomy.chin_mm; }
 glm::vec3 Head::nose_tip_mm() const { return impl_->anatomy.nose_tip_mm; }
 glm::vec3 Head::brow_mm() const { return impl_->anatomy.brow_mm; }
 const TriangleSet& Head::roof_surface() const { return impl_->roof; }
+std::span<const std::uint32_t> Head::tongue_triangle_indices() const {
+  const Range r = impl_->part_triangles[static_cast<std::size_t>(Part::Tongue)];
+  return std::span<const std::uint32_t>(impl_->base.indices).subspan(3u * r.begin, 3u * r.size());
+}
 glm::vec3 Head::palate_point_mm(double along, double across) const { return glm::vec3(palate_shape().oral(along, across)); }
 glm::vec3 Head::palate_normal(double along, double across) const { return glm::vec3(palate_shape().oral_normal(along, across)); }
 glm::vec3 Head::bounds_min_mm() const { return impl_->anatomy.bounds_min_mm; }

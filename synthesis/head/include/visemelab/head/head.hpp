@@ -91,6 +91,9 @@ class Head {
   glm::vec3 palate_point_mm(double along, double across) const;
   /// Unit normal of the palate's oral surface at (along, across), pointing down into the mouth.
   glm::vec3 palate_normal(double along, double across) const;
+  /// The tongue's triangles within HeadMesh::indices (3 per triangle, the same vertex indices),
+  /// for what looks at the tongue alone (synthetic EPG's contact test, its volume).
+  std::span<const std::uint32_t> tongue_triangle_indices() const;
 
   /// Axis-aligned bounds of the neutral mesh (all parts).
   glm::vec3 bounds_min_mm() const;
