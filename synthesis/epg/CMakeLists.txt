@@ -26,6 +26,6 @@ if(TARGET vl_head)
   target_link_libraries(vl_epg_synthetic PUBLIC vl_epg vl_head vl_synthesis)
 
   vl_add_test(NAME epg_synthetic_test
-    SOURCES src/synthetic_epg_test.cpp
+    SOURCES src/synthetic_epg_test.cpp src/synthetic_epg_phonetics_test.cpp
     LIBS vl_epg_synthetic)
 endif()

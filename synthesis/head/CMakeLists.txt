@@ -10,7 +10,8 @@ add_library(vl_head
   src/head.cpp
   src/vertex_subset.cpp
   src/tongue_collision.cpp
-  src/proximity.cpp)
+  src/proximity.cpp
+  src/triangle_set.cpp)
 target_include_directories(vl_head PUBLIC include PRIVATE src)
 target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE OpenMeshCore)
 

@@ -2,12 +2,33 @@
 #include "visemelab/epg/synthetic_epg.hpp"
 
 #include <cmath>
+
+#include <glm/geometric.hpp>
 #include <stdexcept>
 #include <string>
 
 #include "visemelab/common/error.hpp"
 
 namespace vl::epg {
+
+namespace {
+
+// The palate's rim runs inside the upper gums (the teeth stand in it), so a point of its oral
+// surface near the rim can lie under the gum's lingual face, where no tongue could touch it. An
+// artificial palate lies on what the tongue meets: the electrode goes where the line along the
+// palate normal, from 5 mm inside the mouth, first meets the roof (palate, gums, teeth), with
+// that triangle's normal.
+PlacedElectrode on_exposed_roof(const head::Head& head, ElectrodeId id, const glm::vec3& point, const glm::vec3& normal) {
+  const head::TriangleSet& roof = head.roof_surface();
+  const glm::dvec3 from = glm::dvec3(point) + 5.0 * glm::dvec3(normal);
+  const auto hit = head::first_hit(roof, from, -glm::dvec3(normal));
+  if (!hit) return {id, point, normal};
+  const std::uint32_t* t = &roof.indices[3 * hit->triangle];
+  const glm::vec3 a = roof.positions_mm[t[0]], b = roof.positions_mm[t[1]], c = roof.positions_mm[t[2]];
+  return {id, glm::vec3(from - hit->distance * glm::dvec3(normal)), glm::normalize(glm::cross(b - a, c - a))};
+}
+
+}  // namespace
 
 std::vector<PlacedElectrode> place_electrodes(const head::Head& head, const ElectrodeLayout& layout) {
   std::vector<PlacedElectrode> out;
@@ -16,7 +37,7 @@ std::vector<PlacedElectrode> place_electrodes(const head::Head& head, const Elec
     // The layout names sides from the talker (-1 = the talker's left); the head's `across`
     // runs from its right (x < 0) to its left (x > 0): the talker's left is +1 there.
     const double along = e.placement.front_back_fraction, across = -e.placement.across_fraction;
-    out.push_back({e.id, head.palate_point_mm(along, across), head.palate_normal(along, across)});
+    out.push_back(on_exposed_roof(head, e.id, head.palate_point_mm(along, across), head.palate_normal(along, across)));
   }
   return out;
 }

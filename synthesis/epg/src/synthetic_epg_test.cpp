@@ -73,8 +73,9 @@ TEST(EpgSynthetic, NoContactAtRest) {
 
 TEST(EpgSynthetic, ContactFollowsTheTongueAndIsMirrorSymmetric) {
   std::vector<double> v = neutral();
-  set(v, "tongue_body_height", 12.0);
-  set(v, "tongue_tip_height", 14.0);
+  set(v, "tongue_body_height", 16.0);   // the bundled range's ends
+  set(v, "tongue_tip_height", 18.0);
+  set(v, "tongue_sides_height", 13.0);
   const head::HeadMesh m = deformed(v);
   const std::vector<bool> c = epg().contacts(m);
   const auto touched = std::count(c.begin(), c.end(), true);
@@ -98,8 +99,8 @@ TEST(EpgSynthetic, RecordsOneFramePerTracksFrame) {
   for (const ParameterSpec& p : baseline().parameters()) t.names.push_back(p.name);
   const std::vector<double> rest = neutral();
   std::vector<double> up = rest;
-  set(up, "tongue_body_height", 12.0);
-  set(up, "tongue_tip_height", 14.0);
+  set(up, "tongue_body_height", 16.0);
+  set(up, "tongue_tip_height", 18.0);
   t.time_s = {0.0, 0.01, 0.02};
   for (const std::vector<double>* frame : {&rest, static_cast<const std::vector<double>*>(&up), &rest}) t.values.insert(t.values.end(), frame->begin(), frame->end());
   const EpgRecording rec = epg().record(t);
@@ -126,3 +127,4 @@ TEST(EpgSynthetic, ContactDistanceIsValidated) {
 
 }  // namespace
 }  // namespace vl::epg
+

@@ -27,6 +27,10 @@ struct Builder {
   struct Grid {
     glm::dvec3 pole0, pole1;
     std::vector<std::vector<glm::dvec3>> rings;
+    /// Split each quad along the diagonal that mirrors the other side's about x = 0 (quads
+    /// with x < 0 take the other diagonal), so a mirror-symmetric grid gets a mirror-symmetric
+    /// triangulation (the tongue: its EPG contacts and collisions must be symmetric).
+    bool mirror_diagonals = false;
   };
   template <class MaterialFn, class InfoFn>
   Range add_closed_grid(const Grid& g, MaterialFn material_of, InfoFn info_of);
@@ -87,8 +91,14 @@ Range Builder::add_closed_grid(const Grid& g, MaterialFn material_of, InfoFn inf
   for (int c = 0; c < m; ++c) tri(p0, at(0, c), at(0, c + 1));
   for (int r = 0; r + 1 < n; ++r)
     for (int c = 0; c < m; ++c) {
-      tri(at(r, c), at(r + 1, c), at(r + 1, c + 1));
-      tri(at(r, c), at(r + 1, c + 1), at(r, c + 1));
+      const double centre_x = g.rings[r][c].x + g.rings[r][(c + 1) % m].x + g.rings[r + 1][c].x + g.rings[r + 1][(c + 1) % m].x;
+      if (g.mirror_diagonals && centre_x < 0.0) {
+        tri(at(r, c), at(r + 1, c), at(r, c + 1));
+        tri(at(r + 1, c), at(r + 1, c + 1), at(r, c + 1));
+      } else {
+        tri(at(r, c), at(r + 1, c), at(r + 1, c + 1));
+        tri(at(r, c), at(r + 1, c + 1), at(r, c + 1));
+      }
     }
   for (int c = 0; c < m; ++c) tri(at(n - 1, c), p1, at(n - 1, c + 1));
   return Range{first, static_cast<std::uint32_t>(info.size())};

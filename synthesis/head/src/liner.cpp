@@ -36,26 +36,12 @@ void check_range(const char* min_field, double min, const char* max_field, doubl
     throw OptionError(max_field, "must be greater than " + std::string(min_field) + " (" + number(min) + "), got " + number(max));
 }
 
-/// Distance along the ray to the triangle (Moller-Trumbore), or a negative value for no hit.
-/// Barycentric bounds are widened by kEdgeSlack so a ray through an edge shared by two
-/// triangles cannot slip between them by rounding (a spurious miss would open a hole in the
-/// liner's coverage).
-constexpr double kEdgeSlack = 1e-9;
+/// Distance along the ray to the triangle, negative for no hit (triangle_set.hpp: its
+/// barycentric bounds are widened so a ray through a shared edge cannot slip between the two
+/// triangles by rounding, which would open a hole in the liner's coverage).
 double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
                     const glm::dvec3& c) {
-  const glm::dvec3 e1 = b - a, e2 = c - a;
-  const glm::dvec3 pv = glm::cross(d, e2);
-  const double det = glm::dot(e1, pv);
-  if (std::abs(det) < 1e-14) return -1.0;  // ray parallel to the plane (or a degenerate triangle)
-  const double inv = 1.0 / det;
-  const glm::dvec3 tv = o - a;
-  const double u = glm::dot(tv, pv) * inv;
-  if (u < -kEdgeSlack || u > 1.0 + kEdgeSlack) return -1.0;
-  const glm::dvec3 qv = glm::cross(tv, e1);
-  const double v = glm::dot(d, qv) * inv;
-  if (v < -kEdgeSlack || u + v > 1.0 + kEdgeSlack) return -1.0;
-  const double t = glm::dot(e2, qv) * inv;
-  return t > 1e-9 ? t : -1.0;
+  return ray_triangle_distance(o, d, a, b, c);
 }
 
 struct IndexRange { int lo, hi; };  // inclusive; empty when lo > hi

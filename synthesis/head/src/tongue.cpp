@@ -326,6 +326,7 @@ void build_tongue(Builder& b, Head::Impl& impl) {
   const Controls c = neutral_controls(impl.anatomy);
   const std::vector<Weights> w = grid_weights();
   Builder::Grid g;
+  g.mirror_diagonals = true;
   g.pole0 = evaluate(w.front(), c);
   g.pole1 = evaluate(w.back(), c);
   for (int r = 0; r < kRings; ++r) {

@@ -187,19 +187,9 @@ const Liner& shared_liner(bool voxel_screen) {
 double signed_distance_mm(const TriangleSet& roof, const glm::vec3& p) { return nearest(roof, p).signed_mm; }
 
 std::optional<double> first_hit_mm(const TriangleSet& roof, const glm::dvec3& o, const glm::dvec3& d) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 2 < roof.indices.size(); k += 3) {
-    const dvec3 a(roof.positions_mm[roof.indices[k]]), b(roof.positions_mm[roof.indices[k + 1]]),
-        c(roof.positions_mm[roof.indices[k + 2]]);
-    const dvec3 e1 = b - a, e2 = c - a, pv = glm::cross(d, e2);
-    const double det = glm::dot(e1, pv);
-    if (std::abs(det) < 1e-14) continue;
-    const dvec3 tv = o - a, qv = glm::cross(tv, e1);
-    const double u = glm::dot(tv, pv) / det, v = glm::dot(d, qv) / det, t = glm::dot(e2, qv) / det;
-    if (u >= 0 && v >= 0 && u + v <= 1 && t > 1e-9) best = std::min(best, t);
-  }
-  if (!std::isfinite(best)) return std::nullopt;
-  return best;
+  const std::optional<RayHit> hit = first_hit(roof, o, d);
+  if (!hit) return std::nullopt;
+  return hit->distance;
 }
 
 std::size_t project_onto_nearest(const TriangleSet& roof, std::span<glm::vec3> points) {

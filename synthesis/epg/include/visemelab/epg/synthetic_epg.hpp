@@ -6,8 +6,10 @@
 // the hard/soft palate junction, equal steps in z), its across_fraction the `across` coordinate
 // with the sides named from the talker (-1 the talker's left = the head's +x side, at the gum
 // line), so the Reading palate's rows run from the alveolar ridge to the junction and its
-// columns across the arch. Each electrode gets the palate's point and its normal (into the mouth)
-// there: synthesis/head's Head::palate_point_mm and palate_normal.
+// columns across the arch: synthesis/head's Head::palate_point_mm and palate_normal. Near the
+// rim that point can lie under the gums' lingual face, so the electrode is put where the line
+// along the normal meets the exposed roof (palate, gums or teeth) first, with that surface's
+// normal: where an artificial palate moulded to the talker's would carry it.
 //
 // Contact: an electrode is in contact when the tongue surface, deformed and corrected by the
 // head's collision pass (it never passes through the palate), comes within contact_distance_mm

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -16,5 +17,18 @@ struct TriangleSet {
   std::vector<std::uint32_t> indices;
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
+
+/// Distance along the ray o + t d (t > 0; d need not be unit, t is in units of |d|) to triangle
+/// (a, b, c) by the Moller-Trumbore test, or a negative value for no hit. Barycentric bounds are
+/// widened by 1e-9 so a ray through an edge shared by two triangles cannot slip between them.
+double ray_triangle_distance(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
+                             const glm::dvec3& c);
+
+struct RayHit {
+  double distance = 0.0;        ///< along the ray, in units of |d|
+  std::size_t triangle = 0;     ///< index of the triangle hit (indices[3 * triangle ...])
+};
+/// The nearest hit of the ray o + t d (t > 0) on any triangle of `set`, by testing them all.
+std::optional<RayHit> first_hit(const TriangleSet& set, const glm::dvec3& o, const glm::dvec3& d);
 
 }  // namespace vl::head
