@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "roof_testing.hpp"
+#include "visemelab/head/head.hpp"
 #include "visemelab/head/liner.hpp"
 
 namespace {
@@ -30,7 +31,30 @@ const std::vector<glm::vec3>& cloud() {
   return c;
 }
 
-std::vector<double> g_liner_s, g_noscreen_s, g_brute_s, g_build_s;
+std::vector<double> g_liner_s, g_noscreen_s, g_brute_s, g_build_s, g_head_s, g_head_brute_s;
+
+// The real head: the baseline set's /t/ with the tip pushed past the alveolar ridge (tip height
+// and advance at the ends of their ranges, the sides raised), its whole tongue before collision.
+const vl::ParameterSet& baseline() {
+  static const vl::ParameterSet set = vl::ParameterSet::load(vl::ParameterSet::bundled_path("baseline"));
+  return set;
+}
+const vl::head::Head& head() {
+  static const vl::head::Head h(baseline());
+  return h;
+}
+const std::vector<glm::vec3>& head_tongue() {
+  static const std::vector<glm::vec3> t = [] {
+    const vl::ParameterSet& set = baseline();
+    std::vector<double> v;
+    for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(vl::Phoneme::T, k).target);
+    v[set.index_of("tongue_tip_height").value()] = 18.0;
+    v[set.index_of("tongue_tip_advance").value()] = 6.0;
+    v[set.index_of("tongue_body_height").value()] = 10.0;
+    return testing::tongue_before_collision(head(), v);
+  }();
+  return t;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -39,11 +63,12 @@ double median(std::vector<double> v) {
 }
 
 template <class Correct>
-void run(benchmark::State& state, std::vector<double>& times, Correct correct) {
+void run(benchmark::State& state, std::vector<double>& times, Correct correct,
+         const std::vector<glm::vec3>& (*input)() = cloud) {
   std::vector<glm::vec3> points;
   std::size_t moved = 0;
   for (auto _ : state) {
-    points = cloud();
+    points = input();
     const auto t0 = std::chrono::steady_clock::now();
     moved = correct(points);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -82,6 +107,17 @@ void BM_Baseline_BruteForceProjection(benchmark::State& state) {
 }
 BENCHMARK(BM_Baseline_BruteForceProjection)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 
+void BM_HeadTongueAtT(benchmark::State& state) {
+  run(state, g_head_s, [](std::vector<glm::vec3>& p) { return testing::correct_like_the_head(head(), p); }, head_tongue);
+}
+BENCHMARK(BM_HeadTongueAtT)->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+void BM_Baseline_HeadBruteForceAtT(benchmark::State& state) {
+  run(state, g_head_brute_s, [](std::vector<glm::vec3>& p) { return testing::project_onto_nearest(head().roof_surface(), p); },
+      head_tongue);
+}
+BENCHMARK(BM_Baseline_HeadBruteForceAtT)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,6 +145,15 @@ int main(int argc, char** argv) {
                 "ratio brute force / liner: %.0fx (target >= 100x); liner %s 0.1 ms\n",
                 1e6 * liner_s, 1e6 * noscreen_s, 1e3 * brute_s, 1e3 * median(g_build_s), brute_s / liner_s,
                 liner_s <= 1e-4 ? "within" : "OVER");
+  }
+  const double head_s = median(g_head_s), head_brute_s = median(g_head_brute_s);
+  if (head_s > 0.0 && head_brute_s > 0.0) {
+    std::size_t beyond = 0;
+    for (const glm::vec3& p : head_tongue()) beyond += testing::signed_distance_mm(head().roof_surface(), p) < 0.0;
+    std::printf("head's tongue at /t/ pushed past the ridge: %zu vertices, %zu beyond the roof; head liner %.1f us, "
+                "brute force %.2f ms; ratio %.0fx (target >= 100x); liner %s 0.1 ms\n",
+                head_tongue().size(), beyond, 1e6 * head_s, 1e3 * head_brute_s, head_brute_s / head_s,
+                head_s <= 1e-4 ? "within" : "OVER");
   }
   benchmark::Shutdown();
   return 0;

@@ -9,6 +9,9 @@
 #   head-cutaway-velum.png           the mid-sagittal cutaway (`--view cutaway`, 800x600, cropped
 #                                    to the mouth) at velum_opening 0, 0.5 and 1, side by side
 #                                    (ImageMagick)
+#   articulation-PH.png              for /t k s sh l iy aa/ held 0.4 s: the mid-sagittal cutaway
+#                                    (tongue against the palate) beside the synthetic EPG
+#                                    palatogram at the segment's midpoint (`visemelab epg`)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 vl="$here/build/app/visemelab"
@@ -51,4 +54,16 @@ for v in 0 0.5 1; do
   tiles+=("$tmp/tile-$v.png")
 done
 convert "${tiles[@]}" +append +repage "$here/docs/head-cutaway-velum.png"
-echo "stills written to $here/docs/head-*.png"
+# Each phoneme held long enough to reach its targets: cutaway still and palatogram side by side.
+for ph in t k s sh l iy aa; do
+  printf 'phoneme,start_s,end_s\nsil,0,0.2\n%s,0.2,0.6\nsil,0.6,0.8\n' "$ph" > "$tmp/$ph.csv"
+  "$vl" render --segments "$tmp/$ph.csv" --view cutaway --size 800x600 --still "$ph" --no-frames \
+    -o "$tmp/cut-$ph" >/dev/null 2>&1
+  "$vl" epg --segments "$tmp/$ph.csv" -o "$tmp/$ph.epg.csv" --palatograms "$tmp/pal-$ph" >/dev/null 2>&1
+  convert "$tmp/cut-$ph/still-$ph.png" -crop 620x400+150+60 +repage -resize 66% "$tmp/cut-$ph.png"
+  convert "$tmp"/pal-"$ph"/02_"$ph"_*.png -resize x264 -gravity center -background white -extent 300x264 \
+    -gravity north -pointsize 22 -annotate +0+4 "/$ph/" "$tmp/pal-$ph.png"
+  convert "$tmp/cut-$ph.png" "$tmp/pal-$ph.png" -background white -gravity center +append +repage \
+    "$here/docs/articulation-$ph.png"
+done
+echo "stills written to $here/docs/head-*.png and docs/articulation-*.png"

@@ -131,7 +131,7 @@ TARGETS = {
                          "sh": -2.0, "zh": -2.0, "ch": -2.0, "jh": -2.0, "r": -2.0, "er": -2.0,
                          "th": 2.0, "dh": 2.0},
     # Central groove: /s z/ narrow and deep, /sh zh ch jh/ wider and deeper (Stone et al. 1992).
-    "tongue_groove": {"s": 5.0, "z": 5.0, "sh": 5.0, "zh": 5.0, "ch": 4.5, "jh": 4.5, "r": 1.5,
+    "tongue_groove": {"s": 4.5, "z": 4.5, "sh": 5.0, "zh": 5.0, "ch": 4.5, "jh": 4.5, "r": 1.5,
                       "er": 1.5, "th": 0.5, "dh": 0.5, "iy": 1.0, "ey": 0.5, "y": 1.0},
     # Lateral margins up to the upper molars (the seal of /t d n s z sh/, the sides of /iy/),
     # down for the lateral /l/.

@@ -38,7 +38,7 @@ target_sources(vl_head PRIVATE src/liner.cpp src/voxel_screen.cpp)
 # point cloud and the brute-force reference (src/testing/roof_testing.hpp).
 if(VISEMELAB_BUILD_TESTS OR VISEMELAB_BUILD_BENCH)
   add_library(vl_head_testing STATIC src/testing/roof_testing.cpp)
-  target_include_directories(vl_head_testing PUBLIC src/testing)
+  target_include_directories(vl_head_testing PUBLIC src/testing PRIVATE src)
   target_link_libraries(vl_head_testing PUBLIC vl_head glm::glm)
 endif()
 vl_add_test(NAME tongue_collision_test

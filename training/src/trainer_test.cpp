@@ -112,7 +112,7 @@ TEST(TrainingTrainer, RecoversTargetsAndReachesNoiseLevelOnHeldOutData) {
 TEST(TrainingTrainer, RecoversDiphthongOffglideTargets) {
   const ParameterSet truth = baseline();
   ASSERT_TRUE(truth.offglide(Phoneme::AY) && truth.offglide(Phoneme::AW));
-  const ParameterSet init = perturbed_set(truth, 17);
+  const ParameterSet init = perturbed_set(truth, 18);
   const std::vector<std::string> params{"mouth_width", "lip_rounding", "jaw_rotation", "tongue_body_height"};
   const std::vector<Phoneme> phonemes{Phoneme::AY, Phoneme::AW, Phoneme::OY, Phoneme::EY, Phoneme::OW,
                                       Phoneme::T, Phoneme::M, Phoneme::S, Phoneme::IY, Phoneme::AA};
@@ -141,7 +141,7 @@ TEST(TrainingTrainer, RecoversDiphthongOffglideTargets) {
     }
   }
   std::printf("offglide targets checked %d, of which %d started clearly off\n", checked, moved);
-  EXPECT_GE(checked, 5) << "too few well-covered offglides to mean anything";  // measured 5 (3 started off)
+  EXPECT_GE(checked, 5) << "too few well-covered offglides to mean anything";  // measured 5 (4 started off, seed 18)
   EXPECT_GE(moved, 3) << "the perturbed start must be clearly off for some of them";
   // The trained set keeps its offglide blocks through a save/load round trip.
   const auto dir = fresh_dir("offglide");

@@ -28,13 +28,8 @@ const Head& head() {
 }
 Range tongue() { return head().impl().part_vertices[static_cast<std::size_t>(Part::Tongue)]; }
 
-// Tongue vertices of one parameter vector before the collision pass.
 std::vector<glm::vec3> uncorrected_tongue(const std::vector<double>& values) {
-  const Head::Impl& im = head().impl();
-  const Head::Impl::FrameValues f = im.frame_values(im.to_params(values));
-  std::vector<glm::vec3> out;
-  for (std::uint32_t i = tongue().begin; i < tongue().end; ++i) out.push_back(im.deformed_vertex(i, f));
-  return out;
+  return testing::tongue_before_collision(head(), values);
 }
 
 std::vector<double> random_values(std::mt19937_64& rng) {

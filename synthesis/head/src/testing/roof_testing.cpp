@@ -1,5 +1,7 @@
 #include "roof_testing.hpp"
 
+#include "head_impl.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -252,6 +254,20 @@ std::vector<glm::vec3> transformed(std::span<const glm::vec3> points, const glm:
   out.reserve(points.size());
   for (const glm::vec3& p : points) out.emplace_back(m * glm::dvec4(dvec3(p), 1.0));
   return out;
+}
+
+std::vector<glm::vec3> tongue_before_collision(const Head& head, std::span<const double> values) {
+  const Head::Impl& im = head.impl();
+  const Head::Impl::FrameValues f = im.frame_values(im.to_params(values));
+  const Range t = im.part_vertices[static_cast<std::size_t>(Part::Tongue)];
+  std::vector<glm::vec3> out;
+  out.reserve(t.size());
+  for (std::uint32_t i = t.begin; i < t.end; ++i) out.push_back(im.deformed_vertex(i, f));
+  return out;
+}
+
+std::size_t correct_like_the_head(const Head& head, std::span<glm::vec3> points) {
+  return head.impl().apply_tongue_collision(points);
 }
 
 }  // namespace vl::head::testing

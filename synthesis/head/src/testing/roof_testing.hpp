@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "visemelab/head/head.hpp"
 #include "visemelab/head/liner.hpp"
 
 namespace vl::head::testing {
@@ -64,5 +65,10 @@ std::vector<glm::vec3> tongue_cloud(int along = 50, int across = 50);
 /// Points rotated by `angles_deg` (about x, then y, then z, about `pivot`) then translated.
 std::vector<glm::vec3> transformed(std::span<const glm::vec3> points, const glm::vec3& pivot,
                                    const glm::vec3& angles_deg, const glm::vec3& shift_mm);
+
+/// The head's tongue vertices for `values` (set order) before the collision pass, and that pass
+/// (the head's own liner, mirrored halves as in Head::deform) on any points.
+std::vector<glm::vec3> tongue_before_collision(const Head& head, std::span<const double> values);
+std::size_t correct_like_the_head(const Head& head, std::span<glm::vec3> points);
 
 }  // namespace vl::head::testing
