@@ -61,8 +61,9 @@ for ph in t k s sh l iy aa; do
     -o "$tmp/cut-$ph" >/dev/null 2>&1
   "$vl" epg --segments "$tmp/$ph.csv" -o "$tmp/$ph.epg.csv" --palatograms "$tmp/pal-$ph" >/dev/null 2>&1
   convert "$tmp/cut-$ph/still-$ph.png" -crop 620x400+150+60 +repage -resize 66% "$tmp/cut-$ph.png"
-  convert "$tmp"/pal-"$ph"/02_"$ph"_*.png -resize x264 -gravity center -background white -extent 300x264 \
-    -gravity north -pointsize 22 -annotate +0+4 "/$ph/" "$tmp/pal-$ph.png"
+  convert "$tmp"/pal-"$ph"/02_"$ph"_*.png -resize x230 -gravity center -background white -extent 300x230 \
+    -gravity north -splice 0x34 -font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf -pointsize 22 \
+    -annotate +0+4 "/$ph/" "$tmp/pal-$ph.png"
   convert "$tmp/cut-$ph.png" "$tmp/pal-$ph.png" -background white -gravity center +append +repage \
     "$here/docs/articulation-$ph.png"
 done
