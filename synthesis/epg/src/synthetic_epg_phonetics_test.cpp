@@ -75,13 +75,19 @@ TEST(EpgPhonetics, VelarsContactTheBackRows) {
   }
 }
 
-TEST(EpgPhonetics, PostalveolarsSitFurtherBackThanAlveolarFricatives) {
+TEST(EpgPhonetics, AlveolarFricativesLeaveACentralChannelAndPostalveolarsSitFurtherBack) {
   const Palatogram s = at_target("s"), sh = at_target("sh");
   EXPECT_GT(s.count(), 0);
   EXPECT_GT(sh.count(), 0);
   EXPECT_LT(sh.index(EpgIndex::kCog), s.index(EpgIndex::kCog)) << "/sh/ contact is more posterior than /s/";
-  // The sides of /s/ touch: contact in the outer two columns on both sides of rows 2 and 3.
-  for (int r = 2; r <= 3; ++r) EXPECT_TRUE((s.at[r][1] || s.at[r][2]) && (s.at[r][7] || s.at[r][8])) << "row " << r;
+  for (const char* ph : {"s", "z"}) {
+    const Palatogram g = at_target(ph);
+    // Lateral contact: the outer two columns on both sides of rows 1 (its outer electrodes,
+    // columns 2 and 7) to 3 ...
+    for (int r = 1; r <= 3; ++r) EXPECT_TRUE((g.at[r][1] || g.at[r][2]) && (g.at[r][7] || g.at[r][8])) << ph << " row " << r;
+    // ... and the central channel open through the front rows.
+    for (int r = 1; r <= 3; ++r) EXPECT_FALSE(g.at[r][4] || g.at[r][5]) << ph << " row " << r;
+  }
 }
 
 TEST(EpgPhonetics, LateralTouchesTheFrontCentreWithASideOpen) {
