@@ -15,16 +15,14 @@
 #include <glm/geometric.hpp>
 
 #include "builder.hpp"
+#include "shaping.hpp"
 
 namespace vl::head {
 namespace {
 
 using glm::dvec3;
 
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
+using shaping::smoothstep;
 /// Compact falloff: 1 at d = 0, 0 (exactly) from d >= radius, smooth in between.
 double falloff(double d, double radius) {
   if (d >= radius) return 0.0;

@@ -36,14 +36,6 @@ void check_range(const char* min_field, double min, const char* max_field, doubl
     throw OptionError(max_field, "must be greater than " + std::string(min_field) + " (" + number(min) + "), got " + number(max));
 }
 
-/// Distance along the ray to the triangle, negative for no hit (triangle_set.hpp: its
-/// barycentric bounds are widened so a ray through a shared edge cannot slip between the two
-/// triangles by rounding, which would open a hole in the liner's coverage).
-double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
-                    const glm::dvec3& c) {
-  return ray_triangle_distance(o, d, a, b, c);
-}
-
 struct IndexRange { int lo, hi; };  // inclusive; empty when lo > hi
 
 /// Rays whose angle lies in [a, b] radians, for rays at first + k * step, k = 0..count.
@@ -97,7 +89,9 @@ void cast_rays(const TriangleSet& roof, LinerGrid& g) {
     for (int i = ri.lo; i <= ri.hi; ++i)
       for (int j = rj.lo; j <= rj.hi; ++j) {
         const std::size_t at = static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j);
-        const double hit = ray_triangle(g.origin, dirs[at], p[0], p[1], p[2]);
+        // ray_triangle_distance widens its barycentric bounds, so a ray through an edge shared by
+        // two triangles cannot slip between them (a spurious miss would open a hole in the liner).
+        const double hit = ray_triangle_distance(g.origin, dirs[at], p[0], p[1], p[2]);
         if (hit > 0.0 && hit < t[at]) t[at] = hit;
       }
   }

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "builder.hpp"
+#include "shaping.hpp"
 
 namespace vl::head {
 namespace {
@@ -21,10 +22,7 @@ namespace {
 using glm::dvec3;
 constexpr double kPi = std::numbers::pi;
 
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
+using shaping::smoothstep;
 double signed_pow(double v, double e) { return std::copysign(std::pow(std::abs(v), e), v); }
 
 struct ToothSpec {

@@ -1,5 +1,4 @@
-// Shaping functions shared by the procedural head's builders. (skin.cpp, parts.cpp and fields.cpp
-// still hold their own copies of smoothstep; new code uses this one.)
+// Shaping functions shared by the procedural head's builders (skin, parts, palate, fields).
 #pragma once
 #include <algorithm>
 

@@ -20,6 +20,7 @@
 #include <glm/vec2.hpp>
 
 #include "builder.hpp"
+#include "shaping.hpp"
 
 namespace vl::head {
 namespace {
@@ -28,10 +29,7 @@ using glm::dvec2;
 using glm::dvec3;
 constexpr double kPi = std::numbers::pi;
 
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3.0 - 2.0 * t);
-}
+using shaping::smoothstep;
 
 // Ray origin inside the head and the chart axes (f points from it to the mouth).
 const dvec3 kCentre(0.0, 60.0, -95.0);
