@@ -134,10 +134,11 @@ int main(int argc, char** argv) {
     deepest = std::max(deepest, -sd);
   }
   const vl::head::LinerStats& s = liner(true).stats();
-  std::printf("collision_bench: roof %zu triangles; liner %zu rays (%zu hit); voxels %zu inside, %zu borderline, %zu outside\n"
+  std::printf("collision_bench: roof %zu triangles; liner %zu rays (%zu hit); %zu cells with candidates (%zu entries, "
+              "%zu cells with one triangle); voxels %zu inside, %zu borderline, %zu outside\n"
               "cloud: %zu points, %zu beyond the roof (brute force), deepest %.2f mm\n",
-              roof().triangle_count(), s.rays, s.rays_hit, s.voxels_inside, s.voxels_borderline, s.voxels_outside,
-              cloud().size(), colliding, deepest);
+              roof().triangle_count(), s.rays, s.rays_hit, s.cells_with_candidates, s.candidates, s.single_triangle_cells,
+              s.voxels_inside, s.voxels_borderline, s.voxels_outside, cloud().size(), colliding, deepest);
   benchmark::RunSpecifiedBenchmarks();
   const double liner_s = median(g_liner_s), noscreen_s = median(g_noscreen_s), brute_s = median(g_brute_s);
   if (liner_s > 0.0 && brute_s > 0.0) {

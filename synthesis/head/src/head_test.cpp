@@ -1071,11 +1071,14 @@ TEST(head_palate, rim_sits_in_the_upper_gums) {
 TEST(head_palate, roof_surface_faces_into_the_mouth_and_never_moves) {
   const TriangleSet& roof = head().roof_surface();
   ASSERT_GT(roof.triangle_count(), 1000u);
-  const glm::vec3 inside(0.0f, -5.0f, -35.0f);
+  // Facing the liner's origin (the point inside the mouth the collision sees the roof from) or a
+  // point below the teeth (their occlusal faces).
+  const glm::vec3 inside = head_liner_options().origin_mm, below(0.0f, -5.0f, -35.0f);
   std::size_t facing = 0;
   for (std::size_t t = 0; t < roof.triangle_count(); ++t) {
     const glm::vec3 a = roof.positions_mm[roof.indices[3 * t]], b = roof.positions_mm[roof.indices[3 * t + 1]], c = roof.positions_mm[roof.indices[3 * t + 2]];
-    const bool f = glm::dot(face_normal(a, b, c), inside - (a + b + c) / 3.0f) > 0.0f;
+    const glm::vec3 n = face_normal(a, b, c), centre = (a + b + c) / 3.0f;
+    const bool f = glm::dot(n, inside - centre) > 0.0f || glm::dot(n, below - centre) > 0.0f;
     facing += f ? 1 : 0;
     if (!f && std::getenv("VL_ROOF_DEBUG")) { const glm::vec3 q = (a + b + c) / 3.0f; std::printf("away %zu (%.1f %.1f %.1f)\n", t, q.x, q.y, q.z); }
   }

@@ -3,6 +3,7 @@
 #include "visemelab/head/liner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -13,6 +14,7 @@
 
 #include "liner_impl.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/head/proximity.hpp"
 
 namespace vl::head {
 namespace {
@@ -44,59 +46,252 @@ IndexRange rays_within(double a, double b, double first, double step, int count)
   const int hi = std::min(count, static_cast<int>(std::floor((b - first) / step)));
   return {lo, hi};
 }
+/// Cells (between rays k and k + 1, k = 0..count-1) that meet the angles [a, b] radians.
+IndexRange cells_within(double a, double b, double first, double step, int count) {
+  const int lo = std::max(0, static_cast<int>(std::floor((a - first) / step)));
+  const int hi = std::min(count - 1, static_cast<int>(std::floor((b - first) / step)));
+  return {lo, hi};
+}
 
-/// Casts every ray, keeping its nearest hit. Each triangle is tested only against the rays in a
-/// conservative angular box around it (its vertices' longitudes and latitudes widened by a
-/// bound on how far its edges and interior reach beyond its vertices); triangles near a pole, across the +-180 seam, very large or close to O test all
-/// longitudes or all rays.
-void cast_rays(const TriangleSet& roof, LinerGrid& g) {
+/// The rays and cells a triangle can reach: a conservative angular box around it. The triangle
+/// is cut into kSplit x kSplit small triangles; every point of a small spherical triangle lies
+/// within its circumradius (at most 0.6 of its largest vertex-to-vertex angle) of one of its
+/// vertices, so the box of all the small triangles' vertices, widened by that bound for the
+/// largest of them, holds every direction the triangle covers. Triangles near a pole, across the
+/// +-180 seam, very large or close to O reach all longitudes or everything.
+struct Reach {
+  IndexRange ray_i, ray_j, cell_i, cell_j;
+  double lon_lo = -1e9, lon_hi = 1e9, lat_lo = -1e9, lat_hi = 1e9;  ///< radians (the box, unbounded when all)
+};
+constexpr int kSplit = 4;
+Reach reach_of(const LinerGrid& g, const glm::dvec3 (&p)[3]) {
+  const double half_pi = 0.5 * std::numbers::pi;
+  Reach r{{0, g.nlon}, {0, g.nlat}, {0, g.nlon - 1}, {0, g.nlat - 1}};
+  // Directions of the sample points (barycentric grid), their longitudes and latitudes.
+  glm::dvec3 u[kSplit + 1][kSplit + 1];
+  double lon_lo = 1e9, lon_hi = -1e9, lat_lo = 1e9, lat_hi = -1e9;
+  for (int a = 0; a <= kSplit; ++a)
+    for (int b = 0; a + b <= kSplit; ++b) {
+      const glm::dvec3 q = p[0] + (p[1] - p[0]) * (double(a) / kSplit) + (p[2] - p[0]) * (double(b) / kSplit);
+      const glm::dvec3 v = q - g.origin;
+      const double len = glm::length(v);
+      if (len < 1e-6) return r;
+      u[a][b] = v / len;
+      const double lon = std::atan2(v.x, v.z), lat = std::atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z));
+      lon_lo = std::min(lon_lo, lon), lon_hi = std::max(lon_hi, lon);
+      lat_lo = std::min(lat_lo, lat), lat_hi = std::max(lat_hi, lat);
+    }
+  auto angle = [](const glm::dvec3& x, const glm::dvec3& y) { return std::acos(std::clamp(glm::dot(x, y), -1.0, 1.0)); };
+  double size = angle(u[0][0], u[kSplit][0]);  // the whole triangle, for the "very large" test
+  size = std::max({size, angle(u[0][0], u[0][kSplit]), angle(u[kSplit][0], u[0][kSplit])});
+  if (size >= 1.0) return r;
+  double sub = 0.0;  // largest vertex-to-vertex angle of a small triangle (both orientations)
+  for (int a = 0; a < kSplit; ++a)
+    for (int b = 0; a + b < kSplit; ++b) {
+      const glm::dvec3 &x = u[a][b], &y = u[a + 1][b], &z = u[a][b + 1];
+      sub = std::max({sub, angle(x, y), angle(y, z), angle(z, x)});
+      if (a + b + 2 <= kSplit) {
+        const glm::dvec3& w = u[a + 1][b + 1];
+        sub = std::max({sub, angle(y, w), angle(w, z)});
+      }
+    }
+  const double pad = (sub < 0.2 ? 0.6 * sub : sub) + 1e-7;
+  lat_lo -= pad, lat_hi += pad;
+  r.lat_lo = lat_lo, r.lat_hi = lat_hi;
+  r.ray_j = rays_within(lat_lo, lat_hi, g.lat0, g.step_lat, g.nlat);
+  r.cell_j = cells_within(lat_lo, lat_hi, g.lat0, g.step_lat, g.nlat);
+  const double polar = std::max(std::abs(lat_lo), std::abs(lat_hi));
+  if (polar < half_pi && lon_hi - lon_lo < std::numbers::pi) {
+    const double s = std::sin(pad) / std::cos(polar);
+    if (s < 1.0) {
+      const double w = std::asin(s) + 1e-7;
+      r.ray_i = rays_within(lon_lo - w, lon_hi + w, g.lon0, g.step_lon, g.nlon);
+      r.cell_i = cells_within(lon_lo - w, lon_hi + w, g.lon0, g.step_lon, g.nlon);
+      r.lon_lo = lon_lo - w, r.lon_hi = lon_hi + w;
+    }
+  }
+  return r;
+}
+
+/// The directions of cell (i, j) lie within radius_rad of axis: the cell's centre direction and
+/// the largest angle from it to a corner or an edge's midpoint, widened by a tenth (a cell is a
+/// small spherical quadrilateral; the margin covers its edges of constant latitude bowing out).
+struct CellCone {
+  glm::dvec3 axis;
+  double radius_rad;
+};
+CellCone cell_cone(const LinerGrid& g, int i, int j) {
+  auto dir = [&](double a, double b) {
+    const double lon = g.lon0 + a * g.step_lon, lat = g.lat0 + b * g.step_lat;
+    return glm::dvec3(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
+  };
+  const glm::dvec3 axis = dir(i + 0.5, j + 0.5);
+  double radius = 0.0;
+  for (const auto& [a, b] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {0.5, 0.0}, {0.5, 1.0}, {0.0, 0.5}, {1.0, 0.5}})
+    radius = std::max(radius, std::acos(std::clamp(glm::dot(axis, dir(i + a, j + b)), -1.0, 1.0)));
+  return {axis, 1.1 * radius + 1e-7};
+}
+
+/// Cells whose every direction meets one triangle first (most of the palate's, where a cell is
+/// a fifth of a millimetre across and a triangle one): the cone of the cell lies inside the
+/// triangle's three edge planes, and every other candidate's bound is beyond the triangle's
+/// farthest point in the cone. first_hit then needs that triangle's plane only.
+void mark_single_triangle_cells(LinerGrid& g, const std::vector<CellCone>& cones) {
+  for (std::size_t c = 0; c < cones.size(); ++c) {
+    const CellCone& cone = cones[c];
+    const double margin = std::sin(cone.radius_rad);
+    LinerGrid::Cell& cell = g.cells[c];
+    for (std::uint32_t k = cell.first; k < cell.end; ++k) {
+      const LinerGrid::Triangle& t = g.triangles[g.candidates[k].triangle];
+      double s[3];
+      for (int e = 0; e < 3; ++e) {
+        const double len = glm::length(t.edge[e]);
+        s[e] = len > 0.0 ? glm::dot(t.edge[e], cone.axis) / len : 0.0;
+      }
+      const bool inside = (s[0] >= margin && s[1] >= margin && s[2] >= margin) || (s[0] <= -margin && s[1] <= -margin && s[2] <= -margin);
+      if (!inside) continue;
+      const double n_len = glm::length(t.n);
+      const double tilt = std::acos(std::clamp(std::abs(glm::dot(t.n, cone.axis)) / n_len, 0.0, 1.0));
+      if (tilt + cone.radius_rad >= 0.5 * std::numbers::pi - 1e-3) break;  // grazing: no useful bound
+      const double farthest = std::abs(t.plane_offset) / n_len / std::cos(tilt + cone.radius_rad) * (1.0 + 1e-9) + 1e-4;
+      bool alone = true;
+      for (std::uint32_t m = cell.first; m < cell.end && alone; ++m) alone = m == k || g.candidates[m].near_mm >= farthest;
+      if (alone) cell.single = g.candidates[k].triangle;
+      break;  // the cone lies inside at most one triangle of a surface seen once
+    }
+  }
+}
+
+/// Casts every ray, keeping its nearest hit (each triangle is tested only against the rays it can
+/// reach), and keeps the triangles for first_hit with what build_cells needs of them.
+struct TriangleReach {
+  Reach reach;
+  std::array<glm::dvec3, 3> q;  ///< corners relative to O
+};
+void cast_rays(const TriangleSet& roof, LinerGrid& g, std::vector<TriangleReach>& reaches) {
   const int nlon = g.nlon, nlat = g.nlat;
   std::vector<double> t(static_cast<std::size_t>(nlon + 1) * static_cast<std::size_t>(nlat + 1),
                         std::numeric_limits<double>::infinity());
   std::vector<glm::dvec3> dirs(t.size());
   for (int i = 0; i <= nlon; ++i)
     for (int j = 0; j <= nlat; ++j) dirs[static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j)] = g.direction(i, j);
-  const double half_pi = 0.5 * std::numbers::pi;
+  g.triangles.clear();
+  reaches.clear();
+  g.ray_triangle.assign(t.size(), 0);
   for (std::size_t k = 0; k + 2 < roof.indices.size(); k += 3) {
-    glm::dvec3 p[3], u[3];
-    double lon[3], lat[3];
-    bool near_origin = false;
-    for (int m = 0; m < 3; ++m) {
-      p[m] = glm::dvec3(roof.positions_mm[roof.indices[k + static_cast<std::size_t>(m)]]);
-      const glm::dvec3 v = p[m] - g.origin;
-      const double len = glm::length(v);
-      if (len < 1e-6) near_origin = true;
-      u[m] = v / std::max(len, 1e-300);
-      lon[m] = std::atan2(v.x, v.z);
-      lat[m] = std::atan2(v.y, std::sqrt(v.x * v.x + v.z * v.z));
-    }
-    double size = 0.0;  // largest angle between two vertices as seen from O
-    for (int m = 0; m < 3; ++m) size = std::max(size, std::acos(std::clamp(glm::dot(u[m], u[(m + 1) % 3]), -1.0, 1.0)));
-    IndexRange ri{0, nlon}, rj{0, nlat};
-    if (!near_origin && size < 1.0) {
-      // Every point of a small spherical triangle is within its circumradius (at most
-      // size / sqrt(3) for a flat one) of a vertex; larger ones take the whole size.
-      const double pad = (size < 0.2 ? 0.6 * size : size) + 1e-7;
-      const double lat_lo = std::min({lat[0], lat[1], lat[2]}) - pad, lat_hi = std::max({lat[0], lat[1], lat[2]}) + pad;
-      rj = rays_within(lat_lo, lat_hi, g.lat0, g.step_lat, nlat);
-      const double lon_lo = std::min({lon[0], lon[1], lon[2]}), lon_hi = std::max({lon[0], lon[1], lon[2]});
-      const double polar = std::max(std::abs(lat_lo), std::abs(lat_hi));
-      if (polar < half_pi && lon_hi - lon_lo < std::numbers::pi) {
-        const double s = std::sin(pad) / std::cos(polar);
-        if (s < 1.0) ri = rays_within(lon_lo - std::asin(s) - 1e-7, lon_hi + std::asin(s) + 1e-7, g.lon0, g.step_lon, nlon);
-      }
-    }
-    for (int i = ri.lo; i <= ri.hi; ++i)
-      for (int j = rj.lo; j <= rj.hi; ++j) {
+    glm::dvec3 p[3];
+    for (int m = 0; m < 3; ++m) p[m] = glm::dvec3(roof.positions_mm[roof.indices[k + static_cast<std::size_t>(m)]]);
+    const Reach r = reach_of(g, p);
+    for (int i = r.ray_i.lo; i <= r.ray_i.hi; ++i)
+      for (int j = r.ray_j.lo; j <= r.ray_j.hi; ++j) {
         const std::size_t at = static_cast<std::size_t>(i) * static_cast<std::size_t>(nlat + 1) + static_cast<std::size_t>(j);
         // ray_triangle_distance widens its barycentric bounds, so a ray through an edge shared by
         // two triangles cannot slip between them (a spurious miss would open a hole in the liner).
         const double hit = ray_triangle_distance(g.origin, dirs[at], p[0], p[1], p[2]);
-        if (hit > 0.0 && hit < t[at]) t[at] = hit;
+        if (hit > 0.0 && hit < t[at]) {
+          t[at] = hit;
+          g.ray_triangle[at] = static_cast<std::uint32_t>(k / 3);
+        }
       }
+    // The box in cell units, widened by a float step so the float comparison in first_hit
+    // cannot pass over a triangle the direction meets.
+    auto units = [](double angle, double first, double inv_step, float widen) {
+      return std::nextafter(std::nextafter(static_cast<float>(std::clamp((angle - first) * inv_step, -1e6, 1e6)), widen), widen);
+    };
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    const glm::dvec3 q0 = p[0] - g.origin, q1 = p[1] - g.origin, q2 = p[2] - g.origin;
+    g.triangles.push_back({n, glm::dot(n, q0), {glm::cross(q0, q1), glm::cross(q1, q2), glm::cross(q2, q0)}, units(r.lon_lo, g.lon0, g.inv_step_lon, -1e30f),
+                           units(r.lon_hi, g.lon0, g.inv_step_lon, 1e30f), units(r.lat_lo, g.lat0, g.inv_step_lat, -1e30f),
+                           units(r.lat_hi, g.lat0, g.inv_step_lat, 1e30f)});
+    reaches.push_back({r, {q0, q1, q2}});
   }
   g.radius_mm.resize(t.size());
   for (std::size_t k = 0; k < t.size(); ++k) g.radius_mm[k] = std::isfinite(t[k]) ? static_cast<float>(t[k]) : -1.0f;
+}
+
+/// Gives every cell its candidates: the triangles whose angular box reaches the cell and whose
+/// spherical triangle (the cone of directions from O through it) is not wholly outside the
+/// cell's cone, each with a lower bound on where a ray of the cell can meet it, nearest first;
+/// then the cells' bounds and their single triangles.
+void build_cells(LinerGrid& g, const std::vector<TriangleReach>& reaches) {
+  const int nlon = g.nlon, nlat = g.nlat;
+  const std::size_t cells = static_cast<std::size_t>(nlon) * static_cast<std::size_t>(nlat);
+  std::vector<CellCone> cones(cells);
+  for (int i = 0; i < nlon; ++i)
+    for (int j = 0; j < nlat; ++j) cones[g.cell(i, j)] = cell_cone(g, i, j);
+  // Whether a ray in cone can meet triangle t: not when the cone lies wholly outside one of the
+  // planes through O and its edges (the triangle's orientation seen from O decides the side).
+  auto can_meet = [](const LinerGrid::Triangle& t, double orientation, const CellCone& cone) {
+    if (orientation == 0.0) return true;  // degenerate seen from O: keep it
+    const double margin = std::sin(cone.radius_rad);
+    for (const glm::dvec3& e : t.edge) {
+      const double len = glm::length(e);
+      if (len > 0.0 && orientation * glm::dot(e, cone.axis) < -margin * len) return false;
+    }
+    return true;
+  };
+  std::vector<double> orientation(g.triangles.size());
+  for (std::size_t tri = 0; tri < g.triangles.size(); ++tri) {
+    const auto& q = reaches[tri].q;
+    const double v = glm::dot(glm::cross(q[0], q[1]), q[2]);
+    orientation[tri] = v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0;
+  }
+  auto for_each_reached = [&](auto visit) {
+    for (std::uint32_t tri = 0; tri < g.triangles.size(); ++tri) {
+      const Reach& r = reaches[tri].reach;
+      for (int i = r.cell_i.lo; i <= r.cell_i.hi; ++i)
+        for (int j = r.cell_j.lo; j <= r.cell_j.hi; ++j)
+          if (can_meet(g.triangles[tri], orientation[tri], cones[g.cell(i, j)])) visit(tri, g.cell(i, j));
+    }
+  };
+  std::vector<std::uint32_t> count(cells, 0);
+  for_each_reached([&](std::uint32_t, std::size_t c) { ++count[c]; });
+  // Candidate lists (compressed rows), each sorted nearest first, and the cells' bounds.
+  g.cells.assign(cells, LinerGrid::Cell{});
+  std::vector<std::uint32_t> fill(cells);
+  for (std::size_t c = 0, at = 0; c < cells; at += count[c], ++c) {
+    g.cells[c].first = fill[c] = static_cast<std::uint32_t>(at);
+    g.cells[c].end = static_cast<std::uint32_t>(at + count[c]);
+  }
+  g.candidates.resize(cells == 0 ? 0 : g.cells.back().end);
+  // Per triangle: the nearest point to O, the unit normal, O's distance to the plane, the
+  // farthest corner.
+  struct Near {
+    double near_mm, plane_mm, far_mm;
+    glm::dvec3 unit_n;
+  };
+  std::vector<Near> near(g.triangles.size());
+  for (std::size_t tri = 0; tri < g.triangles.size(); ++tri) {
+    const LinerGrid::Triangle& tr = g.triangles[tri];
+    const auto& q = reaches[tri].q;
+    const double n_len = glm::length(tr.n);
+    near[tri] = {point_triangle_distance_mm(glm::dvec3(0.0), q[0], q[1], q[2]), n_len > 0.0 ? std::abs(tr.plane_offset) / n_len : 0.0,
+                 std::max({glm::length(q[0]), glm::length(q[1]), glm::length(q[2])}) + 1e-4,
+                 n_len > 0.0 ? tr.n / n_len : glm::dvec3(0.0)};
+  }
+  for_each_reached([&](std::uint32_t tri, std::size_t c) {
+    // A ray in the cell meets the plane at plane_mm / |n . d| >= plane_mm / max over the cell's
+    // cone of |n . d|: for the roof seen from inside, the neighbours of the triangle a ray hits
+    // are met farther than that hit, so first_hit stops after one ray test.
+    const Near& n = near[tri];
+    const CellCone& cone = cones[c];
+    const double tilt = std::acos(std::clamp(std::abs(glm::dot(n.unit_n, cone.axis)), 0.0, 1.0));
+    const double facing = std::cos(std::max(0.0, tilt - cone.radius_rad));
+    const double bound = std::max(n.near_mm, facing > 0.0 ? n.plane_mm / facing : 0.0) * (1.0 - 1e-9) - 1e-4;
+    g.candidates[fill[c]++] = {tri, std::max(0.0f, static_cast<float>(bound))};
+  });
+  for (std::size_t c = 0; c < cells; ++c) {
+    LinerGrid::Cell& cell = g.cells[c];
+    const auto first = g.candidates.begin() + cell.first, last = g.candidates.begin() + cell.end;
+    std::sort(first, last, [](const LinerGrid::Candidate& a, const LinerGrid::Candidate& b) {
+      return a.near_mm < b.near_mm || (a.near_mm == b.near_mm && a.triangle < b.triangle);
+    });
+    for (auto it = first; it != last; ++it) {
+      cell.near_mm = std::min(cell.near_mm, it->near_mm);
+      cell.far_mm = std::max(cell.far_mm, static_cast<float>(near[it->triangle].far_mm));
+    }
+  }
+  mark_single_triangle_cells(g, cones);
 }
 
 /// Hit point of every ray (for rays that missed: O), in the order of radius_mm.
@@ -110,45 +305,6 @@ std::vector<glm::dvec3> hit_points(const LinerGrid& g) {
   return out;
 }
 
-/// Which triangles of each cell are covered: all three rays hit, and the triangle their hits
-/// span does not meet the rays at more than `max_grazing` from head-on. A flat triangle that
-/// steep is a jump from one surface to another behind it (a ray slipping between two teeth),
-/// not a surface: bridging it would put the liner in mid-air, beyond the nearer surface.
-std::size_t mark_cover(LinerGrid& g, const std::vector<glm::dvec3>& hits, double max_grazing_rad) {
-  const bool never = max_grazing_rad >= 0.5 * std::numbers::pi;  // 90 degrees: every surface is seen
-  const double min_cos = std::cos(max_grazing_rad);
-  std::size_t jumps = 0;
-  g.cover.assign(static_cast<std::size_t>(g.nlon) * static_cast<std::size_t>(g.nlat), 0);
-  auto hit = [&](int i, int j) { return hits[static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat + 1) + static_cast<std::size_t>(j)]; };
-  auto surface = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
-    if (g.radius(i0, j0) < 0.0f || g.radius(i1, j1) < 0.0f || g.radius(i2, j2) < 0.0f) return false;
-    if (never) return true;
-    const glm::dvec3 a = hit(i0, j0), b = hit(i1, j1), c = hit(i2, j2);
-    const glm::dvec3 n = glm::cross(b - a, c - a);
-    const double n_len = glm::length(n);
-    const glm::dvec3 ray = glm::normalize((a + b + c) / 3.0 - g.origin);
-    bool seen = std::abs(glm::dot(n, ray)) >= min_cos * n_len;
-    if (n_len <= 1e-9 * (glm::dot(b - a, b - a) + glm::dot(c - a, c - a))) {
-      // Two rays meeting at the pole: the hits span a segment, not a triangle. It is a jump when
-      // no plane through it faces the ray within max_grazing, i.e. it runs nearly along the ray.
-      glm::dvec3 e = b - a;
-      if (glm::dot(c - a, c - a) > glm::dot(e, e)) e = c - a;
-      if (glm::dot(c - b, c - b) > glm::dot(e, e)) e = c - b;
-      const double e_len = glm::length(e);
-      seen = e_len == 0.0 || std::abs(glm::dot(e, ray)) <= std::sin(max_grazing_rad) * e_len;
-    }
-    if (!seen) ++jumps;
-    return seen;
-  };
-  for (int i = 0; i < g.nlon; ++i)
-    for (int j = 0; j < g.nlat; ++j) {
-      std::uint8_t& cov = g.cover[static_cast<std::size_t>(i) * static_cast<std::size_t>(g.nlat) + static_cast<std::size_t>(j)];
-      if (surface(i, j, i + 1, j, i + 1, j + 1)) cov |= LinerGrid::kLower;
-      if (surface(i, j, i + 1, j + 1, i, j + 1)) cov |= LinerGrid::kUpper;
-    }
-  return jumps;
-}
-
 }  // namespace
 
 void LinerOptions::validate() const {
@@ -158,8 +314,6 @@ void LinerOptions::validate() const {
   check_steps("latitude_steps", latitude_steps);
   check_range("lon_min_deg", lon_min_deg, "lon_max_deg", lon_max_deg, 180.0);
   check_range("lat_min_deg", lat_min_deg, "lat_max_deg", lat_max_deg, 90.0);
-  if (!(max_grazing_deg > 0.0 && max_grazing_deg <= 90.0))
-    throw OptionError("max_grazing_deg", "must be more than 0 and at most 90 degrees, got " + number(max_grazing_deg));
   if (voxels_per_axis < 1 || voxels_per_axis > 256)
     throw OptionError("voxels_per_axis", "must be 1 to 256, got " + std::to_string(voxels_per_axis));
 }
@@ -190,11 +344,17 @@ Liner::Liner(const TriangleSet& roof, const LinerOptions& options) : impl_(std::
   g.step_lat = (options.lat_max_deg - options.lat_min_deg) * kDeg / g.nlat;
   g.inv_step_lon = 1.0 / g.step_lon;
   g.inv_step_lat = 1.0 / g.step_lat;
-  cast_rays(roof, g);
+  std::vector<TriangleReach> reaches;
+  cast_rays(roof, g, reaches);
+  build_cells(g, reaches);
   impl_->stats.rays = g.radius_mm.size();
   impl_->stats.rays_hit = static_cast<std::size_t>(std::count_if(g.radius_mm.begin(), g.radius_mm.end(), [](float r) { return r >= 0.0f; }));
+  impl_->stats.candidates = g.candidates.size();
+  impl_->stats.single_triangle_cells = static_cast<std::size_t>(
+      std::count_if(g.cells.begin(), g.cells.end(), [](const LinerGrid::Cell& c) { return c.single != LinerGrid::kNone; }));
+  impl_->stats.cells_with_candidates = static_cast<std::size_t>(
+      std::count_if(g.cells.begin(), g.cells.end(), [](const LinerGrid::Cell& c) { return c.end > c.first; }));
   const std::vector<glm::dvec3> hits = hit_points(g);
-  impl_->stats.triangles_at_jumps = mark_cover(g, hits, options.max_grazing_deg * kDeg);
   if (options.voxel_screen) impl_->screen = build_voxel_screen(g, hits, options.voxels_per_axis, impl_->stats);
 }
 
@@ -208,13 +368,17 @@ std::size_t Liner::correct(std::span<glm::vec3> points) const {
   std::size_t moved = 0;
   for (glm::vec3& p : points) {
     const VoxelClass cls = screen ? impl_->screen.at(p) : VoxelClass::Borderline;
-    if (cls == VoxelClass::Inside) continue;  // nearer O than the liner: no trigonometry
+    if (cls == VoxelClass::Inside) continue;  // nearer O than the roof: no trigonometry
     const glm::dvec3 v = glm::dvec3(p) - g.origin;
     const double d2 = glm::dot(v, v);
     if (d2 == 0.0) continue;
-    double r;
-    if (!g.radius_at(v, r)) continue;
+    LinerGrid::Lookup at;
+    if (!g.locate(v, at)) continue;
     const double dist = std::sqrt(d2);
+    // Nearer O than every triangle the cell's rays can meet: not beyond, no ray test.
+    if (cls != VoxelClass::Outside && !(dist > g.cells[at.cell].near_mm + kContactTolerance_mm)) continue;
+    const double r = g.first_hit(at, v / dist);
+    if (r <= 0.0) continue;  // the line from O meets no roof: nothing to be beyond
     if (cls != VoxelClass::Outside && !(dist > r + kContactTolerance_mm)) continue;  // Outside: beyond by construction
     p = glm::vec3(g.origin + v * (r / dist));
     ++moved;

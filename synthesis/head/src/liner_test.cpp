@@ -1,6 +1,6 @@
 // The liner (seed section 4.3) against the brute-force reference on a synthetic roof: corrected
 // points within 0.1 mm of the surface, untouched points bit-identical, the voxel screen changing
-// nothing, option validation, and the liner's deviation from the true surface.
+// nothing, option validation, and results that do not depend on the liner's resolution.
 #include "visemelab/head/liner.hpp"
 
 #include <cmath>
@@ -64,7 +64,6 @@ TEST(LinerOptions, ValidateNamesTheField) {
   EXPECT_EQ(refused([](LinerOptions& o) { o.lat_min_deg = 90; }), "lat_max_deg: must be greater than lat_min_deg (90), got 90");
   EXPECT_EQ(refused([](LinerOptions& o) { o.lon_max_deg = -160; }), "lon_max_deg: must be greater than lon_min_deg (-150), got -160");
   EXPECT_EQ(refused([](LinerOptions& o) { o.voxels_per_axis = 0; }), "voxels_per_axis: must be 1 to 256, got 0");
-  EXPECT_EQ(refused([](LinerOptions& o) { o.max_grazing_deg = 0; }), "max_grazing_deg: must be more than 0 and at most 90 degrees, got 0");
   EXPECT_EQ(refused([](LinerOptions& o) { o.origin_mm.y = std::numeric_limits<float>::quiet_NaN(); }), "origin_mm: must be finite");
   // The constructor validates before any ray is cast.
   LinerOptions bad;
@@ -88,7 +87,8 @@ TEST(Liner, RaysStopAtTheFirstHitOnTheRoof) {
   // The roof is open at the back and below the teeth: some rays miss, most of the front hits.
   EXPECT_GT(s.rays_hit, s.rays / 2);
   EXPECT_LT(s.rays_hit, s.rays);
-  EXPECT_EQ(s.triangles_at_jumps, 0u);  // one continuous sheet seen from O
+  // Every cell lists the triangles its rays can meet: at least one per ray that hit.
+  EXPECT_GT(s.candidates, s.rays_hit / 2);
   // Every 97th ray against the brute-force cast through all triangles.
   const glm::dvec3 origin(o.origin_mm);
   int compared = 0;
@@ -158,8 +158,8 @@ TEST(Liner, RandomPointsCorrectedOntoTheRoofOthersUntouched) {
       ++beyond_not_moved;  // nearer O than the liner yet beyond the roof: a fold the rays do not see
   std::printf("beyond the roof by > 0.1 mm yet nearer O than the liner: %zu\n", beyond_not_moved);
   EXPECT_EQ(beyond_not_moved, 0u);
-  // Points the liner moved though they were not beyond the roof (between a liner cell and the
-  // roof where the flat cell is nearer O): moved by less than the liner's deviation.
+  // Points the liner moved though they were not beyond the roof: none (the last step is exact),
+  // or at most by float rounding.
   std::size_t front_moved = 0;
   double front_move_mm = 0.0;
   for (std::size_t k = 0; k < points.size(); ++k)
@@ -189,34 +189,40 @@ TEST(Liner, RigidlyMovedTongueCloudsCorrectedOntoTheRoof) {
   EXPECT_GT(moved, total / 10);
 }
 
-// The default resolution (0.5 degree steps) keeps the liner within 0.1 mm of the roof; 5 degree
-// steps do not (the teeth's bulges are cut by the flat cells).
-TEST(Liner, LinerWithinATenthOfAMillimetreOfTheRoof) {
-  for (const double step_deg : {5.0, 1.0, 0.5}) {
-    LinerOptions o;
-    o.longitude_steps = static_cast<int>((o.lon_max_deg - o.lon_min_deg) / step_deg);
-    o.latitude_steps = static_cast<int>((o.lat_max_deg - o.lat_min_deg) / step_deg);
-    const Liner coarse(roof(), o);
-    const testing::LinerDeviation dev = testing::liner_deviation(step_deg == 0.5 ? liner() : coarse, roof(), 6000);
-    std::printf("%.1f degree steps: liner vs roof over %d directions: at most %.4f mm beyond, %.4f mm nearer O; %d over an edge\n",
-                step_deg, dev.compared, dev.beyond_mm, dev.nearer_mm, dev.over_edge);
+// The last step is exact (the roof triangles under the cell), so the roof's distance along any
+// direction equals the brute-force first hit and corrections do not depend on the steps: a
+// 5 degree liner moves the same points to the same bits as the default 0.5 degree one.
+TEST(Liner, ResultsDoNotDependOnTheSteps) {
+  LinerOptions o;
+  o.longitude_steps = static_cast<int>((o.lon_max_deg - o.lon_min_deg) / 5.0);
+  o.latitude_steps = static_cast<int>((o.lat_max_deg - o.lat_min_deg) / 5.0);
+  const Liner coarse(roof(), o);
+  for (const Liner* l : {&liner(), &coarse}) {
+    const testing::LinerDeviation dev = testing::liner_deviation(*l, roof(), 6000);
+    std::printf("%d x %d cells: roof distance vs brute force over %d directions: at most %.2g mm beyond, %.2g mm nearer O; %d over an edge\n",
+                l->options().longitude_steps, l->options().latitude_steps, dev.compared, dev.beyond_mm, dev.nearer_mm, dev.over_edge);
     EXPECT_GT(dev.compared, 3000);
-    if (step_deg == 0.5) {
-      EXPECT_EQ(o.longitude_steps, liner().options().longitude_steps);
-      EXPECT_LE(dev.beyond_mm, 0.1);
-      EXPECT_LE(dev.nearer_mm, 0.1);
-    }
-    if (step_deg == 5.0) {
-      EXPECT_GT(dev.beyond_mm, 0.1);
-    }
+    // The query point is a float (liner_deviation asks at 10 mm along the direction): its
+    // direction differs from the exact one by a float step, ~1e-5 mm at the roof.
+    EXPECT_LE(dev.beyond_mm, 1e-4);
+    EXPECT_LE(dev.nearer_mm, 1e-4);
+    EXPECT_EQ(dev.over_edge, 0);
   }
+  SeededRandom rng(55);
+  std::vector<glm::vec3> points;
+  for (int k = 0; k < 20000; ++k) points.emplace_back(rng.uniform(-30, 30), rng.uniform(-6, 30), rng.uniform(-64, -2));
+  std::vector<glm::vec3> fine = points, rough = points;
+  const std::size_t moved = liner().correct(fine);
+  EXPECT_EQ(coarse.correct(rough), moved);
+  EXPECT_GT(moved, 2000u);
+  for (std::size_t k = 0; k < points.size(); ++k) ASSERT_TRUE(same_bits(fine[k], rough[k])) << "point " << k;
 }
 
 // A roof with a jump: a front plate at y = 15 and, behind the line straight above O, a back
-// plate at y = 20 (no riser between them). Liner cells across the line would bridge 5 mm of
-// air; taken for a jump (max_grazing_deg) they are left uncovered, and no corrected point ends
-// beyond the roof. With jumps bridged (90 degrees), corrections land in mid-air. The step runs
-// straight above O, through the pole where two rays of each top triangle meet.
+// plate at y = 20 (no riser between them). A flat liner cell across the line would bridge 5 mm
+// of air and put corrections there; the exact last step puts every corrected point on a plate,
+// and leaves the points under the back plate behind the front plate's edge (open space) alone.
+// The step runs straight above O, through the pole where two rays of each top triangle meet.
 TEST(Liner, JumpsBetweenSurfacesAreNotBridged) {
   const glm::vec3 o(0.0f, 5.0f, -35.0f);
   TriangleSet step;
@@ -230,27 +236,26 @@ TEST(Liner, JumpsBetweenSurfacesAreNotBridged) {
   SeededRandom rng(35);
   std::vector<glm::vec3> points;
   for (int k = 0; k < 4000; ++k) points.emplace_back(rng.uniform(-5, 5), rng.uniform(12, 22), rng.uniform(-38, -32));
-  for (const double grazing : {80.0, 90.0}) {
-    LinerOptions opt;
-    opt.origin_mm = o;
-    opt.max_grazing_deg = grazing;
-    const Liner l(step, opt);
-    std::vector<glm::vec3> q = points;
-    const std::size_t moved = l.correct(q);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < q.size(); ++k)
-      if (!same_bits(q[k], points[k])) worst = std::max(worst, -testing::signed_distance_mm(step, q[k]));
-    std::printf("step roof, max_grazing_deg %.0f: %zu triangles at jumps, %zu moved, worst depth beyond %.3f mm\n", grazing,
-                l.stats().triangles_at_jumps, moved, worst);
-    EXPECT_GT(moved, 500u);
-    if (grazing == 80.0) {
-      EXPECT_GT(l.stats().triangles_at_jumps, 100u);
-      EXPECT_LE(worst, 0.1);
-    } else {
-      EXPECT_EQ(l.stats().triangles_at_jumps, 0u);
-      EXPECT_GT(worst, 1.0);
+  LinerOptions opt;
+  opt.origin_mm = o;
+  const Liner l(step, opt);
+  std::vector<glm::vec3> q = points;
+  const std::size_t moved = l.correct(q);
+  double worst = 0.0;
+  std::size_t open_space = 0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    if (!same_bits(q[k], points[k])) {
+      // On one of the plates.
+      worst = std::max(worst, static_cast<double>(std::min(std::abs(q[k].y - 15.0f), std::abs(q[k].y - 20.0f))));
+    } else if (points[k].y > 15.0f && points[k].y < 20.0f && points[k].z < -35.0f) {
+      ++open_space;
     }
   }
+  std::printf("step roof: %zu moved, worst distance from a plate %.2g mm; %zu left in the open space under the back plate\n",
+              moved, worst, open_space);
+  EXPECT_GT(moved, 500u);
+  EXPECT_LE(worst, 1e-4);
+  EXPECT_GT(open_space, 100u);
 }
 
 // The screen's classes hold for points anywhere in their voxels, tested without the screen.
@@ -269,7 +274,11 @@ TEST(Liner, VoxelClassesAgreeWithTheLiner) {
     if (c == Liner::VoxelClass::Borderline) continue;
     std::vector<glm::vec3> q = {p};
     const std::size_t moved = liner(false).correct(q);
-    EXPECT_EQ(moved, c == Liner::VoxelClass::Outside ? 1u : 0u) << p.x << ", " << p.y << ", " << p.z;
+    // Outside: beyond the roof wherever its line to O meets it (a line that meets none, through
+    // a gap, moves nothing).
+    const glm::dvec3 origin(liner().options().origin_mm);
+    const bool meets = testing::first_hit_mm(roof(), origin, glm::normalize(glm::dvec3(p) - origin)).has_value();
+    EXPECT_EQ(moved, c == Liner::VoxelClass::Outside && meets ? 1u : 0u) << p.x << ", " << p.y << ", " << p.z;
     (c == Liner::VoxelClass::Inside ? inside : outside)++;
   }
   EXPECT_GT(inside, 1000);

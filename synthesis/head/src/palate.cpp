@@ -210,8 +210,11 @@ void build_palate(Builder& b, Head::Impl& impl) {
 void Head::Impl::build_roof() {
   // The roof the tongue may touch, for collisions and synthetic EPG: the palate's oral
   // triangles, and the triangles of the upper teeth and gums that face into the mouth (towards
-  // a point on the midline 15 mm behind them: lingual faces; or down: the teeth's occlusal and
-  // incisal faces), not those facing the lips and cheeks or up into the bone.
+  // a point on the midline 15 mm behind them, or towards the liner's origin, which sees the
+  // rounded top of the gums behind the incisors; or down: the teeth's occlusal and incisal
+  // faces), not those facing the lips and cheeks or up into the bone. A gum face seen from the
+  // origin must be in: the palate's rim lies inside the gums, so without it the tongue would be
+  // pushed onto the palate through the gum.
   roof = TriangleSet{};
   std::unordered_map<std::uint32_t, std::uint32_t> local;
   auto add = [&](const std::uint32_t* tri) {
@@ -222,6 +225,7 @@ void Head::Impl::build_roof() {
     }
   };
   const PalateGrid& g = palate_grid;
+  const glm::vec3 origin = head_liner_options().origin_mm;
   auto oral = [&](std::uint32_t v) {
     if (v == g.first) return true;  // the front pole, where the rims meet
     const std::uint32_t k = v - g.first - 1u;
@@ -246,7 +250,7 @@ void Head::Impl::build_roof() {
       // Occlusal and incisal faces of the teeth face down (not their buccal slopes, towards the
       // cheeks); teeth and gums face the midline on their lingual side.
       const bool occlusal = part == Part::UpperTeeth && u.y < -0.5f && towards > -0.1f;
-      const bool lingual = u.y < 0.5f && towards > 0.2f;
+      const bool lingual = (u.y < 0.5f && towards > 0.2f) || glm::dot(u, glm::normalize(origin - centre)) > 0.05f;
       if (occlusal || lingual) add(tri);
     }
   }

@@ -17,6 +17,8 @@
 // corrected as its mirror image and mirrored back. Negating x is exact, so points that are not
 // moved stay bit-identical.
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "head_impl.hpp"
 #include "palate.hpp"
@@ -37,13 +39,16 @@ LinerOptions head_liner_options() {
 void Head::Impl::build_liner() { liner.emplace(roof, head_liner_options()); }
 
 std::size_t correct_mirrored(const Liner& liner, std::span<glm::vec3> points) {
-  std::size_t moved = 0;
-  for (glm::vec3& p : points) {
-    const bool right = std::signbit(p.x);
-    if (right) p.x = -p.x;
-    moved += liner.correct(std::span<glm::vec3>(&p, 1));
-    if (right) p.x = -p.x;
+  // Mirror the right half over, correct all points in one pass, mirror them back.
+  thread_local std::vector<std::uint8_t> right;
+  right.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    right[k] = std::signbit(points[k].x);
+    if (right[k]) points[k].x = -points[k].x;
   }
+  const std::size_t moved = liner.correct(points);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (right[k]) points[k].x = -points[k].x;
   return moved;
 }
 

@@ -1,8 +1,9 @@
 // The tongue against the real roof of the mouth (palate, upper gums and teeth), judged by the
-// brute-force reference (testing/roof_testing.hpp): over 10,000 random parameter vectors (every
+// brute-force references (testing/roof_testing.hpp): over 10,000 random parameter vectors (every
 // parameter of the baseline set drawn over its range, the jaw included), corrected vertices lie
-// on the roof within 0.1 mm, vertices the pass leaves alone are bit-identical to the deformation
-// without it, and the voxel screen changes nothing.
+// on the roof within 0.1 mm, no vertex is left inside the palate, gums or teeth, vertices the
+// pass leaves alone are bit-identical to the deformation without it, and the voxel screen
+// changes nothing.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -61,8 +62,9 @@ TEST(HeadTongueCollision, DeformCorrectsTheTongueAndNothingElse) {
 TEST(HeadTongueCollision, CorrectedVerticesLieOnTheRoofOverTenThousandRandomShapes) {
   const TriangleSet& roof = head().roof_surface();
   const Liner& liner = *head().impl().liner;
+  const glm::dvec3 origin(liner.options().origin_mm);
   std::mt19937_64 rng(2026);
-  double worst_beyond_mm = 0.0, worst_unmoved_beyond_mm = 0.0;
+  double worst_beyond_mm = 0.0, worst_unmoved_beyond_mm = 0.0, worst_depth_mm = 0.0;
   std::size_t moved_total = 0, checked = 0, unmoved_checked = 0, vectors_with_contact = 0;
   for (int k = 0; k < 10000; ++k) {
     const std::vector<double> v = random_values(rng);
@@ -72,7 +74,8 @@ TEST(HeadTongueCollision, CorrectedVerticesLieOnTheRoofOverTenThousandRandomShap
     moved_total += moved;
     vectors_with_contact += moved > 0;
     // The brute force costs ~3,000 triangle tests a point: judge a sample of each vector's moved
-    // vertices, and of its unmoved ones that are close to the roof (within 2 mm of the liner).
+    // vertices, and of its unmoved ones that are close to the roof (within 2 mm of it along
+    // their line to O).
     std::vector<std::size_t> moved_idx, near_idx;
     for (std::size_t i = 0; i < after.size(); ++i) {
       if (!same_bits(after[i], before[i])) {
@@ -81,31 +84,32 @@ TEST(HeadTongueCollision, CorrectedVerticesLieOnTheRoofOverTenThousandRandomShap
         glm::vec3 mirrored = after[i];
         mirrored.x = std::abs(mirrored.x);
         const auto r = liner.radius_mm(mirrored);
-        if (r && glm::distance(glm::dvec3(mirrored), glm::dvec3(liner.options().origin_mm)) > *r - 2.0) near_idx.push_back(i);
+        if (r && glm::distance(glm::dvec3(mirrored), origin) > *r - 2.0) near_idx.push_back(i);
       }
     }
     std::shuffle(moved_idx.begin(), moved_idx.end(), rng);
     std::shuffle(near_idx.begin(), near_idx.end(), rng);
     for (std::size_t n = 0; n < std::min<std::size_t>(moved_idx.size(), 6); ++n, ++checked) {
-      const double b = -testing::signed_distance_mm(roof, after[moved_idx[n]]);
-      worst_beyond_mm = std::max(worst_beyond_mm, b);
+      const glm::vec3 p = after[moved_idx[n]];
+      worst_beyond_mm = std::max(worst_beyond_mm, -testing::signed_distance_mm(roof, p));
+      worst_depth_mm = std::max(worst_depth_mm, testing::depth_inside_upper_parts_mm(head(), p));
     }
     for (std::size_t n = 0; n < std::min<std::size_t>(near_idx.size(), 3); ++n, ++unmoved_checked) {
-      const double b = -testing::signed_distance_mm(roof, after[near_idx[n]]);
+      const glm::vec3 p = after[near_idx[n]];
+      const double b = -testing::signed_distance_mm(roof, p);
       worst_unmoved_beyond_mm = std::max(worst_unmoved_beyond_mm, b);
+      worst_depth_mm = std::max(worst_depth_mm, testing::depth_inside_upper_parts_mm(head(), p));
     }
   }
   std::printf("10000 random shapes: %zu with contact, %zu vertices moved; brute force on %zu moved: worst %.4f mm "
-              "beyond the roof; on %zu unmoved within 2 mm of it: worst %.4f mm beyond\n",
-              vectors_with_contact, moved_total, checked, worst_beyond_mm, unmoved_checked, worst_unmoved_beyond_mm);
+              "beyond the roof; on %zu unmoved within 2 mm of it: worst %.4f mm beyond; deepest inside the palate, gums "
+              "or teeth: %.4f mm\n",
+              vectors_with_contact, moved_total, checked, worst_beyond_mm, unmoved_checked, worst_unmoved_beyond_mm,
+              worst_depth_mm);
   EXPECT_GT(vectors_with_contact, 1500u) << "the random shapes must test the collision";
-  // The aim is 0.1 mm for both (docs/architecture.md, "Tongue collision"). Measured on this
-  // roof: corrected vertices up to ~0.27 mm beyond it where the liner's flat cells span the
-  // crease between the gums' lingual face and the palate behind the incisors; unmoved ones up to
-  // ~0.8 mm beyond it where rays slip between the palate's rim and the gums (directions the liner
-  // leaves uncovered). These bounds hold the present figures so that a regression fails.
-  EXPECT_LE(worst_beyond_mm, 0.3);
-  EXPECT_LE(worst_unmoved_beyond_mm, 1.0) << "a vertex beyond the roof was left there";
+  EXPECT_LE(worst_beyond_mm, 0.1);
+  EXPECT_LE(worst_unmoved_beyond_mm, 0.1) << "a vertex beyond the roof was left there";
+  EXPECT_LE(worst_depth_mm, 0.1) << "a vertex was left inside the palate, gums or teeth";
 }
 
 TEST(HeadTongueCollision, TheVoxelScreenChangesNoResult) {
@@ -127,3 +131,4 @@ TEST(HeadTongueCollision, TheVoxelScreenChangesNoResult) {
 
 }  // namespace
 }  // namespace vl::head
+

@@ -3,16 +3,15 @@
 //
 // A voxel is classified from two bounds that hold for every point q of it: the range of its
 // distances from O (nearest and farthest point of the box) and a cone of directions (the cap
-// of angular radius asin(half diagonal / centre distance) around the centre's direction). The
-// liner radius anywhere in a cell's triangle lies between its corners' radii (it is a convex
-// combination of them), so:
-//   Inside  (ok):     farthest distance <= the smallest corner radius of every covered triangle
-//                     the cone reaches: q is never beyond the liner (uncovered directions are
-//                     never corrected either);
-//   Outside (not ok): every triangle the cone reaches is covered, the cone lies inside the
-//                     angular ranges, and the nearest distance > the largest corner radius
-//                     (plus the contact tolerance): q is beyond the liner in whatever
-//                     direction it has;
+// of angular radius asin(half diagonal / centre distance) around the centre's direction). Each
+// liner cell bounds where a hit in it can lie: no nearer O than its nearest candidate triangle,
+// no farther than its farthest candidate corner (liner_impl.hpp). So:
+//   Inside  (ok):     farthest distance <= the nearest bound of every cell the cone reaches: q
+//                     is never beyond the roof;
+//   Outside (not ok): every cell the cone reaches has candidates, the cone lies inside the
+//                     angular ranges, and the nearest distance > the farthest bound of them
+//                     (plus the contact tolerance): wherever q's line to O meets the roof, q is
+//                     beyond it (a line that meets none still moves nothing);
 //   Borderline:       the rest.
 // Bounds are widened (the box by 1/1000 of a voxel, the cone by 1e-6 rad, the radii by 1e-4 mm)
 // so float rounding in locating a point or in its distance cannot contradict the class: the
@@ -33,10 +32,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kRadiusMargin_mm = 1e-4;
 constexpr double kConeMargin_rad = 1e-6;
 
-/// Per cell: smallest corner radius of its covered triangles (+inf if none), largest corner
-/// radius of them, and whether both triangles are covered; cell (i, j) at j * nlon + i (rows of equal
-/// latitude). The same over runs of kRun cells along a row, so wide footprints (voxels near O)
-/// read one entry per run.
+/// Per cell: its nearest and farthest bounds and whether it has candidates; cell (i, j) at
+/// j * nlon + i (rows of equal latitude). The same over runs of kRun cells along a row, so wide
+/// footprints (voxels near O) read one entry per run.
 constexpr int kRun = 16;
 struct Bounds {
   std::vector<float> rmin, rmax;
@@ -66,14 +64,10 @@ CellBounds cell_bounds(const LinerGrid& g) {
   b.runs.resize(static_cast<std::size_t>(b.runs_per_row) * static_cast<std::size_t>(g.nlat));
   for (int j = 0; j < g.nlat; ++j)
     for (int i = 0; i < g.nlon; ++i) {
-      const float r00 = g.radius(i, j), r10 = g.radius(i + 1, j), r01 = g.radius(i, j + 1), r11 = g.radius(i + 1, j + 1);
-      const bool a = g.covered(i, j) & LinerGrid::kLower, c = g.covered(i, j) & LinerGrid::kUpper;
-      const std::size_t k = static_cast<std::size_t>(j) * nlon + static_cast<std::size_t>(i);
-      if (a) b.cells.rmin[k] = std::min({r00, r10, r11});
-      if (c) b.cells.rmin[k] = std::min({b.cells.rmin[k], r00, r01, r11});
-      if (a) b.cells.rmax[k] = std::max({r00, r10, r11});
-      if (c) b.cells.rmax[k] = std::max({b.cells.rmax[k], r00, r01, r11});
-      b.cells.full[k] = a && c;
+      const std::size_t k = static_cast<std::size_t>(j) * nlon + static_cast<std::size_t>(i), c = g.cell(i, j);
+      b.cells.rmin[k] = g.cells[c].near_mm;
+      b.cells.rmax[k] = g.cells[c].far_mm;
+      b.cells.full[k] = g.cells[c].end > g.cells[c].first;
       b.runs.merge(static_cast<std::size_t>(j * b.runs_per_row + i / kRun), b.cells, k);
       b.nearest = std::min(b.nearest, b.cells.rmin[k]);
     }
@@ -81,9 +75,9 @@ CellBounds cell_bounds(const LinerGrid& g) {
 }
 
 struct Footprint {
-  float rmin = std::numeric_limits<float>::infinity();  // over covered triangles reached
+  float rmin = std::numeric_limits<float>::infinity();  // over the cells reached
   float rmax = 0.0f;
-  bool all_covered = true;  // every reached direction is in the ranges and in a covered triangle
+  bool all_covered = true;  // every reached direction is in the ranges and in a cell with candidates
 };
 
 /// Adds the cells of longitudes [a, b] x latitudes [c, d] (radians) to the footprint.

@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "visemelab/common/random.hpp"
+#include "visemelab/head/proximity.hpp"
 
 namespace vl::head::testing {
 namespace {
@@ -268,6 +269,29 @@ std::vector<glm::vec3> tongue_before_collision(const Head& head, std::span<const
 
 std::size_t correct_like_the_head(const Head& head, std::span<glm::vec3> points) {
   return head.impl().apply_tongue_collision(points);
+}
+
+}  // namespace vl::head::testing
+
+namespace vl::head::testing {
+
+double depth_inside_upper_parts_mm(const Head& head, const glm::vec3& pf) {
+  const Head::Impl& im = head.impl();
+  const dvec3 p(pf);
+  // An odd number of crossings along a fixed, arbitrary direction: inside that closed part.
+  const dvec3 dir = glm::normalize(dvec3(0.31, 0.87, 0.38));
+  double depth = 0.0;
+  for (Part part : {Part::Palate, Part::UpperGums, Part::UpperTeeth}) {
+    const Range tr = im.part_triangles[static_cast<std::size_t>(part)];
+    auto corner = [&](std::uint32_t t, int m) { return dvec3(im.base.positions_mm[im.base.indices[3 * t + static_cast<std::uint32_t>(m)]]); };
+    int crossings = 0;
+    for (std::uint32_t t = tr.begin; t < tr.end; ++t) crossings += ray_triangle_distance(p, dir, corner(t, 0), corner(t, 1), corner(t, 2)) > 0.0;
+    if (crossings % 2 == 0) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::uint32_t t = tr.begin; t < tr.end; ++t) nearest = std::min(nearest, point_triangle_distance_mm(p, corner(t, 0), corner(t, 1), corner(t, 2)));
+    depth = std::max(depth, nearest);
+  }
+  return depth;
 }
 
 }  // namespace vl::head::testing

@@ -66,6 +66,13 @@ std::vector<glm::vec3> tongue_cloud(int along = 50, int across = 50);
 std::vector<glm::vec3> transformed(std::span<const glm::vec3> points, const glm::vec3& pivot,
                                    const glm::vec3& angles_deg, const glm::vec3& shift_mm);
 
+/// How deep p lies inside the closed parts of the head that make the roof (the hard palate's
+/// shell, the upper gum band, the upper teeth): 0 outside all of them, else the distance to the
+/// surface of the part it is in (inside: an odd number of crossings along a fixed ray). A second
+/// reference beside signed_distance_mm, which judges against the roof's inward-facing triangles
+/// only and so takes open space next to their edges (between two teeth) for "beyond".
+double depth_inside_upper_parts_mm(const Head& head, const glm::vec3& p);
+
 /// The head's tongue vertices for `values` (set order) before the collision pass, and that pass
 /// (the head's own liner, mirrored halves as in Head::deform) on any points.
 std::vector<glm::vec3> tongue_before_collision(const Head& head, std::span<const double> values);
