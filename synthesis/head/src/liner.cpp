@@ -113,23 +113,51 @@ Reach reach_of(const LinerGrid& g, const glm::dvec3 (&p)[3]) {
   return r;
 }
 
-/// The directions of cell (i, j) lie within radius_rad of axis: the cell's centre direction and
+/// The directions of a cell lie within an angle radius of axis: the cell's centre direction and
 /// the largest angle from it to a corner or an edge's midpoint, widened by a tenth (a cell is a
 /// small spherical quadrilateral; the margin covers its edges of constant latitude bowing out).
+/// Kept as its cosine and sine.
 struct CellCone {
   glm::dvec3 axis;
-  double radius_rad;
+  double cos_radius, sin_radius;
+  /// cos of (angle between axis and a unit vector whose |cos| with axis is c) -/+ the radius:
+  /// the largest and smallest |cos| of that vector with a direction of the cell.
+  double widest_cos(double c) const {  // cos(max(0, angle - radius))
+    const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
+    return c >= cos_radius ? 1.0 : c * cos_radius + sn * sin_radius;
+  }
+  double narrowest_cos(double c) const {  // cos(angle + radius), may be <= 0
+    const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
+    return c * cos_radius - sn * sin_radius;
+  }
 };
-CellCone cell_cone(const LinerGrid& g, int i, int j) {
-  auto dir = [&](double a, double b) {
-    const double lon = g.lon0 + a * g.step_lon, lat = g.lat0 + b * g.step_lat;
-    return glm::dvec3(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
+/// Every cell's cone, from sines and cosines tabulated at half steps (no trigonometry per cell).
+std::vector<CellCone> cell_cones(const LinerGrid& g) {
+  std::vector<double> slon(2 * g.nlon + 1), clon(slon.size()), slat(2 * g.nlat + 1), clat(slat.size());
+  for (std::size_t k = 0; k < slon.size(); ++k) {
+    const double a = g.lon0 + 0.5 * static_cast<double>(k) * g.step_lon;
+    slon[k] = std::sin(a), clon[k] = std::cos(a);
+  }
+  for (std::size_t k = 0; k < slat.size(); ++k) {
+    const double a = g.lat0 + 0.5 * static_cast<double>(k) * g.step_lat;
+    slat[k] = std::sin(a), clat[k] = std::cos(a);
+  }
+  // Direction at half-step indices (2i + a, 2j + b).
+  auto dir = [&](int hi, int hj) {
+    return glm::dvec3(clat[static_cast<std::size_t>(hj)] * slon[static_cast<std::size_t>(hi)], slat[static_cast<std::size_t>(hj)],
+                      clat[static_cast<std::size_t>(hj)] * clon[static_cast<std::size_t>(hi)]);
   };
-  const glm::dvec3 axis = dir(i + 0.5, j + 0.5);
-  double radius = 0.0;
-  for (const auto& [a, b] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {0.5, 0.0}, {0.5, 1.0}, {0.0, 0.5}, {1.0, 0.5}})
-    radius = std::max(radius, std::acos(std::clamp(glm::dot(axis, dir(i + a, j + b)), -1.0, 1.0)));
-  return {axis, 1.1 * radius + 1e-7};
+  std::vector<CellCone> cones(static_cast<std::size_t>(g.nlon) * static_cast<std::size_t>(g.nlat));
+  for (int i = 0; i < g.nlon; ++i)
+    for (int j = 0; j < g.nlat; ++j) {
+      const glm::dvec3 axis = dir(2 * i + 1, 2 * j + 1);
+      double min_cos = 1.0;
+      for (const auto& [a, b] : {std::pair{0, 0}, {2, 0}, {0, 2}, {2, 2}, {1, 0}, {1, 2}, {0, 1}, {2, 1}})
+        min_cos = std::min(min_cos, glm::dot(axis, dir(2 * i + a, 2 * j + b)));
+      const double radius = 1.1 * std::acos(std::clamp(min_cos, -1.0, 1.0)) + 1e-7;
+      cones[g.cell(i, j)] = {axis, std::cos(radius), std::sin(radius)};
+    }
+  return cones;
 }
 
 /// Cells whose every direction meets one triangle first (most of the palate's, where a cell is
@@ -139,7 +167,7 @@ CellCone cell_cone(const LinerGrid& g, int i, int j) {
 void mark_single_triangle_cells(LinerGrid& g, const std::vector<CellCone>& cones) {
   for (std::size_t c = 0; c < cones.size(); ++c) {
     const CellCone& cone = cones[c];
-    const double margin = std::sin(cone.radius_rad);
+    const double margin = cone.sin_radius;
     LinerGrid::Cell& cell = g.cells[c];
     for (std::uint32_t k = cell.first; k < cell.end; ++k) {
       const LinerGrid::Triangle& t = g.triangles[g.candidates[k].triangle];
@@ -151,9 +179,9 @@ void mark_single_triangle_cells(LinerGrid& g, const std::vector<CellCone>& cones
       const bool inside = (s[0] >= margin && s[1] >= margin && s[2] >= margin) || (s[0] <= -margin && s[1] <= -margin && s[2] <= -margin);
       if (!inside) continue;
       const double n_len = glm::length(t.n);
-      const double tilt = std::acos(std::clamp(std::abs(glm::dot(t.n, cone.axis)) / n_len, 0.0, 1.0));
-      if (tilt + cone.radius_rad >= 0.5 * std::numbers::pi - 1e-3) break;  // grazing: no useful bound
-      const double farthest = std::abs(t.plane_offset) / n_len / std::cos(tilt + cone.radius_rad) * (1.0 + 1e-9) + 1e-4;
+      const double narrowest = cone.narrowest_cos(std::min(1.0, std::abs(glm::dot(t.n, cone.axis)) / n_len));
+      if (narrowest <= 1e-3) break;  // grazing: no useful bound
+      const double farthest = std::abs(t.plane_offset) / n_len / narrowest * (1.0 + 1e-9) + 1e-4;
       bool alone = true;
       for (std::uint32_t m = cell.first; m < cell.end && alone; ++m) alone = m == k || g.candidates[m].near_mm >= farthest;
       if (alone) cell.single = g.candidates[k].triangle;
@@ -216,14 +244,12 @@ void cast_rays(const TriangleSet& roof, LinerGrid& g, std::vector<TriangleReach>
 void build_cells(LinerGrid& g, const std::vector<TriangleReach>& reaches) {
   const int nlon = g.nlon, nlat = g.nlat;
   const std::size_t cells = static_cast<std::size_t>(nlon) * static_cast<std::size_t>(nlat);
-  std::vector<CellCone> cones(cells);
-  for (int i = 0; i < nlon; ++i)
-    for (int j = 0; j < nlat; ++j) cones[g.cell(i, j)] = cell_cone(g, i, j);
+  const std::vector<CellCone> cones = cell_cones(g);
   // Whether a ray in cone can meet triangle t: not when the cone lies wholly outside one of the
   // planes through O and its edges (the triangle's orientation seen from O decides the side).
   auto can_meet = [](const LinerGrid::Triangle& t, double orientation, const CellCone& cone) {
     if (orientation == 0.0) return true;  // degenerate seen from O: keep it
-    const double margin = std::sin(cone.radius_rad);
+    const double margin = cone.sin_radius;
     for (const glm::dvec3& e : t.edge) {
       const double len = glm::length(e);
       if (len > 0.0 && orientation * glm::dot(e, cone.axis) < -margin * len) return false;
@@ -275,8 +301,7 @@ void build_cells(LinerGrid& g, const std::vector<TriangleReach>& reaches) {
     // are met farther than that hit, so first_hit stops after one ray test.
     const Near& n = near[tri];
     const CellCone& cone = cones[c];
-    const double tilt = std::acos(std::clamp(std::abs(glm::dot(n.unit_n, cone.axis)), 0.0, 1.0));
-    const double facing = std::cos(std::max(0.0, tilt - cone.radius_rad));
+    const double facing = cone.widest_cos(std::min(1.0, std::abs(glm::dot(n.unit_n, cone.axis))));
     const double bound = std::max(n.near_mm, facing > 0.0 ? n.plane_mm / facing : 0.0) * (1.0 - 1e-9) - 1e-4;
     g.candidates[fill[c]++] = {tri, std::max(0.0f, static_cast<float>(bound))};
   });
