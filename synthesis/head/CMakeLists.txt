@@ -5,6 +5,7 @@ add_library(vl_head
   src/skin.cpp
   src/parts.cpp
   src/palate.cpp
+  src/pharynx.cpp
   src/tongue.cpp
   src/fields.cpp
   src/head.cpp

@@ -48,6 +48,7 @@ void build_gums(Builder& b, Head::Impl& impl);    // parts.cpp
 void build_tongue(Builder& b, Head::Impl& impl);  // tongue.cpp
 void build_eyes(Builder& b, Head::Impl& impl);    // parts.cpp
 void build_palate(Builder& b, Head::Impl& impl);  // palate.cpp: hard palate, then the velum
+void build_pharynx(Builder& b, Head::Impl& impl); // pharynx.cpp: the wall the raised velum meets
 void build_fields(Head::Impl& impl);              // fields.cpp: parameter weights and vectors
 /// The tongue parameters' terms per tongue vertex (tongue part order), tongue.cpp: fields.cpp
 /// stores them as the tongue's entries.

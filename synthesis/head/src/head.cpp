@@ -1,4 +1,4 @@
-// vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes, palate, velum) with OpenMesh, computes the
+// vl::head::Head: assembles the mesh (skin, teeth, tongue, eyes, palate, velum, pharyngeal wall) with OpenMesh, computes the
 // parameter fields once, and deforms per frame in one linear pass over the vertices followed
 // by the lip contact clamp (over the ~800 lip vertices near the midline) and the normals.
 #include <algorithm>
@@ -179,6 +179,7 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
   build_tongue(b, im);
   build_eyes(b, im);
   build_palate(b, im);
+  build_pharynx(b, im);
   im.base = b.flatten();
   im.info = std::move(b.info);
   // Triangle ranges per part follow from the vertex ranges (faces were added part by part).

@@ -33,7 +33,7 @@ inline constexpr std::size_t kParamCount = static_cast<std::size_t>(Param::Count
 std::string_view param_name(Param p);
 
 /// Parts in build order (the mesh holds them as consecutive vertex and triangle ranges).
-enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Palate, Velum, Count };
+enum class Part : std::uint8_t { Skin, UpperTeeth, LowerTeeth, UpperGums, LowerGums, Tongue, EyeRight, EyeLeft, Palate, Velum, Pharynx, Count };
 inline constexpr std::size_t kPartCount = static_cast<std::size_t>(Part::Count);
 
 /// Where a skin vertex lies along its column (from the cavity pole out to the back pole).
@@ -107,6 +107,9 @@ struct Head::Impl {
   struct PalateGrid { std::uint32_t first = 0; int rings = 0, columns = 0, oral_columns = 0; };
   PalateGrid palate_grid;
   std::vector<glm::vec3> velum_lowered_mm;  ///< per velum vertex: its position at velum_opening 1
+  /// The posterior pharyngeal wall's anterior surface on the midline at the palatal plane (the
+  /// PPW point of the nasopharyngeal depth PNS-PPW), pharynx.cpp.
+  glm::vec3 pharynx_wall_mm{0.0f};
   TriangleSet roof;                         ///< Head::roof_surface(), built once
   /// Tongue collision with the roof (seed section 4.3), built once from `roof` by build_liner()
   /// (tongue_collision.cpp); deform() pulls tongue vertices beyond it back onto it.

@@ -16,6 +16,8 @@
 #include "head_impl.hpp"
 #include "builder.hpp"
 #include "palate.hpp"
+#include "pharynx.hpp"
+#include "visemelab/head/proximity.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
@@ -1135,6 +1137,150 @@ TEST(head_palate, bean_lowers_the_velum_during_the_vowel_before_n) {
   bead[3].phoneme = Phoneme::D;
   const Tracks td = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), bead, times);
   EXPECT_LT(td.value(3, k), 0.15);
+}
+
+}  // namespace
+}  // namespace vl::head
+
+namespace vl::head {
+namespace {
+
+// The posterior pharyngeal wall (pharynx.hpp): the static part the raised velum closes against.
+
+struct Tri { glm::dvec3 a, b, c; };
+std::vector<Tri> triangles_of(const HeadMesh& m, Part p) {
+  std::vector<Tri> out;
+  for (std::uint32_t t = part_tris(p).begin; t < part_tris(p).end; ++t)
+    out.push_back({glm::dvec3(m.positions_mm[m.indices[3 * t]]), glm::dvec3(m.positions_mm[m.indices[3 * t + 1]]),
+                   glm::dvec3(m.positions_mm[m.indices[3 * t + 2]])});
+  return out;
+}
+double distance_to(const glm::dvec3& p, const std::vector<Tri>& tris) {
+  double best = 1e9;
+  for (const Tri& t : tris) best = std::min(best, point_triangle_distance_mm(p, t.a, t.b, t.c));
+  return best;
+}
+/// Inside a closed mesh: an odd number of crossings along a ray (Moller-Trumbore), in a
+/// direction no grid line of the head is parallel to.
+bool inside(const glm::dvec3& p, const std::vector<Tri>& tris) {
+  const glm::dvec3 dir = glm::normalize(glm::dvec3(0.31, 0.17, 0.93));
+  int crossings = 0;
+  for (const Tri& t : tris) {
+    const glm::dvec3 e1 = t.b - t.a, e2 = t.c - t.a, h = glm::cross(dir, e2);
+    const double det = glm::dot(e1, h);
+    if (std::abs(det) < 1e-12) continue;
+    const glm::dvec3 s = p - t.a;
+    const double u = glm::dot(s, h) / det;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(dir, q) / det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+    if (glm::dot(e2, q) / det > 0.0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+/// How far the vertices of part `p` reach into the wall (0 when none is inside it).
+double penetration(const HeadMesh& m, Part p, const std::vector<Tri>& wall) {
+  double worst = 0.0;
+  for (std::uint32_t i = part(p).begin; i < part(p).end; ++i) {
+    const glm::dvec3 q(m.positions_mm[i]);
+    if (inside(q, wall)) worst = std::max(worst, distance_to(q, wall));
+  }
+  return worst;
+}
+
+struct Port {
+  double distance_mm = 1e9;      ///< smallest velum-wall distance (velum vertices to wall triangles and back)
+  glm::dvec3 at{0.0};            ///< the velum vertex nearest the wall
+  double closure_width_mm = 0.0; ///< x extent of the velum vertices within 0.5 mm of the wall
+};
+Port port(const HeadMesh& m) {
+  const std::vector<Tri> wall = triangles_of(m, Part::Pharynx), velum = triangles_of(m, Part::Velum);
+  Port r;
+  double x_min = 1e9, x_max = -1e9;
+  for (std::uint32_t i = part(Part::Velum).begin; i < part(Part::Velum).end; ++i) {
+    const glm::dvec3 q(m.positions_mm[i]);
+    const double d = distance_to(q, wall);
+    if (d < r.distance_mm) r = {d, q, 0.0};
+    if (d <= 0.5) {
+      x_min = std::min(x_min, q.x);
+      x_max = std::max(x_max, q.x);
+    }
+  }
+  for (std::uint32_t i = part(Part::Pharynx).begin; i < part(Part::Pharynx).end; ++i)
+    r.distance_mm = std::min(r.distance_mm, distance_to(glm::dvec3(m.positions_mm[i]), velum));
+  r.closure_width_mm = x_max > x_min ? x_max - x_min : 0.0;
+  return r;
+}
+
+TEST(head_pharynx, wall_is_closed_outward_mucosa_inside_the_head_and_never_moves) {
+  const HeadMesh& base = head().impl().base;
+  const ClosedCheck c = check_closed(base, Part::Pharynx);
+  EXPECT_TRUE(c.all_faces_added);
+  EXPECT_EQ(c.boundary_halfedges, 0u);  // every edge in two triangles
+  EXPECT_EQ(c.non_manifold_vertices, 0u);
+  EXPECT_EQ(c.euler, 2);
+  EXPECT_GT(c.volume, 0.0);  // outward normals
+  ASSERT_GT(part(Part::Pharynx).size(), 500u);
+  for (std::uint32_t i = part(Part::Pharynx).begin; i < part(Part::Pharynx).end; ++i) {
+    EXPECT_EQ(base.materials[i], Material::Palate);  // mucosa, like the palate
+    EXPECT_LT(head_sdf(glm::dvec3(base.positions_mm[i])), 0.0) << "vertex " << i;
+  }
+  for (const ParameterSpec& spec : baseline().parameters())
+    for (double value : {spec.min, spec.max}) {
+      const HeadMesh m = deformed(neutral_with(spec.name, value));
+      std::size_t moved = 0;
+      for (std::uint32_t i = part(Part::Pharynx).begin; i < part(Part::Pharynx).end; ++i) moved += m.positions_mm[i] == base.positions_mm[i] ? 0 : 1;
+      EXPECT_EQ(moved, 0u) << spec.name << "=" << value;
+    }
+}
+
+TEST(head_pharynx, nasopharyngeal_depth_is_an_adult_value_and_closure_is_at_the_palatal_plane) {
+  const PalateShape& s = palate_shape();
+  const glm::vec3 ppw = head().impl().pharynx_wall_mm;
+  const double depth = s.junction_z() - ppw.z;
+  const Port closed = port(deformed(with_velum(0.0)));
+  std::printf("pharynx: PNS-PPW depth %.1f mm; raised velum nearest the wall at (%.1f %.1f %.1f), %.2f mm from the palatal plane\n",
+              depth, closed.at.x, closed.at.y, closed.at.z, closed.at.y - ppw.y);
+  EXPECT_GE(depth, kPharynx.expected_depth_min_mm);
+  EXPECT_LE(depth, kPharynx.expected_depth_max_mm);
+  EXPECT_LT(std::abs(closed.at.y - ppw.y), 5.0);  // the velar knee meets the wall at about the palatal plane
+}
+
+TEST(head_pharynx, raised_velum_closes_the_port_and_lowering_opens_it) {
+  double previous = -1.0;
+  for (int k = 0; k <= 10; ++k) {
+    const double v = k / 10.0;
+    const HeadMesh m = deformed(with_velum(v));
+    const Port p = port(m);
+    std::printf("velum_opening %.1f: port %.2f mm (velum vertex nearest the wall at %.1f %.1f %.1f), closure width %.1f mm\n", v, p.distance_mm, p.at.x, p.at.y, p.at.z, p.closure_width_mm);
+    EXPECT_GE(p.distance_mm, previous - 1e-3) << v;  // opens monotonically
+    previous = p.distance_mm;
+    if (k == 0) {
+      EXPECT_LE(p.distance_mm, 0.5);         // closed: the velum touches the wall
+      EXPECT_GE(p.closure_width_mm, 6.0);    // over several mm across the midline
+      const double through = penetration(m, Part::Velum, triangles_of(m, Part::Pharynx));
+      std::printf("raised velum: at most %.2f mm inside the wall\n", through);
+      EXPECT_LE(through, 0.5);
+    }
+    if (k == 10) {
+      EXPECT_GE(p.distance_mm, 5.0);  // lowered: the port is open
+    }
+  }
+}
+
+TEST(head_pharynx, wall_is_clear_of_the_tongue_root) {
+  const std::vector<Tri> wall = triangles_of(head().impl().base, Part::Pharynx);
+  const HeadMesh& n = head().neutral();
+  double gap = 1e9;
+  for (std::uint32_t i = part(Part::Tongue).begin; i < part(Part::Tongue).end; ++i) gap = std::min(gap, distance_to(glm::dvec3(n.positions_mm[i]), wall));
+  std::printf("neutral tongue: %.1f mm from the pharyngeal wall\n", gap);
+  EXPECT_GT(gap, 3.0);
+  EXPECT_EQ(penetration(n, Part::Tongue, wall), 0.0);
+  // At every phoneme target the tongue stays out of the wall.
+  for (Phoneme ph : all_phonemes()) {
+    const HeadMesh m = deformed(targets(ph));
+    EXPECT_EQ(penetration(m, Part::Tongue, wall), 0.0) << arpabet(ph);
+  }
 }
 
 }  // namespace

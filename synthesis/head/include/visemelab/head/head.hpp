@@ -1,5 +1,6 @@
 // The canonical talking head: a procedurally modelled mesh (skin, lips, teeth, tongue, eyes,
-// mouth cavity, hard palate and velum) in millimetres, moved by the control parameters of a parameter set.
+// mouth cavity, hard palate and velum, posterior pharyngeal wall) in millimetres, moved by the
+// control parameters of a parameter set.
 //
 // Coordinates: millimetres; +x to the viewer's right when facing the head, +y up, +z out of the
 // face towards the viewer; origin at the midline point where the lips meet at rest.
