@@ -47,6 +47,9 @@ if(TARGET vl_head AND TARGET vl_speech)
   vl_add_test(NAME render_palate_test
     SOURCES src/render_palate_test.cpp
     LIBS vl_render)
+  vl_add_test(NAME render_section_test
+    SOURCES src/render_section_test.cpp
+    LIBS vl_render)
 endif()
 
 # The window half of the drawing path (GLFW); starts its own Xvfb when there is no DISPLAY.

@@ -22,4 +22,9 @@ Appearance default_appearance() {
   return a;
 }
 
+glm::vec3 section_colour_srgb(const Appearance& appearance, head::Material m) {
+  const head::Material tissue = m == head::Material::Cavity ? head::Material::Skin : m;
+  return appearance.section_shade * appearance.material(tissue).colour_srgb;
+}
+
 }  // namespace vl::render

@@ -12,6 +12,21 @@
 namespace vl::render {
 namespace {
 
+// Section caps in the cutaway. Every part of the head is a closed, outward-oriented surface
+// (the skin is the whole head's flesh with the mouth as a pocket), so where the clip plane cuts
+// a part, the first surface the eye meets through the cut is that part's own inside: its back
+// faces. Drawing back faces flat in the part's section colour (section_colour_srgb) therefore
+// fills exactly the cut face, the same picture the stencil capping technique gives (back faces
+// flip a stencil bit per part with the clip on, then a quad in the plane is drawn where the bit
+// is set), in the one pass the frame already costs: no stencil buffer, no extra draw, and
+// nothing changes without the clip plane. Where parts are nested (teeth in the gums, the
+// palate's top in the flesh) the innermost part's section shows, as it should. The difference
+// from stencil caps: a point of the plane inside one part and behind it another part's front
+// face (a part reaching beyond the one cut, in the same half) shows that front face lit. Here
+// that is how the airway reads as a tube: in the head's flesh (the skin solid) between the
+// velum and the pharyngeal wall the eye meets the wall's lateral part lit, where a stencil cap
+// of the skin would paint the airway as flesh.
+//
 // Lighting (both shaders): Blinn-Phong with a key and a fill light in linear space, sRGB out;
 // interior materials are scaled by an occlusion factor falling with depth behind the lips.
 // Material properties are looked up per vertex and interpolated, so a triangle spanning two
@@ -65,14 +80,17 @@ uniform vec3 u_albedo[kMaterials];      // linear
 uniform float u_specular[kMaterials];
 uniform float u_shininess[kMaterials];
 uniform float u_interior[kMaterials];   // 1 for teeth, tongue, cavity, gums
+uniform vec3 u_section_srgb[kMaterials];  // flat colour of the cut faces (section caps)
+uniform float u_section;                // 1: cutaway, inward faces are the section caps
 #ifdef VL_PER_VERTEX
 out vec3 v_front;                       // lit colour seen from the outward side
-out vec3 v_back;                        // ... and from the inward side (cavity, lip insides)
+out vec3 v_back;                        // ... and from the inward side (cavity, lip insides), or the cap
 #else
 out vec3 v_position_mm;
 out vec3 v_normal;
 out vec3 v_albedo;
 out vec3 v_surface;
+out vec3 v_section;
 #endif
 void main() {
   int m = min(int(a_material), kMaterials - 1);
@@ -80,12 +98,13 @@ void main() {
 #ifdef VL_PER_VERTEX
   vec3 n = normalize(a_normal);
   v_front = lit(a_position_mm, n, u_albedo[m], surface, true);
-  v_back = lit(a_position_mm, n, u_albedo[m], surface, false);
+  v_back = u_section > 0.5 ? u_section_srgb[m] : lit(a_position_mm, n, u_albedo[m], surface, false);
 #else
   v_position_mm = a_position_mm;
   v_normal = a_normal;
   v_albedo = u_albedo[m];
   v_surface = surface;
+  v_section = u_section_srgb[m];
 #endif
   gl_Position = u_view_projection * vec4(a_position_mm, 1.0);
   gl_ClipDistance[0] = dot(u_clip_plane, vec4(a_position_mm, 1.0));
@@ -101,13 +120,16 @@ in vec3 v_position_mm;
 in vec3 v_normal;
 in vec3 v_albedo;
 in vec3 v_surface;
+in vec3 v_section;
+uniform float u_section;
 #endif
 out vec4 o_colour;
 void main() {
 #ifdef VL_PER_VERTEX
   o_colour = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
 #else
-  o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), 1.0);
+  if (!gl_FrontFacing && u_section > 0.5) o_colour = vec4(v_section, 1.0);
+  else o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), 1.0);
 #endif
 }
 )";
@@ -204,9 +226,11 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
   // Material constants never change: set them once.
   gl::UseProgram(program_);
   std::vector<glm::vec3> albedo;
+  std::vector<glm::vec3> section;
   std::vector<float> specular, shininess, interior;
   for (std::size_t k = 0; k < kMaterialCount; ++k) {
     const auto& m = appearance_.materials[k];
+    section.push_back(section_colour_srgb(appearance_, static_cast<head::Material>(k)));
     albedo.push_back(srgb_to_linear(m.colour_srgb));
     specular.push_back(m.specular);
     shininess.push_back(m.shininess);
@@ -217,6 +241,7 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
   gl::Uniform1fv(gl::GetUniformLocation(program_, "u_specular"), n, specular.data());
   gl::Uniform1fv(gl::GetUniformLocation(program_, "u_shininess"), n, shininess.data());
   gl::Uniform1fv(gl::GetUniformLocation(program_, "u_interior"), n, interior.data());
+  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_section_srgb"), n, glm::value_ptr(section[0]));
   gl::Uniform3fv(gl::GetUniformLocation(program_, "u_ambient"), 1, glm::value_ptr(appearance_.ambient));
   gl::Uniform1f(gl::GetUniformLocation(program_, "u_interior_depth_mm"), appearance_.interior_depth_mm);
   gl::UseProgram(0);
@@ -275,6 +300,7 @@ void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const
   const glm::vec4 plane = cut ? *camera.clip_plane_mm : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   gl::Uniform4fv(gl::GetUniformLocation(program_, "u_clip_plane"), 1, glm::value_ptr(plane));
   gl::Uniform1f(gl::GetUniformLocation(program_, "u_occlusion"), cut ? 0.0f : 1.0f);
+  gl::Uniform1f(gl::GetUniformLocation(program_, "u_section"), cut ? 1.0f : 0.0f);
 
   gl::BindVertexArray(vao_);
   gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);

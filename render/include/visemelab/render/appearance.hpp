@@ -40,11 +40,18 @@ struct Appearance {
   glm::vec3 background_srgb{0.55f, 0.62f, 0.70f};  ///< neutral grey-blue
   float interior_depth_mm = 45.0f;
   Lighting lighting = Lighting::PerVertex;  ///< interior surfaces reach their darkest this far behind the lips
+  /// Cutaway section caps: a cut part's face is filled flat (unlit) with its material's colour
+  /// times this, a slightly darker tone of the same tissue, as in a textbook section.
+  float section_shade = 0.8f;
 
   MaterialLook& material(head::Material m) { return materials[static_cast<std::size_t>(m)]; }
   const MaterialLook& material(head::Material m) const { return materials[static_cast<std::size_t>(m)]; }
 };
 
 Appearance default_appearance();
+
+/// The flat sRGB colour of material m's section in the cutaway: section_shade times its colour;
+/// the cavity (the inside of the skin's mouth pocket) is cut as the skin it lines.
+glm::vec3 section_colour_srgb(const Appearance& appearance, head::Material m);
 
 }  // namespace vl::render
