@@ -20,11 +20,13 @@
 #include "builder.hpp"
 #include "palate.hpp"
 #include "pharynx.hpp"
+#include "shaping.hpp"
 
 namespace vl::head {
 namespace {
 
 using glm::dvec3;
+using shaping::smoothstep;
 constexpr double kPi = std::numbers::pi;
 constexpr int kRings = 40, kInnerColumns = 21, kOuterColumns = 15;
 
@@ -36,12 +38,20 @@ double profile_offset(double d) {
   return r - std::sqrt(std::max(0.0, r * r - d * d));
 }
 
-/// Forward offset of the lumen's wall at x from its midline (the half-ellipse of the lateral
-/// walls), or infinity outside the lumen's width.
-double lumen_offset(double x) {
+/// How far the lateral walls reach forward at height d: lateral_depth_mm, fading over the last
+/// end_taper_mm at both ends (the tube closes into the roof above and narrows below instead of
+/// ending like a cut pipe).
+double lateral_depth(double d) {
+  const double top = kPharynx.nasopharynx_height_mm, bottom = -kPharynx.oropharynx_length_mm, e = kPharynx.end_taper_mm;
+  return kPharynx.lateral_depth_mm * (0.15 + 0.85 * smoothstep(top, top - e, d) * smoothstep(bottom, bottom + e, d));
+}
+
+/// Forward offset of the lumen's wall at (x, height d) from its midline (the half-ellipse of
+/// the lateral walls), or infinity outside the lumen's width.
+double lumen_offset(double x, double d) {
   const double u = std::abs(x) / kPharynx.lumen_half_width_mm;
   if (u >= 1.0) return std::numeric_limits<double>::infinity();
-  return kPharynx.lateral_depth_mm * (1.0 - std::sqrt(1.0 - u * u));
+  return lateral_depth(d) * (1.0 - std::sqrt(1.0 - u * u));
 }
 
 }  // namespace
@@ -60,17 +70,17 @@ void build_pharynx(Builder& b, Head::Impl& impl) {
   for (std::uint32_t i = velum.begin; i < velum.end; ++i) {
     const OMesh::Point q = b.mesh.point(OMesh::VertexHandle(static_cast<int>(i)));
     const double d = q[1] - pns.y;
-    const double lateral = lumen_offset(q[0]);
+    const double lateral = lumen_offset(q[0], d);
     if (d < bottom || d > top || std::isinf(lateral)) continue;  // wider: the junction, in front of the walls
     wall_z = std::min(wall_z, q[2] - profile_offset(d) - lateral);
   }
   impl.pharynx_wall_mm = glm::vec3(0.0f, static_cast<float>(pns.y), static_cast<float>(wall_z));
 
-  const double hw = kPharynx.lumen_half_width_mm, depth = kPharynx.lateral_depth_mm, th = kPharynx.thickness_mm;
+  const double hw = kPharynx.lumen_half_width_mm, th = kPharynx.thickness_mm;
   Builder::Grid g;
   for (int r = 0; r < kRings; ++r) {
     const double d = top + (bottom - top) * r / (kRings - 1.0);
-    const double y = pns.y + d, z = wall_z + profile_offset(d);
+    const double y = pns.y + d, z = wall_z + profile_offset(d), depth = lateral_depth(d);
     std::vector<dvec3> ring;
     // The lumen's wall from the right front edge (phi = -pi/2) round to the left one ...
     for (int c = 0; c < kInnerColumns; ++c) {

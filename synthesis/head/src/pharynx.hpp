@@ -39,6 +39,8 @@ struct PharynxDimensions {
   /// How far the lateral walls reach forward from the posterior wall (they turn into the
   /// palatopharyngeal folds and the faucial pillars): enough to read as a tube in the cutaway.
   double lateral_depth_mm = 12.0;
+  /// The lateral walls fade to 15 % of that depth over this length at the top and the bottom.
+  double end_taper_mm = 10.0;
   /// Soft-tissue thickness of the posterior wall (mucosa, constrictor muscles, prevertebral
   /// tissue): ~3-7 mm at C2 on adult lateral cephalograms (retropharyngeal soft-tissue width).
   double thickness_mm = 5.0;
