@@ -50,7 +50,7 @@ for v in 0 0.5 1; do
     "$set_json" "$v" "$tmp/velum-$v.json"
   "$vl" render --segments "$tmp/rest.csv" --params "$tmp/velum-$v.json" --view cutaway --size 800x600 \
     --still neutral --no-frames -o "$tmp/cutaway-$v" >/dev/null 2>&1
-  convert "$tmp/cutaway-$v/still-neutral.png" -crop 620x400+150+60 +repage -resize 66% "$tmp/tile-$v.png"
+  convert "$tmp/cutaway-$v/still-neutral.png" -crop 650x410+145+45 +repage -resize 66% "$tmp/tile-$v.png"
   tiles+=("$tmp/tile-$v.png")
 done
 convert "${tiles[@]}" +append +repage "$here/docs/head-cutaway-velum.png"
@@ -60,7 +60,7 @@ for ph in t k s sh l iy aa; do
   "$vl" render --segments "$tmp/$ph.csv" --view cutaway --size 800x600 --still "$ph" --no-frames \
     -o "$tmp/cut-$ph" >/dev/null 2>&1
   "$vl" epg --segments "$tmp/$ph.csv" -o "$tmp/$ph.epg.csv" --palatograms "$tmp/pal-$ph" >/dev/null 2>&1
-  convert "$tmp/cut-$ph/still-$ph.png" -crop 620x400+150+60 +repage -resize 66% "$tmp/cut-$ph.png"
+  convert "$tmp/cut-$ph/still-$ph.png" -crop 650x410+145+45 +repage -resize 66% "$tmp/cut-$ph.png"
   convert "$tmp"/pal-"$ph"/02_"$ph"_*.png -resize x230 -gravity center -background white -extent 300x230 \
     -gravity north -splice 0x34 -font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf -pointsize 22 \
     -annotate +0+4 "/$ph/" "$tmp/pal-$ph.png"
