@@ -35,7 +35,7 @@ vl::cli::Action setup(CLI::App& cmd) {
       ->check(CLI::IsMember(vl::coarticulation_model_names()));
   cmd.add_option("--fps", o->fps, "Frames per second")->capture_default_str()->check(CLI::Range(1.0, 120.0));
   cmd.add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
-  cmd.add_option("--view", o->view, "Camera: front, three-quarter, side or cutaway (mid-sagittal section of the mouth)")->capture_default_str();
+  cmd.add_option("--view", o->view, "Camera: front, three-quarter, side or cutaway (mid-sagittal section of the mouth and pharynx, cut faces filled in section colours)")->capture_default_str();
   cmd.add_option("--still", o->stills,
                  "Also write DIR/still-PH.png at the peak of phoneme PH's first segment (or 'neutral'); repeatable");
   cmd.add_flag("--no-frames", o->no_frames, "Skip DIR/frames/*.png (the MP4 is still written)");

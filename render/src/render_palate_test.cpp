@@ -1,7 +1,7 @@
 // The hard palate and velum on rendered frames of the real head (bundled baseline set), in
-// false colours (palate magenta, velum cyan, everything else flat grey), drawn by the one
+// false colours (palate and pharyngeal wall magenta, velum cyan, everything else flat grey), drawn by the one
 // drawing path (HeadRenderer, EGL offscreen):
-//   - front view at neutral: nothing of the palate or velum shows through the lips;
+//   - front view at neutral: nothing of the palate, velum or pharyngeal wall shows through the lips;
 //   - cutaway view (mid-sagittal section, docs/formats.md "Picture"): both show, the near half
 //     of the head is clipped away, and lowering the velum (velum_opening 0 -> 1) moves it down.
 #include <cstdlib>

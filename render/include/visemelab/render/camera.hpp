@@ -6,7 +6,8 @@
 // head's vertical axis towards the head's left (+x), keeping the same framing distance.
 // `cutaway` is the mid-sagittal section (seed section 4.1, Figure 4; a textbook view of the
 // articulators): the head's left half (x > 0) is clipped away and the camera looks from +x at
-// the cut, framed on the mouth cavity from the lips to the velum; the inside is not darkened.
+// the cut, framed on the mouth cavity from the lips to the velum and the pharyngeal wall; the
+// inside is not darkened and the cut faces are filled flat in section colours (head_renderer.cpp).
 //
 //   vl::render::FaceLandmarks marks{head.mouth_centre_mm(), head.eye_centre_mm(false), head.eye_centre_mm(true)};
 //   vl::render::Camera cam = vl::render::make_camera(vl::render::view_from_name("front"), marks, 640.0 / 480.0);

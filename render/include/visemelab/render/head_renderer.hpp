@@ -1,5 +1,7 @@
 // The one drawing path: draws a HeadMesh lit and shaded into whatever framebuffer is bound (a
-// FrameTarget offscreen, or a WindowContext's window), OpenGL 3.3 core.
+// FrameTarget offscreen, or a WindowContext's window), OpenGL 3.3 core. With the camera's clip
+// plane on (the cutaway) the cut faces of the closed parts are filled flat in their section
+// colours (section_colour_srgb, appearance.hpp; the technique in head_renderer.cpp).
 //
 // Construct with a GL context current; the mesh's topology (indices, materials) is uploaded once
 // and update() streams new positions and normals each frame (the head's deform() output).
