@@ -27,13 +27,12 @@ namespace {
 
 using glm::dvec3;
 using shaping::smoothstep;
-constexpr double kPi = std::numbers::pi;
 constexpr int kRings = 40, kInnerColumns = 21, kOuterColumns = 15;
 
 /// Forward offset (mm, +z) of the wall's midline anterior surface at height d above the
 /// palatal plane, relative to where it crosses the palatal plane.
 double profile_offset(double d) {
-  if (d <= 0.0) return -d * std::tan(kPharynx.oropharynx_slope_deg * kPi / 180.0);
+  if (d <= 0.0) return -d * std::tan(kPharynx.oropharynx_slope_deg * std::numbers::pi / 180.0);
   const double r = kPharynx.roof_radius_mm;
   return r - std::sqrt(std::max(0.0, r * r - d * d));
 }
@@ -84,13 +83,13 @@ void build_pharynx(Builder& b, Head::Impl& impl) {
     std::vector<dvec3> ring;
     // The lumen's wall from the right front edge (phi = -pi/2) round to the left one ...
     for (int c = 0; c < kInnerColumns; ++c) {
-      const double phi = kPi * (c / (kInnerColumns - 1.0) - 0.5);
+      const double phi = std::numbers::pi * (c / (kInnerColumns - 1.0) - 0.5);
       ring.emplace_back(hw * std::sin(phi), y, z + depth * (1.0 - std::cos(phi)));
     }
     // ... then the outer side back from left to right, thickness_mm further out (the front
     // edges are faces thickness_mm wide).
     for (int c = 0; c < kOuterColumns; ++c) {
-      const double phi = kPi * (0.5 - c / (kOuterColumns - 1.0));
+      const double phi = std::numbers::pi * (0.5 - c / (kOuterColumns - 1.0));
       ring.emplace_back((hw + th) * std::sin(phi), y, z - th + (depth + th) * (1.0 - std::cos(phi)));
     }
     g.rings.push_back(std::move(ring));
