@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "builder.hpp"
 #include "palate.hpp"
@@ -73,6 +74,7 @@ void build_pharynx(Builder& b, Head::Impl& impl) {
     if (d < bottom || d > top || std::isinf(lateral)) continue;  // wider: the junction, in front of the walls
     wall_z = std::min(wall_z, q[2] - profile_offset(d) - lateral);
   }
+  if (!std::isfinite(wall_z)) throw std::logic_error("build_pharynx: no raised velum vertex within the wall's height and width (build the velum first)");
   impl.pharynx_wall_mm = glm::vec3(0.0f, static_cast<float>(pns.y), static_cast<float>(wall_z));
 
   const double hw = kPharynx.lumen_half_width_mm, th = kPharynx.thickness_mm;
