@@ -172,7 +172,65 @@ TEST(head_teeth, incisor_dimensions_and_overbite) {
   for (std::uint32_t i = part(Part::UpperTeeth).begin; i < part(Part::UpperTeeth).end; ++i) {
     xmin = std::min(xmin, m.positions_mm[i].x); xmax = std::max(xmax, m.positions_mm[i].x);
   }
-  EXPECT_NEAR(xmax - xmin, 52.0f, 5.0f);  // arch about 50 mm wide at the molars
+  // Outer width across the second molars' buccal faces: ~60 mm on adult casts (the first
+  // molars' mesiobuccal cusps 50-54 mm apart, head_teeth.arch_widths_*, the second molars a few
+  // mm wider, their buccal faces ~2 mm outside the cusps).
+  EXPECT_NEAR(xmax - xmin, 60.0f, 4.0f);
+}
+
+// The dental arch (palate.hpp DentalArchDimensions, parts.cpp): measured on the built mesh.
+// Each tooth is a closed grid of 110 vertices (the incisal / occlusal pole, 9 rings of 12, the
+// cervical pole), 7 per side from the central incisor, the head's left side (x > 0) first. On
+// ring r, columns 0 and 6 lie at the crown's distal and mesial extremes, 3 and 9 at its labial
+// (buccal) and lingual ones; ring 4 is the widest.
+struct ToothFrame {
+  glm::vec3 pole, distal, outward;
+  float width;
+};
+ToothFrame tooth_frame(const HeadMesh& m, Part p, int side, int k) {
+  const std::uint32_t first = part(p).begin + static_cast<std::uint32_t>((side * 7 + k) * 110);
+  auto at = [&](int r, int c) { return m.positions_mm[first + 1u + static_cast<std::uint32_t>(r * 12 + c)]; };
+  ToothFrame f;
+  f.pole = m.positions_mm[first];
+  f.distal = glm::normalize(at(0, 0) - at(0, 6));
+  f.outward = glm::normalize(at(0, 3) - at(0, 9));
+  f.width = glm::distance(at(4, 0), at(4, 6));
+  return f;
+}
+TEST(head_teeth, arch_widths_are_the_dental_arch_dimensions) {
+  const HeadMesh& m = head().impl().base;  // sculpt: jaw closed
+  ASSERT_EQ(part(Part::UpperTeeth).size(), 14u * 110u);
+  ASSERT_EQ(part(Part::LowerTeeth).size(), 14u * 110u);
+  const DentalArchDimensions& d = kDentalArch;
+  // Canine cusp tips: the canines' incisal poles.
+  const float intercanine = glm::distance(tooth_frame(m, Part::UpperTeeth, 0, 2).pole, tooth_frame(m, Part::UpperTeeth, 1, 2).pole);
+  // First molars' mesiobuccal cusp tips: a quarter of the crown's width mesial, molar_cusp_buccal_mm
+  // buccal of the occlusal pole.
+  auto mesiobuccal = [&](int side) {
+    const ToothFrame f = tooth_frame(m, Part::UpperTeeth, side, 5);
+    return f.pole - f.distal * (static_cast<float>(d.molar_cusp_mesial_fraction) * f.width) + f.outward * static_cast<float>(d.molar_cusp_buccal_mm);
+  };
+  const float intermolar = glm::distance(mesiobuccal(0), mesiobuccal(1));
+  // The lower arch from the occlusion: lower canines' cusp tips, and the lower first molars'
+  // buccal cusp line under the upper crowns' centre line (the upper poles, linear in z).
+  const float lower_intercanine = glm::distance(tooth_frame(m, Part::LowerTeeth, 0, 2).pole, tooth_frame(m, Part::LowerTeeth, 1, 2).pole);
+  const ToothFrame lm = tooth_frame(m, Part::LowerTeeth, 0, 5);
+  const glm::vec3 lower_buccal = lm.pole + lm.outward * static_cast<float>(d.molar_cusp_buccal_mm);
+  float upper_centre_x = 0.0f;
+  for (int k = 3; k < 6; ++k) {
+    const glm::vec3 a = tooth_frame(m, Part::UpperTeeth, 0, k).pole, b = tooth_frame(m, Part::UpperTeeth, 0, k + 1).pole;
+    if (lower_buccal.z <= a.z && lower_buccal.z >= b.z) upper_centre_x = a.x + (b.x - a.x) * (lower_buccal.z - a.z) / (b.z - a.z);
+  }
+  std::printf("dental arch on the mesh: intercanine %.2f mm (input %.1f), intermolar %.2f mm (input %.1f); lower intercanine %.2f mm, "
+              "lower first molar's buccal cusp line %.2f mm from the midline, the upper crowns' centre line there %.2f mm\n",
+              intercanine, d.intercanine_width_mm, intermolar, d.intermolar_width_mm, lower_intercanine, lower_buccal.x, upper_centre_x);
+  EXPECT_NEAR(intercanine, d.intercanine_width_mm, 0.5);
+  EXPECT_NEAR(intermolar, d.intermolar_width_mm, 0.5);
+  EXPECT_NEAR(lower_intercanine, d.intercanine_width_mm - 2.0 * d.lower_canine_inset_mm, 0.5);
+  EXPECT_GT(upper_centre_x, 0.0f);  // the lower molar lies within the upper premolar-molar span
+  EXPECT_NEAR(lower_buccal.x, upper_centre_x, 0.5f);
+  EXPECT_GE(lower_intercanine, 24.0f);  // adults: ~25-27 mm
+  EXPECT_LE(lower_intercanine, 28.0f);
 }
 
 /// Is skin vertex i part of one lip (upper or lower side) near the midline? `front_only` keeps
@@ -958,8 +1016,10 @@ TEST(head_palate, dimensions_are_typical_adult_values) {
   EXPECT_NEAR(length, 47.5, 2.5);       // 45-50 mm
   EXPECT_GE(depth, 15.0f);              // 15-20 mm
   EXPECT_LE(depth, 20.0f);
-  EXPECT_GE(molar_width, 28.0f);        // ~30-35 mm between the molars' lingual gum margins
-  EXPECT_LE(molar_width, 38.0f);
+  // Between the first molars' lingual gum margins (the arch's 52 mm at the mesiobuccal cusps
+  // less twice the crown's buccal half and the gum): ~35-40 mm on adult casts.
+  EXPECT_GE(molar_width, 34.0f);
+  EXPECT_LE(molar_width, 42.0f);
   EXPECT_LT(canine_width, molar_width);
   // The palate is wider than the velum hangs: the velum measured on the mesh.
   const HeadMesh raised = deformed(with_velum(0.0));

@@ -13,9 +13,39 @@
 
 namespace vl::head {
 
+/// The upper dental arch's two widths, from which parts.cpp derives the arch curve, and the
+/// occlusion from which the lower arch follows. Typical adult values: round numbers inside the
+/// ranges that dental-cast studies of arch width report (e.g. Bishara et al. 1997, "Arch width
+/// changes from 6 weeks to 45 years of age", Am J Orthod Dentofacial Orthop 111:401-409: the
+/// source is named for where to check, its tables were not copied here). head_test (head_teeth.arch_widths_*) measures
+/// both widths and the occlusion on the built mesh.
+struct DentalArchDimensions {
+  /// Maxillary intercanine width between the canines' cusp tips: ~33-36 mm in adults. A
+  /// canine's cusp tip is its crown's incisal pole, on the arch curve at the tooth's centre.
+  double intercanine_width_mm = 33.0;
+  /// Maxillary intermolar width between the first molars' mesiobuccal cusp tips: ~50-54 mm.
+  double intermolar_width_mm = 52.0;
+  /// Where this head's first molar carries its mesiobuccal cusp tip: a quarter of the crown's
+  /// mesio-distal width mesial of its centre (the buccal cusps of an upper first molar are
+  /// ~5 mm apart on a ~10 mm crown, their tips ~2.5 mm either side of the buccal groove) and
+  /// this far buccal of the crown's centre (the central fossa), on the occlusal surface.
+  double molar_cusp_mesial_fraction = 0.25;
+  double molar_cusp_buccal_mm = 2.5;
+  /// Occlusion (normal, Angle class I), from which the lower arch follows: the lower molars'
+  /// and premolars' buccal cusps (molar_cusp_buccal_mm buccal of each lower crown's centre)
+  /// rest in the upper central fossae, i.e. under the upper crowns' centre line; the lower
+  /// canine stands this much nearer the midline than the upper (its labial face against the
+  /// upper canine's lingual face: about half the two crowns' labio-lingual thicknesses near
+  /// their tips, giving a lower intercanine width of ~26 mm, as adults have); the lower incisal
+  /// edges stand this far behind the upper ones at the midline (the overjet plus the crowns'
+  /// thicknesses at their edges).
+  double lower_canine_inset_mm = 4.0;
+  double lower_incisor_behind_mm = 2.15;
+};
+
 /// Typical adult values: round numbers inside the ranges the cited kinds of study report (the
 /// sources are named per field for where to check; their tables were not copied here). The
-/// widths are set by this head's own upper arch (the palate's rim lies in the upper gums,
+/// widths follow the upper arch (DentalArchDimensions: the palate's rim lies in the upper gums,
 /// parts.cpp); head_test (head_palate.*) measures them and every other dimension on the mesh.
 struct PalateDimensions {
   /// Palatal depth: height of the midline vault above the occlusal plane at the first molars.
@@ -68,6 +98,7 @@ struct VelumDimensions {
   double lowered_deg[5] = {0.0, -40.0, -52.0, -58.0, -62.0};
 };
 
+inline constexpr DentalArchDimensions kDentalArch{};
 inline constexpr PalateDimensions kPalate{};
 inline constexpr VelumDimensions kVelum{};
 

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "builder.hpp"
+#include "palate.hpp"
 #include "shaping.hpp"
 
 namespace vl::head {
@@ -32,23 +33,30 @@ struct ToothSpec {
   double edge_y;                    // y of the incisal / occlusal end (sculpt frame)
 };
 
-// Arch: tooth centres on z = z0 - k x^2 at the incisal level; returns the point at arc length s.
+// Arch: tooth centres on z = z0 - k |x|^p at the incisal level (a flat incisor segment turning
+// at the canines into straight-ish buccal segments: the U of an adult arch as p grows);
+// returns the point at arc length s from the midline (x >= 0).
 struct Arch {
-  double z0, k;
+  double z0, k, p;
+  double slope(double x) const { return k * p * std::pow(x, p - 1.0); }
   void at(double s, double& x, double& z, dvec3& tangent, dvec3& outward) const {
-    // Integrate arc length numerically (fine steps; called a few dozen times).
+    // Integrate arc length numerically (midpoint rule, the last step interpolated so that x is
+    // a smooth function of s and of the curve's parameters, which solve_arch needs).
     double len = 0.0, xx = 0.0;
     const double dx = 0.01;
-    while (len < s) {
-      const double slope = 2.0 * k * (xx + 0.5 * dx);
-      len += dx * std::sqrt(1.0 + slope * slope);
+    for (;;) {
+      const double m = slope(xx + 0.5 * dx), step = dx * std::sqrt(1.0 + m * m);
+      if (len + step >= s) { xx += dx * (s - len) / step; break; }
+      len += step;
       xx += dx;
     }
     x = xx;
-    z = z0 - k * xx * xx;
-    tangent = glm::normalize(dvec3(1.0, 0.0, -2.0 * k * xx));
-    outward = glm::normalize(dvec3(2.0 * k * xx, 0.0, 1.0));
+    z = z0 - k * std::pow(xx, p);
+    tangent = glm::normalize(dvec3(1.0, 0.0, -slope(xx)));
+    outward = glm::normalize(dvec3(slope(xx), 0.0, 1.0));
   }
+  /// x of the curve at z (behind z0).
+  double x_at_z(double z) const { return std::pow(std::max(0.0, (z0 - z) / k), 1.0 / p); }
 };
 
 // Upper: central, lateral, canine, 2 premolars, 2 molars. Edge heights rise towards the back.
@@ -60,8 +68,68 @@ const ToothSpec kLower[] = {{5.5, 9.0, 6.0, 0.25, 0.2, 2.0},   {6.0, 9.5, 6.0, 0
                            {7.0, 11.0, 7.5, 0.45, 0.1, 2.0},  {7.0, 8.0, 8.0, 0.8, 0.05, 0.8},
                            {7.0, 8.0, 8.5, 0.8, 0.05, 1.2},   {11.0, 7.5, 10.0, 0.85, 0.0, 1.7},
                            {10.5, 7.0, 10.0, 0.85, 0.0, 2.3}};
-const Arch kUpperArch{-9.35, 0.08};
-const Arch kLowerArch{-11.5, 0.09};
+/// Arc length from the midline to the centre of tooth k.
+double centre_s(const ToothSpec* specs, int k) {
+  double s = 0.0;
+  for (int j = 0; j < k; ++j) s += specs[j].width;
+  return s + 0.5 * specs[k].width;
+}
+/// Tooth k's edge centre, tangent (distal) and outward on the arch.
+struct ArchPoint { double x, z; dvec3 tangent, outward; };
+ArchPoint tooth_on(const Arch& a, const ToothSpec* specs, int k) {
+  ArchPoint q{};
+  a.at(centre_s(specs, k), q.x, q.z, q.tangent, q.outward);
+  return q;
+}
+/// x of the first molar's mesiobuccal cusp tip or, for the lower arch, its buccal cusp line
+/// (kDentalArch: a quarter-width mesial, molar_cusp_buccal_mm buccal of the crown's centre).
+double molar_cusp_x(const ArchPoint& m, double mesial_mm) {
+  return m.x - mesial_mm * m.tangent.x + kDentalArch.molar_cusp_buccal_mm * m.outward.x;
+}
+
+/// The curve through z0 whose canine centre (tooth 2) lies at half-width canine_x and whose
+/// first molar (tooth 5) makes molar_residual zero. For each exponent p the canine fixes k
+/// (x at a given arc length falls as k grows); the molar residual falls as p grows (the
+/// arch turns more sharply at the canines and its sides run straighter back). Nested
+/// bisection: deterministic and solved once per head build.
+template <class MolarResidual>
+Arch solve_arch(const ToothSpec* specs, double z0, double canine_x, MolarResidual molar_residual) {
+  auto with_p = [&](double p) {
+    double lo = 1e-7, hi = 1.0;  // k: canine too wide at lo, too narrow at hi
+    for (int i = 0; i < 60; ++i) {
+      const double mid = std::sqrt(lo * hi);
+      (tooth_on(Arch{z0, mid, p}, specs, 2).x > canine_x ? lo : hi) = mid;
+    }
+    return Arch{z0, std::sqrt(lo * hi), p};
+  };
+  double plo = 1.2, phi = 8.0;
+  if (molar_residual(with_p(plo)) < 0.0 || molar_residual(with_p(phi)) > 0.0)
+    throw std::logic_error("dental arch: no power curve gives these canine and molar widths (palate.hpp kDentalArch)");
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (plo + phi);
+    (molar_residual(with_p(mid)) > 0.0 ? plo : phi) = mid;
+  }
+  return with_p(0.5 * (plo + phi));
+}
+
+// The upper arch from kDentalArch's widths; the lower from the occlusion. The incisal edge of
+// the upper central incisors' curve stays where the lips were sculpted around it.
+struct Arches { Arch upper, lower; };
+const Arches& arches() {
+  static const Arches a = [] {
+    const DentalArchDimensions& d = kDentalArch;
+    const Arch upper = solve_arch(kUpper, -9.35, 0.5 * d.intercanine_width_mm, [&](const Arch& arch) {
+      return molar_cusp_x(tooth_on(arch, kUpper, 5), d.molar_cusp_mesial_fraction * kUpper[5].width) - 0.5 * d.intermolar_width_mm;
+    });
+    const double lower_canine_x = tooth_on(upper, kUpper, 2).x - d.lower_canine_inset_mm;
+    const Arch lower = solve_arch(kLower, upper.z0 - d.lower_incisor_behind_mm, lower_canine_x, [&](const Arch& arch) {
+      const ArchPoint m = tooth_on(arch, kLower, 5);  // its buccal cusps under the upper crowns' centre line
+      return molar_cusp_x(m, 0.0) - upper.x_at_z(m.z);
+    });
+    return Arches{upper, lower};
+  }();
+  return a;
+}
 
 void add_tooth(Builder& b, const Arch& arch, double s_centre, const ToothSpec& t, bool upper, bool mirror, Part part) {
   double x, z;
@@ -146,7 +214,7 @@ void build_teeth(Builder& b, Head::Impl& impl) {
     const Part part = is_upper ? Part::UpperTeeth : Part::LowerTeeth;
     const std::uint32_t first = static_cast<std::uint32_t>(b.info.size());
     const ToothSpec* specs = is_upper ? kUpper : kLower;
-    const Arch& arch = is_upper ? kUpperArch : kLowerArch;
+    const Arch& arch = is_upper ? arches().upper : arches().lower;
     for (int side = 0; side < 2; ++side) {
       double s = 0.0;
       for (int k = 0; k < 7; ++k) {
@@ -188,7 +256,7 @@ glm::dvec3 upper_tooth_edge_mm(int k) {
   for (int j = 0; j < k; ++j) s += kUpper[j].width;
   double x, z;
   dvec3 tan, out;
-  kUpperArch.at(s + 0.5 * kUpper[k].width, x, z, tan, out);
+  arches().upper.at(s + 0.5 * kUpper[k].width, x, z, tan, out);
   return dvec3(x, kUpper[k].edge_y, z);
 }
 
@@ -201,7 +269,7 @@ double gum_band_end_mm(bool upper) {
 
 GumStation gum_station(bool upper, double s) {
   const ToothSpec* specs = upper ? kUpper : kLower;
-  const Arch& arch = upper ? kUpperArch : kLowerArch;
+  const Arch& arch = upper ? arches().upper : arches().lower;
   const dvec3 up(0, upper ? 1 : -1, 0);
   GumStation g;
   double x, z;

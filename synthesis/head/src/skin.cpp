@@ -56,7 +56,7 @@ struct Chart {
 
 }  // namespace
 
-double mouth_arch_z(double x_mm) { return -8.0 * (x_mm / 25.0) * (x_mm / 25.0); }
+double mouth_arch_z(double x_mm) { return -8.0 * std::pow(std::abs(x_mm) / 25.0, 3.0); }
 
 double lower_side_weight(double phi) { return smoothstep(0.15, -0.15, std::sin(phi)); }
 
@@ -80,8 +80,8 @@ void build_skin(Builder& b, Head::Impl& impl) {
 
   // Cavity keyframes: t, half-width, half-height up/down, z at the midline, z recession at the sides.
   struct Key { double t, ax, ay_up, ay_lo, z, dz; };
-  const Key keys[] = {{0.0, 0, 0, 0, -69, 0},      {0.15, 24, 14, 15, -64, 0}, {0.40, 33, 20, 22, -50, 2},
-                      {0.65, 33, 21, 23, -30, 6}, {0.85, 30, 19, 20, -14, 8}};
+  const Key keys[] = {{0.0, 0, 0, 0, -69, 0},      {0.15, 24, 14, 15, -64, 0}, {0.40, 36, 20, 22, -50, 2},
+                      {0.65, 35, 21, 23, -30, 3}, {0.85, 33, 19, 20, -14, 3}};
   auto cavity_point = [&](double t, double phi) {
     int k = 0;
     while (k + 2 < static_cast<int>(std::size(keys)) && keys[k + 1].t < t) ++k;
