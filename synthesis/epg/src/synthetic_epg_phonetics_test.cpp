@@ -2,6 +2,7 @@
 // the bundled baseline set at each consonant's full target (all parameters at the phoneme's
 // target, the tongue corrected against the palate), on the Reading 62-electrode palate.
 // Each test prints the palatogram it judged (row 1 at the top, column 1 = talker's left).
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -40,6 +41,15 @@ struct Palatogram {
   double index(EpgIndex i) const { return EpgIndexer(epg().ids(), {i}, "test")(contact)[0]; }
 };
 
+// A symmetric tongue (every bundled target is) against the symmetric palate: the contacts
+// mirror across the midline (column c and 9 - c).
+bool mirror_symmetric(const Palatogram& g) {
+  for (int r = 1; r <= 8; ++r)
+    for (int c = 1; c <= 4; ++c)
+      if (g.at[r][c] != g.at[r][9 - c]) return false;
+  return true;
+}
+
 Palatogram at_target(const char* arpabet) {
   const Phoneme p = phoneme_from_arpabet(arpabet).value();
   std::vector<double> v;
@@ -48,6 +58,8 @@ Palatogram at_target(const char* arpabet) {
   epg().head().deform(v, m);
   Palatogram g;
   g.contact = epg().contacts(m);
+
+
   for (std::size_t i = 0; i < g.contact.size(); ++i) g.at[epg().electrodes()[i].id.row][epg().electrodes()[i].id.column] = g.contact[i];
   std::printf("/%s/ %d contacts, COG %.2f\n", arpabet, g.count(), g.index(EpgIndex::kCog));
   for (int r = 1; r <= 8; ++r) {
@@ -58,20 +70,34 @@ Palatogram at_target(const char* arpabet) {
   return g;
 }
 
+// Contact in an outer column pair on both sides (1-2 on the talker's left, 7-8 on the right).
+bool sides(const Palatogram& g, int r) { return (g.at[r][1] || g.at[r][2]) && (g.at[r][7] || g.at[r][8]); }
+
 TEST(EpgPhonetics, AlveolarStopsCloseAcrossTheFrontWithLateralContact) {
+  // The textbook horseshoe: row 1 closed all across, the outermost columns (1 and 8, with 2
+  // and 7 beside them) in contact from row 2 back through row 6 at least, the centre behind
+  // open. (Row 2 is closed only at its sides, 4 of 8: the blade just behind the tip stays
+  // ~5 mm below the ridge there; textbook palatograms close rows 1-2 all across.)
   for (const char* ph : {"t", "d", "n"}) {
     const Palatogram g = at_target(ph);
     EXPECT_EQ(g.row_count(1), 6) << "/" << ph << "/: row 1 closed all across";
-    EXPECT_TRUE(g.at[2][1] && g.at[2][8]) << "/" << ph << "/: contact along both sides";
+    for (int r = 2; r <= 6; ++r) {
+      EXPECT_TRUE(g.at[r][1] && g.at[r][8]) << "/" << ph << "/: columns 1 and 8 in row " << r;
+      EXPECT_TRUE(g.at[r][2] && g.at[r][7]) << "/" << ph << "/: columns 2 and 7 in row " << r;
+    }
+    EXPECT_FALSE(g.at[5][4] || g.at[5][5]) << "/" << ph << "/: the centre behind the closure is open";
+    EXPECT_TRUE(mirror_symmetric(g)) << ph;
   }
 }
 
 TEST(EpgPhonetics, VelarsContactTheBackRows) {
   for (const char* ph : {"k", "g", "ng"}) {
     const Palatogram g = at_target(ph);
-    EXPECT_GE(g.row_count(7) + g.row_count(8), 6) << ph;
+    EXPECT_EQ(std::max(g.row_count(7), g.row_count(8)), 8) << ph << ": row 7 or 8 closed all across";
+    for (int r = 5; r <= 8; ++r) EXPECT_TRUE(sides(g, r)) << ph << ": lateral contact in row " << r;
     EXPECT_EQ(g.row_count(1) + g.row_count(2) + g.row_count(3), 0) << ph;
     EXPECT_GT(g.index(EpgIndex::kCp), g.index(EpgIndex::kCa)) << ph;
+    EXPECT_TRUE(mirror_symmetric(g)) << ph;
   }
 }
 
@@ -80,6 +106,18 @@ TEST(EpgPhonetics, AlveolarFricativesLeaveACentralChannelAndPostalveolarsSitFurt
   EXPECT_GT(s.count(), 0);
   EXPECT_GT(sh.count(), 0);
   EXPECT_LT(sh.index(EpgIndex::kCog), s.index(EpgIndex::kCog)) << "/sh/ contact is more posterior than /s/";
+  // The channel (the open electrodes between the two sides' contact, in rows 1-4 where both
+  // sides touch) is wider for /sh/ at its narrowest than for /s/.
+  auto narrowest_channel = [](const Palatogram& g) {
+    int narrowest = 99;
+    for (int r = 1; r <= 4; ++r)
+      if (sides(g, r)) narrowest = std::min(narrowest, (r == 1 ? 6 : 8) - g.row_count(r));
+    return narrowest;
+  };
+  std::printf("narrowest channel: /s/ %d, /sh/ %d electrodes\n", narrowest_channel(s), narrowest_channel(sh));
+  EXPECT_LT(narrowest_channel(s), 99) << "/s/ has lateral contact in the front rows";
+  EXPECT_LT(narrowest_channel(sh), 99) << "/sh/ has lateral contact in the front rows";
+  EXPECT_GT(narrowest_channel(sh), narrowest_channel(s));
   for (const char* ph : {"s", "z"}) {
     const Palatogram g = at_target(ph);
     // Lateral contact: the outer two columns on both sides of rows 1 (its outer electrodes,
@@ -87,6 +125,7 @@ TEST(EpgPhonetics, AlveolarFricativesLeaveACentralChannelAndPostalveolarsSitFurt
     for (int r = 1; r <= 3; ++r) EXPECT_TRUE((g.at[r][1] || g.at[r][2]) && (g.at[r][7] || g.at[r][8])) << ph << " row " << r;
     // ... and the central channel open through the front rows.
     for (int r = 1; r <= 3; ++r) EXPECT_FALSE(g.at[r][4] || g.at[r][5]) << ph << " row " << r;
+    EXPECT_TRUE(mirror_symmetric(g)) << ph;
   }
 }
 
@@ -102,14 +141,11 @@ TEST(EpgPhonetics, LateralTouchesTheFrontCentreWithASideOpen) {
 }
 
 TEST(EpgPhonetics, HighFrontVowelTouchesTheSidesWithTheCentreOpen) {
+  // Lateral contact (columns 1-2 and 7-8) from row 2 back through row 7, the centre open.
   const Palatogram g = at_target("iy");
-  int lateral = 0, central = 0;
-  for (int r = 2; r <= 8; ++r) {
-    lateral += g.at[r][1] + g.at[r][2] + g.at[r][7] + g.at[r][8];
-    central += g.at[r][4] + g.at[r][5];
-  }
-  EXPECT_GE(lateral, 4);
-  EXPECT_EQ(central, 0);
+  for (int r = 2; r <= 7; ++r) EXPECT_TRUE(sides(g, r)) << "/iy/: lateral contact in row " << r;
+  for (int r = 1; r <= 8; ++r) EXPECT_FALSE(g.at[r][4] || g.at[r][5]) << "/iy/: the centre open in row " << r;
+  EXPECT_TRUE(mirror_symmetric(g));
 }
 
 TEST(EpgPhonetics, OpenVowelAndBilabialsBarelyTouch) {

@@ -768,15 +768,17 @@ TEST(head_tongue, is_a_closed_manifold_grid_of_2000_vertices_with_outward_normal
     outward += glm::dot(m.normals[v], m.positions_mm[v] - centroid) > 0.0f ? 1 : 0;
   EXPECT_EQ(outward, part(Part::Tongue).size());
   // The neutral shape: tip behind the lower incisors at the anatomy's tongue tip, ~55 mm long,
-  // ~27-34 mm wide (inside the lower arch).
+  // ~44 mm wide (filling the lower arch, its margins on the lower molars' lingual faces,
+  // head_tongue.rests_inside_the_lower_arch; a real adult tongue is 45-50 mm wide).
   const TongueStats s = tongue_stats(m);
   const glm::vec3 tip = head().impl().anatomy.tongue_tip_mm;
   EXPECT_NEAR(s.tip.z, tip.z, 1.0f);
   EXPECT_NEAR(s.tip.y, tip.y, 2.0f);
   EXPECT_NEAR(s.tip.x, 0.0f, 1e-4f);
   EXPECT_NEAR(s.tip.z - s.back_z, 55.0f, 3.0f);
-  EXPECT_GT(2.0f * s.half_width, 27.0f);
-  EXPECT_LT(2.0f * s.half_width, 36.0f);
+  std::printf("neutral tongue: %.1f mm long, %.1f mm wide, %.0f mm^3\n", s.tip.z - s.back_z, 2.0f * s.half_width, c.volume);
+  EXPECT_GT(2.0f * s.half_width, 38.0f);
+  EXPECT_LT(2.0f * s.half_width, 46.0f);
 }
 
 // At rest the tongue fills the lower arch: its sides touch the lingual faces of the lower teeth
@@ -816,7 +818,9 @@ TEST(head_tongue, parameters_move_it_in_their_documented_directions) {
             tongue_top(n, 0, 3, tz - 40, tz - 25) + 6.0f);
   EXPECT_GT(tongue_stats(deformed(neutral_with({{"tongue_body_advance", 5.0}}))).back_z, s0.back_z + 2.0f);
   // tongue_groove: the midline of the front half sinks relative to the dorsum beside it.
-  auto groove = [&](const HeadMesh& m) { return tongue_top(m, 6, 9, tz - 30, tz - 10) - tongue_top(m, 0, 1.5, tz - 30, tz - 10); };
+  // (the dorsum beside it: 35-50 % of the neutral half-width out, where the sides rise)
+  const float hw = s0.half_width;
+  auto groove = [&](const HeadMesh& m) { return tongue_top(m, 0.35f * hw, 0.5f * hw, tz - 30, tz - 10) - tongue_top(m, 0, 1.5, tz - 30, tz - 10); };
   const float g0 = groove(n), g4 = groove(deformed(neutral_with({{"tongue_groove", 4.0}})));
   std::printf("groove (side - midline, front half): neutral %.2f mm, tongue_groove 4: %.2f mm\n", g0, g4);
   EXPECT_GT(g4, g0 + 2.5f);

@@ -147,9 +147,11 @@ void add_pair(Controls& c, int i, dvec3 upper, dvec3 lower) {  // D_i and F_i
 }
 
 /// The neutral control points (mm). Mid-sagittal points are offsets from the tip T =
-/// anatomy.tongue_tip_mm; the tongue is ~53 mm long and ~30 mm wide, filling the lower dental
-/// arch (its sides within 1 mm of the lingual faces of the canines and premolars, which the
-/// parabolic taper of the front follows) with its margins below the molars' occlusal level.
+/// anatomy.tongue_tip_mm; the tongue is ~53 mm long and ~44 mm wide, filling the lower dental
+/// arch (a real adult tongue is 45-50 mm wide: its margins rest on the lingual faces of the
+/// lower molars and premolars, here touching them by less than 1 mm, head_test) with its
+/// margins below the molars' occlusal level, so that tongue_sides_height lifts them against
+/// the upper molars' lingual gums and the palate's lateral walls.
 Controls neutral_controls(const Anatomy& a) {
   const dvec3 tip(a.tongue_tip_mm);
   Controls c{};
@@ -168,8 +170,9 @@ Controls neutral_controls(const Anatomy& a) {
   c[kTip] = tip;
   // Coronal profiles (x, y offsets from their base): a convex dorsum falling to rounded lateral
   // margins and a narrower, flatter underside (the front and middle clear the lingual faces of
-  // the lower canines and premolars, which reach down to y = -9 mm). Half-widths of the back, middle and front sections.
-  const double half_width[kSections] = {15.5, 11.8, 13.0};
+  // the lower canines and premolars, which reach down to y = -9 mm). Half-widths of the back,
+  // middle and front sections (the margins, control 3, lie 1.1 times as far out).
+  const double half_width[kSections] = {23.0, 17.5, 14.0};
   for (int s = 0; s < kSections; ++s) {
     const double W = half_width[s];
     set_offset(c, s, 0, dvec3(0.0, 0.9, 0.0));
@@ -195,6 +198,16 @@ void narrow(Controls& d, const Controls& neutral, std::initializer_list<int> sec
     for (int j = 0; j < kCoronal; ++j) d[offset_index(s, j)] += dvec3(-neutral[offset_index(s, j)].x, 0.0, 0.0);
 }
 
+/// Raises the underside (the lower coronal controls 5-7, the bottom midline most) of each
+/// section by w[s] per unit: a compensation that keeps the tongue's width and upper surface.
+void underside_up(Controls& d, const double (&w)[kSections]) {
+  const dvec3 Y(0, 1, 0);
+  for (int s = 0; s < kSections; ++s) {
+    add_offset(d, s, 5, 0.6 * w[s] * Y);
+    add_offset(d, s, 6, 1.0 * w[s] * Y);
+  }
+}
+
 std::array<Motion, kTongueParams> parameter_motions(const Controls& n) {
   std::array<Motion, kTongueParams> m{};
   const dvec3 Y(0, 1, 0), Z(0, 0, 1);
@@ -205,7 +218,9 @@ std::array<Motion, kTongueParams> parameter_motions(const Controls& n) {
     d[kTip] += Y;
     const double w[] = {0.0, 0.0, 0.0, 0.0, 0.1, 0.35, 0.75, 1.0};
     for (int i = 4; i <= 7; ++i) add_pair(d, i, w[i] * Y, w[i] * Y);
-    narrow(m[tp(Param::TongueTipHeight)].compensation, n, {kBack, kMiddle, kFront});
+    // The underside of the body rises (not a narrowing: the raised blade of /t d n/ keeps the
+    // full width of its sides against the upper gums, the lateral seal of the stops).
+    underside_up(m[tp(Param::TongueTipHeight)].compensation, {1.0, 1.0, 1.0});
   }
   // tongue_tip_advance (mm): the tip and the blade (D5..D7, F5..F7) forward rigidly, so the
   // tip keeps its shape, the body behind them less and less down to 0.3 at the root (the whole
@@ -220,12 +235,15 @@ std::array<Motion, kTongueParams> parameter_motions(const Controls& n) {
     for (int i = 1; i <= 7; ++i) add_pair(d, i, w[i] * Z, w[i] * Z);
     narrow(m[tp(Param::TongueTipAdvance)].compensation, n, {kBack, kMiddle});
   }
-  // tongue_body_height (mm): the dorsum (D2..D6) up, the floor under it 0.9 as much; the
-  // middle and back narrow.
+  // tongue_body_height (mm): the dorsum (D2..D6) up, the floor under it 1.34 times as much
+  // (the floor of the mouth lifts with the body; the floor's coronal profile is narrower than
+  // the dorsum's, so this keeps the volume to first order by itself: the narrowing of the
+  // middle and back that remains as the compensation is ~0.01 % per mm, and the raised body
+  // keeps its full width against the upper molars for /k g ng/ and /iy/).
   {
     Controls& d = m[tp(Param::TongueBodyHeight)].primary;
     const double w[] = {0.0, 0.15, 0.45, 0.85, 1.0, 0.8, 0.4, 0.1};
-    for (int i = 1; i <= 7; ++i) add_pair(d, i, w[i] * Y, 0.9 * w[i] * Y);
+    for (int i = 1; i <= 7; ++i) add_pair(d, i, w[i] * Y, 1.34 * w[i] * Y);
     narrow(m[tp(Param::TongueBodyHeight)].compensation, n, {kBack, kMiddle});
   }
   // tongue_body_advance (mm): the body (D2..D6, F2..F6) forward, the root half as much.
@@ -264,18 +282,26 @@ std::array<Motion, kTongueParams> parameter_motions(const Controls& n) {
       add_offset(c, s, 3, 0.6 * w[s] * Y);
     }
   }
-  // tongue_sides_height (mm): the lateral margins (upper-lateral and margin controls, the
-  // upper part of the side below them half as much) up along the whole tongue; the tongue
-  // narrows a little to keep the volume (widens when they are lowered, as for /l/).
+  // tongue_sides_height (mm): the lateral margins up and out along the whole tongue, as a
+  // whole (the upper-lateral, margin and lower-lateral controls 2-4 move alike, the underside
+  // control 5 beside the midline 0.4 as far in both directions), so that the cross-section's
+  // area has no second-order term of its own (the polygon area's cross terms
+  // dx_i dy_(i+1) - dx_(i+1) dy_i cancel pair by pair); the underside rises to keep the volume
+  // (falls when the margins are lowered, as for /l/), keeping the width that reaches the upper
+  // molars' lingual gums.
   {
+    // Rising, the margins also spread outward (kSpread mm per mm), over the lower molars'
+    // lingual cusps towards the upper molars' lingual gums and the palate's lateral walls.
+    constexpr double kSpread = 0.3;
     Controls& d = m[tp(Param::TongueSidesHeight)].primary;
-    const double w[kSections] = {0.8, 1.0, 0.9};
+    const double w[kSections] = {1.0, 1.0, 0.9};
     for (int s = 0; s < kSections; ++s) {
-      add_offset(d, s, 2, 0.8 * w[s] * Y);
-      add_offset(d, s, 3, 1.0 * w[s] * Y);
-      add_offset(d, s, 4, 0.5 * w[s] * Y);
+      add_offset(d, s, 2, w[s] * dvec3(kSpread, 1.0, 0.0));
+      add_offset(d, s, 3, w[s] * dvec3(kSpread, 1.0, 0.0));
+      add_offset(d, s, 4, w[s] * dvec3(kSpread, 1.0, 0.0));
+      add_offset(d, s, 5, w[s] * dvec3(0.4 * kSpread, 0.4, 0.0));
     }
-    narrow(m[tp(Param::TongueSidesHeight)].compensation, n, {kBack, kMiddle, kFront});
+    underside_up(m[tp(Param::TongueSidesHeight)].compensation, w);
   }
   // tongue_root_advance (mm): the root and the pharyngeal surface (R, D1, F1, then D2, F2,
   // D3, F3 less) forward; the back section narrows.
