@@ -15,13 +15,18 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
 - Tongue (the B-spline tongue's control parameters, docs/formats.md "The tongue"): alveolars
-  /t d n/ raise the tip 15 mm to the alveolar ridge (y 8-10 mm, z -12..-15 mm, just behind the
-  upper incisors) with the tip narrowed and the sides raised 5 mm against the upper molars (a
-  full seal); /s z/ bring the tip near the ridge (11 mm) with a 3.5 mm central groove and the
-  sides up 6 mm; /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched 0.35-0.4)
-  with a wider, deeper groove (4.5-5 mm); /l/ raises the tip (16 mm) and lowers the sides 4 mm
-  (lateral airflow); /k g ng/ raise the dorsum 14 mm against the velum and draw it back; /iy/
-  is front and high with the sides up and the root advanced; /aa ao/ low and back with the
+  /t d n/ raise the tip 14 mm to the alveolar ridge (y 8-10 mm, z -12..-15 mm, just behind the
+  upper incisors), the body 6 mm and forward 6 mm, and the sides 12 mm against the upper
+  molars' lingual gums (a full seal: the horseshoe palatogram, row 1 closed and the outer two
+  columns in contact back through row 6, synthetic_epg_phonetics_test), with a 1.5 mm groove
+  that keeps the centre behind the closure open; /s z/ bring the tip near the ridge (12 mm)
+  with a 4.5 mm central groove and the sides up 12 mm (lateral contact, the channel open in
+  the front rows); /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched
+  0.35-0.4) with a wider, deeper groove (4.5-5 mm) and the sides up only 6 mm, a wider and
+  more posterior channel than /s/'s; /l/ raises the tip (16 mm) and lowers the sides 4 mm
+  (lateral airflow); /k g ng/ raise the dorsum 16 mm against the velum and the back of the
+  hard palate (row 8 closed all across) and draw it back; /iy/ is front and high (body 8 mm,
+  sides 12 mm: lateral contact from row 2 to row 7, the centre open) with the root advanced; /aa ao/ low and back with the
   root drawn into the pharynx (-3.5, -3 mm; the open jaw itself carries the root to about
   86 mm behind the lips); /r er/ bunched (0.8, 0.9); the other vowels by height
   (tongue_body_height) and backness (tongue_body_advance, tongue_root_advance). Contact targets
