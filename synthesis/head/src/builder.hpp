@@ -67,7 +67,8 @@ glm::dvec3 upper_tooth_edge_mm(int k);
 /// |s| of a gum band's last station (1 mm short of the last molar's distal face).
 double gum_band_end_mm(bool upper);
 
-/// z of the mouth's arch at x (the lips follow the dental arch; corners ~8 mm behind).
+/// z of the mouth's arch at x: -8 (|x| / 25)^3 (the lips follow the dental arch, broad and flat
+/// across the incisors, then curving back to the corners ~8 mm behind).
 double mouth_arch_z(double x_mm);
 /// Weight of the lower lip side for column angle phi: 1 below, 0 above, 0.5 at the corners.
 double lower_side_weight(double phi);

@@ -2,10 +2,11 @@
 // plus the Builder's OpenMesh plumbing (the tongue is in tongue.cpp).
 //
 // Teeth (typical adult dimensions, docs/architecture.md): 7 per quadrant placed by arc length
-// along parabolic arches; upper central incisors 10 mm tall and 8.5 mm wide, the upper incisal
-// edge 2.5 mm below the lower (overbite) and in front of it (overjet), arch about 54 mm wide
-// across the molars. Each tooth is a rounded box (superellipsoid) tapered to a thin incisal
-// edge for incisors. Eyes: spheres of radius 12 mm with iris and pupil rings around the gaze axis (+z).
+// along power-law arches whose upper curve is derived from the intercanine and intermolar
+// widths of palate.hpp (DentalArchDimensions) and whose lower curve follows from the occlusion;
+// upper central incisors 10 mm tall and 8.5 mm wide, the upper incisal edge 2.5 mm below the
+// lower (overbite) and in front of it (overjet). Each tooth is a rounded box (superellipsoid)
+// tapered to a thin incisal edge for incisors. Eyes: spheres of radius 12 mm with iris and pupil rings around the gaze axis (+z).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
