@@ -12,14 +12,15 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   the tongue tip between the teeth, /m n ng/ lower the velum (velum_opening 1, every oral
   sound 0, rest 0.3), /l/ raises
   the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
-  6 > eh 3 > ah 1 > ae -1 > aa -2 mm); /er/ (and /r/) bunch the tongue: tip raised and drawn
+  6 > eh 3 > ah 1 > ae -1 > aa -4 mm: /aa/ low enough that the open mouth shows the dark cavity
+  above the tongue); /er/ (and /r/) bunch the tongue: tip raised and drawn
   back, body raised; /w/ is labio-velar: rounded lips and a raised tongue back (8 mm, like /uw/).
 - Tongue (the B-spline tongue's control parameters, docs/formats.md "The tongue"): alveolars
-  /t d n/ raise the tip 14 mm to the alveolar ridge (y 8-10 mm, z -12..-15 mm, just behind the
-  upper incisors), the body 6 mm and forward 6 mm, and the sides 12 mm against the upper
-  molars' lingual gums (a full seal: the horseshoe palatogram, row 1 closed and the outer two
-  columns in contact back through row 6, synthetic_epg_phonetics_test), with a 1.5 mm groove
-  that keeps the centre behind the closure open; /s z/ bring the tip near the ridge (12 mm)
+  /t d n/ raise the tip 15 mm to the alveolar ridge (y 8-10 mm, z -12..-15 mm, just behind the
+  upper incisors) with the tip narrowed 2 mm, the body 6 mm and forward 6 mm, and the sides
+  12 mm against the upper molars' lingual gums (a full seal: the horseshoe palatogram, row 1
+  closed and the outer two columns in contact back through row 6, synthetic_epg_phonetics_test),
+  with a 1.5 mm groove that keeps the centre behind the closure open; /s z/ bring the tip near the ridge (12 mm)
   with a 4.5 mm central groove and the sides up 12 mm (lateral contact, the channel open in
   the front rows); /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched
   0.35-0.4) with a wider, deeper groove (4.5-5 mm) and the sides up only 6 mm, a wider and
@@ -116,23 +117,23 @@ TARGETS = {
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
     "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
     "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
-    "tongue_tip_height": {"t": 14.0, "d": 14.0, "n": 14.0, "l": 18.0, "s": 12.0, "z": 12.0,
+    "tongue_tip_height": {"t": 15.0, "d": 15.0, "n": 15.0, "l": 18.0, "s": 12.0, "z": 12.0,
                           "sh": 12.0, "zh": 12.0, "ch": 15.0, "jh": 15.0, "th": 4.0, "dh": 4.0,
                           "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
-    "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 3.0, "d": 3.0, "n": 3.0, "l": 3.0,
+    "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 2.5, "d": 2.5, "n": 2.5, "l": 3.0,
                            "s": 3.5, "z": 3.5, "iy": 2.0, "aa": -2.0, "ao": -2.0, "k": -3.0,
                            "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0, "er": -3.0},
     "tongue_body_height": {"k": 16.0, "g": 16.0, "ng": 16.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
                            "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
                            "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
-                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 8.0, "jh": 8.0, "aa": -2.0,
+                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 8.0, "jh": 8.0, "aa": -4.0,
                            "ao": -1.0, "t": 6.0, "d": 6.0, "n": 6.0},
     "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 3.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
                             "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
                             "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0,
                             "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0, "t": 6.0, "d": 6.0, "n": 6.0},
     # Tip narrowed for the apical and grooved consonants, spread between the teeth for /th dh/.
-    "tongue_tip_width": {"t": 0.0, "d": 0.0, "n": 0.0, "s": -3.0, "z": -3.0, "l": -3.0,
+    "tongue_tip_width": {"t": -2.0, "d": -2.0, "n": -2.0, "s": -3.0, "z": -3.0, "l": -3.0,
                          "sh": -2.0, "zh": -2.0, "ch": -2.0, "jh": -2.0, "r": -2.0, "er": -2.0,
                          "th": 2.0, "dh": 2.0},
     # Central groove: /s z/ narrow and deep, /sh zh ch jh/ wider and deeper (Stone et al. 1992).
