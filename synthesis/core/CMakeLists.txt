@@ -5,6 +5,7 @@ add_library(vl_synthesis
   src/text_decoding.cpp
   src/praat_tokens.cpp
   src/textgrid.cpp
+  src/textgrid_writer.cpp
   src/tracks.cpp
   src/coarticulation.cpp)
 target_include_directories(vl_synthesis PUBLIC include)

@@ -50,9 +50,17 @@ void validate_segments(const Segments& segs, const std::string& source, int firs
 
 Segments parse_segments_csv(const std::string& text, const std::string& source) {
   CsvTable t = parse_csv(text, source);
-  t.require_exact_header({"phoneme", "start_s", "end_s"});
+  // `visemelab align` adds a confidence column (docs/formats.md, "Aligned recordings"); the
+  // segments are the same.
+  const bool aligned = t.header == std::vector<std::string>{"phoneme", "start_s", "end_s", "confidence"};
+  if (!aligned) t.require_exact_header({"phoneme", "start_s", "end_s"});
   Segments segs;
   for (const CsvRow& row : t.rows) {
+    if (aligned) {
+      const double c = t.number(row, "confidence");
+      if (c < 0 || c > 1)
+        throw InputError(SourceLocation{source, row.line}, "confidence " + row.fields[3] + " is outside [0, 1]");
+    }
     const std::string& label = row.fields[0];
     auto ph = phoneme_from_arpabet(label);
     if (!ph && lower(label) == "sil") ph = Phoneme::SIL;

@@ -1,7 +1,9 @@
 // Segments: the phoneme string of an utterance with its timing.
 //
 // Segments CSV (pinned): header "phoneme,start_s,end_s", one row per segment, contiguous
-// (each start equals the previous end), in order, every segment longer than zero. Praat
+// (each start equals the previous end), in order, every segment longer than zero. The files
+// `visemelab align` writes add a fourth column, "confidence" (a number in [0, 1], checked and
+// not kept). Praat
 // TextGrid files are read too (every text form and encoding Praat writes, textgrid.hpp): the
 // interval tier named "phones" (else the first interval tier), ARPAbet labels with or without
 // stress digits, empty labels (and "sp", "sil", "pau") as sil.

@@ -12,6 +12,12 @@
 //     if (tier.kind == vl::TierKind::Interval)
 //       for (const auto& iv : tier.intervals) use(iv.xmin_s, iv.xmax_s, iv.text);
 //
+// Write: to_praat_text() gives Praat's long text form ("Save as text file"), UTF-8 without a
+// byte-order mark (Praat reads it; ASCII labels make it byte-identical to Praat's own ASCII
+// output form); write_textgrid() writes it atomically.
+//
+//   vl::write_textgrid("stew.TextGrid", tg);
+//
 // Segments (segments.hpp) take their phonemes from the tier named "phones" (else the first
 // interval tier) of such a TextGrid.
 #pragma once
@@ -59,5 +65,10 @@ struct TextGrid {
   /// The tier with this name and kind, or nullptr.
   const TextGridTier* find(const std::string& name, TierKind kind) const;
 };
+
+/// Praat's long text form of `tg`, every value labelled (docs/formats.md, "Praat TextGrid").
+std::string to_praat_text(const TextGrid& tg);
+/// to_praat_text() to a temporary file renamed onto `path` (no partial file is ever left).
+void write_textgrid(const std::filesystem::path& path, const TextGrid& tg);
 
 }  // namespace vl

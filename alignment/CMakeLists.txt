@@ -1,0 +1,22 @@
+# vl_alignment: phoneme boundaries of natural recordings of known words, by DTW of MFCCs
+# against espeak-ng's rendering of the lexicon pronunciation (docs/formats.md §3, "Aligned
+# recordings"). FFTW for the spectra, libsndfile for WAV; no render, media or window stack.
+add_library(vl_alignment
+  src/recording.cpp
+  src/mfcc.cpp
+  src/dtw.cpp
+  src/aligner.cpp
+  src/alignment_output.cpp)
+target_include_directories(vl_alignment PUBLIC include)
+target_link_libraries(vl_alignment
+  PUBLIC vl_common vl_wordlists vl_synthesis vl_speech
+  PRIVATE PkgConfig::FFTW3 PkgConfig::SNDFILE)
+
+vl_add_test(NAME alignment_test
+  SOURCES src/recording_test.cpp src/mfcc_test.cpp src/dtw_test.cpp src/aligner_test.cpp src/alignment_output_test.cpp
+  LIBS vl_alignment vl_test_support PkgConfig::SNDFILE)
+# Festival (Debian festival + festvox-kallpc16k) speaks list words at three rates with its own
+# segment times; the aligner must find those boundaries (median and 90th-percentile bounds).
+vl_add_test(NAME alignment_festival_test TIMEOUT 600
+  SOURCES src/festival_accuracy_test.cpp src/festival_phones.cpp
+  LIBS vl_alignment vl_test_support)
