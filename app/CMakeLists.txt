@@ -14,8 +14,9 @@
 #   // visemelab-requires: vl_synthesis vl_speech
 # and is left out of a partial build (VISEMELAB_PARTS) that lacks one of them. Every command
 # belongs to exactly one stage (VL_STAGE_<stage> lists); a new command must be added to one.
-set(VL_STAGES synthesis articulation experiment analysis training render runner)
+set(VL_STAGES synthesis alignment articulation experiment analysis training render runner)
 set(VL_STAGE_synthesis phonemes tracks)               # espeak-ng, the lexicon, coarticulation
+set(VL_STAGE_alignment align)                        # the above with FFTW: recordings against espeak-ng
 set(VL_STAGE_articulation epg)                        # the above with the head mesh: tongue against palate
 set(VL_STAGE_experiment plan export simulate)         # plans, SQLite trial stores, simulation
 set(VL_STAGE_analysis analyze compare epg-indices)    # scoring, statistics, EPG indices, Cairo plots
@@ -23,7 +24,7 @@ set(VL_STAGE_training train fit-markers)              # Ceres; fit-markers adds 
 set(VL_STAGE_render render stimuli)                   # OpenGL/EGL, OpenImageIO, FFmpeg
 set(VL_STAGE_runner run)                              # GLFW window, ImGui, PortAudio, FFmpeg
 # Stages that must stay free of the render, media and window stacks (checked by a test).
-set(VL_LIGHT_STAGES synthesis articulation experiment analysis training)
+set(VL_LIGHT_STAGES synthesis alignment articulation experiment analysis training)
 
 file(GLOB VL_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 set(vl_table_rows "")

@@ -43,17 +43,7 @@ TEST(FestivalAccuracy, BoundariesWithinBoundsAtThreeRates) {
   if (!testing::festival_available()) GTEST_SKIP() << "festival or festvox-kallpc16k not installed";
   const std::vector<std::string> words = test_words();
   vl::test::TempDir dir("festival");
-  AlignOptions options;
-  if (const char* e = std::getenv("VL_HOP")) options.mfcc.hop_s = std::atof(e);
-  if (const char* e = std::getenv("VL_EW")) options.mfcc.energy_weight = std::atof(e);
-  if (const char* e = std::getenv("VL_CEPS")) options.mfcc.cepstra = std::atoi(e);
-  if (const char* e = std::getenv("VL_FRAME")) options.mfcc.frame_s = std::atof(e);
-  if (const char* e = std::getenv("VL_DELTA")) options.mfcc.delta_weight = std::atof(e);
-  if (const char* e = std::getenv("VL_CLOSURE")) options.initial_closure_s = std::atof(e);
-  if (const char* e = std::getenv("VL_SLOPE")) options.max_slope = std::atoi(e);
-  if (const char* e = std::getenv("VL_FLOOR")) options.mfcc.floor_db = std::atof(e);
-  if (const char* e = std::getenv("VL_RANGE")) options.speech_range_db = std::atof(e);
-  const Aligner aligner(Lexicon::bundled(), options);
+  const Aligner aligner(Lexicon::bundled());
   for (const double stretch : {0.8, 1.0, 1.3}) {
     const auto spoken = testing::speak_with_festival(words, stretch, dir / ("stretch-" + std::to_string(stretch)));
     std::vector<AlignItem> items;
@@ -100,7 +90,22 @@ TEST(FestivalAccuracy, BoundariesWithinBoundsAtThreeRates) {
                 percentile(errors_ms, 1.0));
     EXPECT_LE(median, 20.0) << "stretch " << stretch;
     EXPECT_LE(p90, 40.0) << "stretch " << stretch;
-    EXPECT_EQ(flagged, 0) << "stretch " << stretch << ": a correct recording was flagged";
+    // Correct recordings are seldom flagged: a cohort word close to a list word ("bat" for
+    // "bad") can fit a stretch nearly as well (measured: 7-12 of 96).
+    EXPECT_LE(flagged, compared * 15 / 100) << "stretch " << stretch << ": correct recordings flagged";
+
+    // The wrong word: each recording aligned as the list word five places on (alphabetical, so
+    // often the same initial consonant: a hard case). Most must be flagged low_confidence
+    // (measured: 84-85 of 97).
+    std::vector<AlignItem> wrong;
+    for (std::size_t i = 0; i < spoken.size(); ++i)
+      wrong.push_back({words[(i + 5) % words.size()], read_recording(spoken[i].wav)});
+    int caught = 0;
+    for (const WordAlignment& a : aligner.align(wrong)) {
+      caught += a.status == AlignStatus::LowConfidence;
+    }
+    std::printf("stretch %.1f: the wrong word flagged for %d of %zu recordings\n", stretch, caught, wrong.size());
+    EXPECT_GE(caught, static_cast<int>(wrong.size()) * 8 / 10) << "stretch " << stretch;
   }
 }
 

@@ -9,11 +9,12 @@
 // lexicon's phonemes, with a leading and a trailing sil over the rest of the recording.
 //
 // Confidence (cohort normalisation, as in utterance verification): the recording is also
-// warped against espeak-ng renderings of a fixed cohort of 16 other words. A segment's
-// confidence is the fraction of cohort words whose mean frame distance over the segment's
-// frames is larger than the named word's: 1 = the named word fits this stretch better than
-// every other word, about 0.5 = no better than an arbitrary word. The word's confidence is the
-// same figure over all its phonemes' frames (the sil rows carry it too). A recording is flagged
+// warped against espeak-ng renderings of a fixed cohort of 16 other words. Over a stretch of the
+// recording, the ratio of the named word's mean frame distance to the best-fitting other word's
+// is mapped to a figure in [0, 1]: 1 at 0.8 or less (the named word fits clearly better than
+// any other), 0 at 1.3 or more (some other word fits clearly better), linear between. Each
+// segment's confidence is that figure over its frames, the word's over all its phonemes' frames
+// (the sil rows carry the word's). A recording is flagged
 // (status, and a message the CLI prints on stderr), never aligned silently, when it is
 //   silent:          its loudest 10 ms is below silence_dbfs (confidence 0);
 //   too_short:       its speech (frames within speech_range_db of the loudest) lasts less than
@@ -47,7 +48,7 @@ const std::vector<std::string>& default_cohort();
 
 struct AlignOptions {
   MfccOptions mfcc;
-  double min_confidence = 0.75;   ///< below: low_confidence
+  double min_confidence = 0.4;    ///< below: low_confidence (a distance ratio above 1.1)
   double min_length_ratio = 0.4;  ///< recording's speech / reference's phonemes, below: too_short
   double silence_dbfs = -50.0;    ///< loudest 10 ms below this: silent
   double speech_range_db = 35.0;  ///< frames within this of the loudest are speech
