@@ -29,13 +29,15 @@ const vl::cli::FieldFlags kFlags = {{"min_confidence", "--min-confidence"}};
 struct Job {
   std::string word;
   std::filesystem::path wav;
-  std::string list_line;  ///< "LIST:3" for messages, empty for --wav
+  std::string list_line;  ///< "LIST:3" for messages, "--wav" for the one-file form
 };
 
 // Every recording is read (and its header checked) before anything is aligned or written.
 std::vector<vl::align::AlignItem> read_all(const std::vector<Job>& jobs) {
   std::vector<vl::align::AlignItem> items;
   for (const Job& j : jobs) {
+    if (!std::filesystem::exists(j.wav) && j.list_line == "--wav")
+      throw vl::InputError("--wav", j.wav.string() + " does not exist");
     if (!std::filesystem::exists(j.wav))
       throw vl::InputError(j.list_line, "no recording of '" + j.word + "': " + j.wav.string() +
                                             " does not exist (align reads DIR/<word>.wav; extract a video's sound "
@@ -53,7 +55,7 @@ std::vector<Job> jobs_of(const Options& o, const vl::Lexicon& lexicon) {
     if (!lexicon.contains(o.text))
       throw vl::InputError("--text", "'" + o.text + "' is not in the lexicon (" + lexicon.path().string() +
                                          "); alignment needs the lexicon's pronunciation");
-    jobs.push_back({vl::Lexicon::normalise(o.text), o.wav, ""});
+    jobs.push_back({vl::Lexicon::normalise(o.text), o.wav, "--wav"});
     return jobs;
   }
   if (o.word_lists.empty()) throw vl::InputError("align", "give --wav REC.wav --text WORD, or --words LIST --recordings DIR");
