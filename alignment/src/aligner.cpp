@@ -9,6 +9,7 @@
 #include "visemelab/alignment/dtw.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/worker_pool.hpp"
+#include "visemelab/speech/alignment.hpp"
 #include "visemelab/speech/speech.hpp"
 
 namespace vl::align {
@@ -46,6 +47,7 @@ std::string_view to_string(AlignStatus status) {
 struct Aligner::Reference {
   std::string word;
   Segments segments;  ///< espeak-ng's timing of the lexicon pronunciation, with sil at both ends
+  std::vector<Phoneme> phonemes;
   Features features;
 };
 
@@ -88,6 +90,10 @@ constexpr double kWindowMargin_s = 0.3;
 // median and 1.08 at the 10th percentile.
 constexpr double kRatioCertain = 0.8;
 constexpr double kRatioRejected = 1.3;
+// A cohort word within this weighted edit distance of the named word (alignment.hpp: one
+// substitution of a different class or two near ones, e.g. "bat" for "bad") is nearly the same
+// word and does not compete; the word itself (distance 0) never does.
+constexpr double kNearWordCost = 1.0;
 
 // Frames [lo, hi) of the recording: from margin_s before its first speech frame to margin_s
 // after its last (all of it when it has no speech).
@@ -220,6 +226,7 @@ Aligner::Reference Aligner::reference(const Speech& speech) const {
   Reference ref;
   ref.word = Lexicon::normalise(speech.text);
   ref.segments = stops_with_their_closures(to_segments(speech), speech);
+  ref.phonemes = speech.phoneme_string();
   ref.features = extractor(speech.sample_rate_hz).compute(to_float(speech.samples));
   return ref;
 }
@@ -279,7 +286,7 @@ WordAlignment Aligner::align_one(const Reference& ref, const std::string& word, 
   // Cohort normalisation: each other word warped against the same recording.
   std::vector<DtwResult> others;
   for (const auto& c : cohort_)
-    if (c->word != ref.word) {
+    if (alignment_cost(c->phonemes, a.phonemes) > kNearWordCost) {
       others.push_back(dtw(c->features, part, options_.max_slope));
       if (!others.back().path.empty()) place(others.back(), lo, f.frames());
     }

@@ -75,7 +75,7 @@ TEST(FestivalAccuracy, BoundariesWithinBoundsAtThreeRates) {
       ASSERT_EQ(theirs.size(), ours.size()) << words[i];
       for (std::size_t b = 0; b < ours.size(); ++b) errors_ms.push_back(1000.0 * std::abs(ours[b] - theirs[b]));
       if (std::getenv("VL_ALIGN_DUMP")) {
-        std::printf("DUMP %.1f %s", stretch, words[i].c_str());
+        std::printf("DUMP %.1f %s %.2f", stretch, words[i].c_str(), aligned[i].word_confidence);
         for (std::size_t b = 0; b < ours.size(); ++b)
           std::printf(" %s:%+.0f", b < festival_phones.size() ? std::string(arpabet(festival_phones[b])).c_str() : "end",
                       1000.0 * (ours[b] - theirs[b]));
