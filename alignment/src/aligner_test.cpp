@@ -5,6 +5,7 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/speech/speech.hpp"
+#include "visemelab/test/error_of.hpp"
 
 namespace vl::align {
 namespace {
@@ -82,23 +83,14 @@ TEST(Aligner, TheWrongWordIsFlagged) {
 }
 
 TEST(Aligner, WordsOutsideTheLexiconAreRefused) {
-  try {
-    aligner().align("zorbly", spoken("moon"));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("zorbly: not in the lexicon"));
-  }
+  EXPECT_THAT(vl::test::error_of([] { aligner().align("zorbly", spoken("moon")); }),
+              HasSubstr("zorbly: not in the lexicon"));
 }
 
 TEST(Aligner, OptionsNameTheirField) {
   AlignOptions o;
   o.min_confidence = 2;
-  try {
-    o.validate();
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "min_confidence");
-  }
+  EXPECT_EQ(vl::test::option_error([&] { o.validate(); }), "min_confidence: must be in [0, 1]");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "test_wav.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/test/error_of.hpp"
 
 namespace vl::align {
 namespace {
@@ -54,12 +55,8 @@ TEST(Mfcc, SameSoundAtTwoRatesLooksAlike) {
 TEST(Mfcc, OptionsNameTheirField) {
   MfccOptions o;
   o.high_hz = 9000;
-  try {
-    MfccExtractor bad(16000, o);
-    FAIL();
-  } catch (const OptionError& e) {
-    EXPECT_EQ(e.field(), "high_hz");
-  }
+  EXPECT_EQ(vl::test::option_error([&] { MfccExtractor bad(16000, o); }),
+            "high_hz: is above half the sample rate (16000 Hz)");
   o = MfccOptions{};
   o.cepstra = 40;
   EXPECT_THROW(o.validate(16000), OptionError);

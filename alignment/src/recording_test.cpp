@@ -5,6 +5,7 @@
 
 #include "test_wav.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/test/error_of.hpp"
 #include "visemelab/test/temp_dir.hpp"
 
 namespace vl::align {
@@ -13,12 +14,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string header_error(const std::string& bytes) {
-  try {
-    check_wav_header(bytes, "rec.wav");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return vl::test::error_of([&] { check_wav_header(bytes, "rec.wav"); });
 }
 
 TEST(Recording, ReadsSamplesAndRate) {
@@ -44,7 +40,7 @@ TEST(Recording, AveragesChannels) {
 
 TEST(Recording, HeaderErrorsNameTheField) {
   const std::string good = test::wav_bytes({0.1f, 0.2f}, 16000);
-  EXPECT_EQ(header_error(good), "");
+  EXPECT_EQ(header_error(good), "(accepted)");
   EXPECT_THAT(header_error("RIFF"), HasSubstr("rec.wav: RIFF header: the file is 4 bytes"));
   std::string bad = good;
   bad.replace(0, 4, "RIFX");
@@ -74,12 +70,7 @@ TEST(Recording, UnreadableFilesAreInputErrors) {
   vl::test::TempDir dir("recording");
   EXPECT_THROW(read_recording(dir / "none.wav"), InputError);
   const auto text = dir.write("text.wav", "phoneme,start_s,end_s\n");
-  try {
-    read_recording(text);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("text.wav: RIFF header"));
-  }
+  EXPECT_THAT(vl::test::error_of([&] { read_recording(text); }), HasSubstr("text.wav: RIFF header"));
 }
 
 }  // namespace
