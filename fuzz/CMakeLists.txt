@@ -13,6 +13,12 @@ add_library(vl_fuzz_training_readers STATIC ${vl_training_dir}/src/corpus.cpp ${
 target_include_directories(vl_fuzz_training_readers PUBLIC ${vl_training_dir}/include)
 target_link_libraries(vl_fuzz_training_readers PUBLIC vl_synthesis vl_common Eigen3::Eigen nlohmann_json::nlohmann_json)
 
+# The WAV header check is one file of vl_alignment, taken alone for the same reason (the
+# aligner would bring espeak-ng and FFTW).
+add_library(vl_fuzz_wav_reader STATIC ${PROJECT_SOURCE_DIR}/alignment/src/recording.cpp)
+target_include_directories(vl_fuzz_wav_reader PUBLIC ${PROJECT_SOURCE_DIR}/alignment/include)
+target_link_libraries(vl_fuzz_wav_reader PUBLIC vl_common PRIVATE PkgConfig::SNDFILE)
+
 set(VL_FUZZ_TARGETS "")
 function(vl_add_fuzzer name)
   add_executable(fuzz_${name} ${name}.cpp)
@@ -37,6 +43,7 @@ vl_add_fuzzer(observer vl_experiment)
 vl_add_fuzzer(corpus vl_fuzz_training_readers)
 vl_add_fuzzer(markers vl_fuzz_training_readers)
 vl_add_fuzzer(marker_points vl_fuzz_training_readers)
+vl_add_fuzzer(wav_header vl_fuzz_wav_reader)
 
 # `cmake --build build-fuzz --target fuzzers` builds them all and nothing else.
 add_custom_target(fuzzers DEPENDS ${VL_FUZZ_TARGETS})

@@ -65,7 +65,9 @@ void check_wav_header(const std::string& b, const std::string& source) {
       if (!have_fmt) throw InputError(source, "data chunk: comes before the fmt chunk");
       return;
     }
-    at += 8 + size + (size & 1u);  // chunks are padded to an even length
+    // Chunks are padded to an even length. In size_t: a size near 4 GiB must not wrap to a
+    // step of 0 (fuzz/corpus/wav_header/chunk-size-wraps.wav looped forever).
+    at += 8 + static_cast<std::size_t>(size) + (size & 1u);
   }
   throw InputError(source, have_fmt ? "data chunk: missing (no samples)" : "fmt chunk: missing");
 }

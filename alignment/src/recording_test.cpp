@@ -64,6 +64,10 @@ TEST(Recording, HeaderErrorsNameTheField) {
   bad.replace(36, 4, "junk");
   EXPECT_THAT(header_error(bad), HasSubstr("data chunk: missing"));
   EXPECT_THAT(header_error(good.substr(0, 12)), HasSubstr("fmt chunk: missing"));
+  // A chunk whose size is near 4 GiB ends the search (it once wrapped to a step of 0 and looped).
+  std::string huge = good.substr(0, 12) + "JUNK";
+  test::put32(huge, 0xFFFFFFF8u);
+  EXPECT_THAT(header_error(huge + good.substr(12)), HasSubstr("fmt chunk: missing"));
 }
 
 TEST(Recording, UnreadableFilesAreInputErrors) {
