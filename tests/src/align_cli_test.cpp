@@ -60,8 +60,10 @@ TEST(AlignCli, AListAgainstARecordingsFolder) {
   vl::test::TempDir dir("align-cli");
   speak("moon", dir / "rec" / "moon.wav");
   speak("shoe", dir / "rec" / "shoe.wav");
-  const auto list = dir.write("list.txt", "# two words\nmoon\nshoe\n");
-  const auto r = run_command(kCli + " align --words '" + list.string() + "' --recordings '" + (dir / "rec").string() +
+  const auto list = dir.write("list.txt", "# two lists\nmoon\n");
+  const auto list2 = dir.write("list2.txt", "shoe\nmoon\n");  // a word in both is aligned once
+  const auto r = run_command(kCli + " align --words '" + list.string() + "' --words '" + list2.string() +
+                             "' --recordings '" + (dir / "rec").string() +
                              "' --textgrid -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "aligned 2 recordings\n");
