@@ -30,12 +30,14 @@ const Aligner& aligner() {
 }
 
 TEST(Aligner, FindsEspeaksOwnBoundariesInItsOwnVoice) {
+  // "fish": no stop inside and no sonorant before the vowel, so the reference keeps espeak-ng's
+  // own boundaries (aligner.hpp).
   const double lead_s = 0.3;
-  const Speech truth = synthesize_word("moon", &Lexicon::bundled());
-  const WordAlignment a = aligner().align("moon", spoken("moon", lead_s, 0.5f));
+  const Speech truth = synthesize_word("fish", &Lexicon::bundled());
+  const WordAlignment a = aligner().align("fish", spoken("fish", lead_s, 0.5f));
   EXPECT_EQ(a.status, AlignStatus::Ok) << a.problem;
-  ASSERT_EQ(a.segments.size(), 5u);  // sil m uw n sil
-  EXPECT_EQ(to_string(a.phonemes), "m uw n");
+  ASSERT_EQ(a.segments.size(), 5u);  // sil f ih sh sil
+  EXPECT_EQ(to_string(a.phonemes), "f ih sh");
   for (std::size_t p = 0; p < 3; ++p) {
     EXPECT_NEAR(a.segments[p + 1].start_s, truth.phonemes[p].start_s + lead_s, 0.011) << p;
     EXPECT_NEAR(a.segments[p + 1].end_s, truth.phonemes[p].end_s + lead_s, 0.011) << p;
@@ -76,7 +78,7 @@ TEST(Aligner, ARecordingFarShorterThanTheWordIsFlagged) {
 }
 
 TEST(Aligner, TheWrongWordIsFlagged) {
-  const WordAlignment a = aligner().align("fish", spoken("moon"));
+  const WordAlignment a = aligner().align("fish", spoken("moon"));  // "fish" is in the cohort: left out
   EXPECT_EQ(a.status, AlignStatus::LowConfidence);
   EXPECT_LT(a.word_confidence, 0.4);
   EXPECT_THAT(a.problem, HasSubstr("another word fits the recording about as well as 'fish' or better"));
