@@ -3,9 +3,12 @@
 // The method (Malfrère & Dutoit 1997, "High-quality speech synthesis for phonetic speech
 // segmentation"; the DTW of Sakoe & Chiba 1978): espeak-ng speaks the word with the lexicon's
 // pronunciation, as `tracks --text` does (vl_speech), so the phoneme boundaries of that
-// reference rendering are known. MFCCs of the reference and of the recording (mfcc.hpp) are
+// reference rendering are known (after two corrections of espeak-ng's conventions: a stop
+// inside the word starts at its silent closure, and a liquid, glide or nasal before a vowel ends
+// where the reference's spectrum changes fastest; docs/formats.md §3). MFCCs of the reference and of the recording (mfcc.hpp) are
 // matched frame to frame by dynamic time warping (dtw.hpp), and each reference boundary is
-// carried along the warping path into the recording's time. The result has exactly the
+// carried along the warping path into the recording's time; a word-initial stop is given
+// initial_closure_s of silent closure before its burst. The result has exactly the
 // lexicon's phonemes, with a leading and a trailing sil over the rest of the recording.
 //
 // Confidence (cohort normalisation, as in utterance verification): the recording is also
