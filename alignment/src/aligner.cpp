@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "visemelab/alignment/dtw.hpp"
@@ -72,15 +75,23 @@ double peak_block_dbfs(const Recording& r) {
   return 10.0 * std::log10(best + 1e-30);
 }
 
-// Seconds from the first to the last frame within range_db of the loudest.
-double speech_span_s(const Features& f, double range_db) {
+// The first and last frames within range_db of the loudest (none in a silent recording, whose
+// every frame is at the floor).
+std::optional<std::pair<std::size_t, std::size_t>> speech_frames(const Features& f, double range_db) {
   std::size_t first = f.frames(), last = 0;
   for (std::size_t k = 0; k < f.frames(); ++k)
     if (f.energy_db[k] > -range_db) {
       first = std::min(first, k);
       last = k;
     }
-  return first > last ? 0.0 : static_cast<double>(last - first + 1) * f.hop_s;
+  if (first > last) return std::nullopt;
+  return std::make_pair(first, last);
+}
+
+// Seconds from the first to the last speech frame.
+double speech_span_s(const Features& f, double range_db) {
+  const auto span = speech_frames(f, range_db);
+  return span ? static_cast<double>(span->second - span->first + 1) * f.hop_s : 0.0;
 }
 
 constexpr double kWindowMargin_s = 0.3;
@@ -98,15 +109,10 @@ constexpr double kNearWordCost = 1.0;
 // Frames [lo, hi) of the recording: from margin_s before its first speech frame to margin_s
 // after its last (all of it when it has no speech).
 std::pair<std::size_t, std::size_t> speech_window(const Features& f, double range_db, double margin_s) {
-  std::size_t first = f.frames(), last = 0;
-  for (std::size_t k = 0; k < f.frames(); ++k)
-    if (f.energy_db[k] > -range_db) {
-      first = std::min(first, k);
-      last = k;
-    }
-  if (first > last) return {0, f.frames()};
+  const auto span = speech_frames(f, range_db);
+  if (!span) return {0, f.frames()};
   const std::size_t margin = static_cast<std::size_t>(std::lround(margin_s / f.hop_s));
-  return {first > margin ? first - margin : 0, std::min(f.frames(), last + margin + 1)};
+  return {span->first > margin ? span->first - margin : 0, std::min(f.frames(), span->second + margin + 1)};
 }
 
 Features slice(const Features& f, std::size_t lo, std::size_t hi) {
@@ -179,14 +185,7 @@ bool is_one_of(Phoneme p, std::initializer_list<const char*> names) {
   return false;
 }
 
-bool is_stop(Phoneme p) {
-  static const std::vector<Phoneme> stops = [] {
-    std::vector<Phoneme> v;
-    for (const char* name : {"p", "t", "k", "b", "d", "g", "ch", "jh"}) v.push_back(*phoneme_from_arpabet(name));
-    return v;
-  }();
-  return std::find(stops.begin(), stops.end(), p) != stops.end();
-}
+bool is_stop(Phoneme p) { return is_one_of(p, {"p", "t", "k", "b", "d", "g", "ch", "jh"}); }
 
 // espeak-ng's phoneme events place a stop (and an affricate) at its release: the silent closure
 // before it, digital silence in espeak's audio, is counted in the phoneme before (in "cheap",
@@ -317,21 +316,21 @@ WordAlignment Aligner::align_one(const Reference& ref, const std::string& word, 
   // A word-initial stop's closure is silent, so nothing marks its start: it is put
   // initial_closure_s before the first sound, as phonetic labelling counts the closure in the
   // stop (see stops_with_their_closures).
-  if (a.segments.size() > 2 && is_stop(a.segments[1].phoneme)) {
+  if (is_stop(a.segments[1].phoneme)) {
     const double closure_s = std::min(options_.initial_closure_s, a.segments[0].duration_s() - 0.005);
     if (closure_s > 0) a.segments[0].end_s = a.segments[1].start_s -= closure_s;
   }
 
-  // Cohort normalisation: each other word warped against the same recording.
+  // Cohort normalisation: each other word warped against the same recording; how much better
+  // the named word fits a stretch of frames than the best-fitting other word, as the ratio of
+  // their mean frame distances, mapped linearly from kRatioCertain (or less) = 1 to
+  // kRatioRejected (or more) = 0.
   std::vector<DtwResult> others;
   for (const auto& c : cohort_)
     if (alignment_cost(c->phonemes, a.phonemes) > kNearWordCost) {
       others.push_back(dtw(c->features, part, options_.max_slope));
       if (!others.back().path.empty()) place(others.back(), lo, f.frames());
     }
-  // Cohort normalisation: how much better the named word fits these frames than the best-fitting
-  // other word, as the ratio of their mean frame distances, mapped linearly from
-  // kRatioCertain (or less) = 1 to kRatioRejected (or more) = 0.
   auto confidence_over = [&](double start_s, double end_s) {
     const double mine = mean_over(warp.distance_at_b, f.hop_s, start_s, end_s);
     double best_other = std::numeric_limits<double>::infinity();

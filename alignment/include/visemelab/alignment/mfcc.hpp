@@ -8,7 +8,9 @@
 // energies floored 50 dB below the utterance's strongest (digital silence and room noise look
 // alike); DCT-II. The features of frame k are c1..c12, mean-normalised over the utterance
 // (cepstral mean normalisation removes the talker's and channel's average spectral tilt),
-// followed by the frame's log energy relative to the utterance's loudest frame, scaled.
+// followed by the frame's log energy relative to the utterance's loudest frame (energy_weight),
+// then the deltas of all 13 (delta_weight; linear regression over +-2 frames), 26 numbers a
+// frame. The weights were chosen on the Festival accuracy test (docs/formats.md §3).
 //
 //   vl::align::MfccExtractor mfcc(22050);
 //   vl::align::Features f = mfcc.compute(samples);    // f.frames() rows of f.dims() numbers
