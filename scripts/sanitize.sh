@@ -47,6 +47,8 @@ tsan_tests=(
   'render_clip_test\.'
   # espeak-ng from several threads at once (speech_test's concurrency case)
   'speech_test\.'
+  # the aligner's batch workers (MFCCs through one FFTW plan, DTWs)
+  'alignment_test\.Aligner\.'
   # the runner: PortAudio's callback thread, and (window test, real `visemelab run`) the
   # event log's background writer
   'runner_media_test\.'
@@ -59,7 +61,7 @@ tsan_tests=(
 tsan_serial=(
   'runner_media_test\.RunnerAudioOutput\.'
 )
-tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test runner_media_test
+tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test alignment_test runner_media_test
               runner_window_test visemelab)
 
 join() { local IFS='|'; echo "$*"; }

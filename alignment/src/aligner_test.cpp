@@ -48,6 +48,22 @@ TEST(Aligner, FindsEspeaksOwnBoundariesInItsOwnVoice) {
   ASSERT_EQ(a.confidence.size(), 5u);
 }
 
+TEST(Aligner, ABatchOnTwoThreadsEqualsOneWordAtATime) {
+  std::vector<AlignItem> items;
+  for (const char* w : {"fish", "moon", "thick", "stew"}) items.push_back({w, spoken(w, 0.1)});
+  const std::vector<WordAlignment> batch = aligner().align(items);  // workers = 2
+  ASSERT_EQ(batch.size(), items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const WordAlignment one = aligner().align(items[i].word, items[i].recording);
+    ASSERT_EQ(batch[i].segments.size(), one.segments.size()) << items[i].word;
+    for (std::size_t s = 0; s < one.segments.size(); ++s) {
+      EXPECT_EQ(batch[i].segments[s].start_s, one.segments[s].start_s) << items[i].word;
+      EXPECT_EQ(batch[i].confidence[s], one.confidence[s]) << items[i].word;
+    }
+    EXPECT_EQ(batch[i].status, AlignStatus::Ok) << items[i].word << ": " << batch[i].problem;
+  }
+}
+
 TEST(Aligner, SilenceIsFlaggedWithConfidenceZero) {
   Recording r;
   r.source = "quiet.wav";
