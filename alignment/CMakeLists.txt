@@ -1,15 +1,22 @@
 # vl_alignment: phoneme boundaries of natural recordings of known words, by DTW of MFCCs
 # against espeak-ng's rendering of the lexicon pronunciation (docs/formats.md §3, "Aligned
 # recordings"). FFTW for the spectra, libsndfile for WAV; no render, media or window stack.
+# The recordings folder's lookup (find_recording) is vl_stimuli's; a partial build without
+# stimuli leaves alignment out.
+if(NOT TARGET vl_stimuli)
+  message(STATUS "alignment: left out (needs stimuli: vl_stimuli)")
+  return()
+endif()
 add_library(vl_alignment
   src/recording.cpp
+  src/natural_recordings.cpp
   src/mfcc.cpp
   src/dtw.cpp
   src/aligner.cpp
   src/alignment_output.cpp)
 target_include_directories(vl_alignment PUBLIC include)
 target_link_libraries(vl_alignment
-  PUBLIC vl_common vl_wordlists vl_synthesis vl_speech
+  PUBLIC vl_common vl_wordlists vl_synthesis vl_speech vl_stimuli
   PRIVATE PkgConfig::FFTW3 PkgConfig::SNDFILE)
 
 vl_add_test(NAME alignment_test

@@ -1,7 +1,7 @@
 // visemelab-requires: vl_alignment vl_speech
 // `visemelab align`: phoneme boundaries of natural recordings of known words (vl_alignment):
 // `--wav REC.wav --text WORD -o OUT` for one file, `--words LIST --recordings DIR -o OUTDIR` for
-// a list (DIR/<word>.wav each). Writes segments CSV with a confidence column, or TextGrids.
+// a list (DIR/<word>.wav, or the word's video, each). Writes segments CSV with a confidence column, or TextGrids.
 #include <iostream>
 #include <memory>
 #include <set>
@@ -10,6 +10,7 @@
 #include "option_flags.hpp"
 #include "visemelab/alignment/aligner.hpp"
 #include "visemelab/alignment/alignment_output.hpp"
+#include "visemelab/alignment/natural_recordings.hpp"
 #include "word_list_option.hpp"
 
 namespace {
@@ -28,21 +29,20 @@ const vl::cli::FieldFlags kFlags = {{"min_confidence", "--min-confidence"}};
 
 struct Job {
   std::string word;
-  std::filesystem::path wav;
-  std::string list_line;  ///< "LIST:3" for messages, "--wav" for the one-file form
+  std::filesystem::path wav;     ///< the recording (WAV or video); empty if the folder has none
+  std::filesystem::path folder;  ///< --recordings
+  std::string list_line;         ///< "LIST:3" for messages, "--wav" for the one-file form
 };
 
 // Every recording is read (and its header checked) before anything is aligned or written.
 std::vector<vl::align::AlignItem> read_all(const std::vector<Job>& jobs) {
   std::vector<vl::align::AlignItem> items;
   for (const Job& j : jobs) {
-    if (!std::filesystem::exists(j.wav) && j.list_line == "--wav")
-      throw vl::InputError("--wav", j.wav.string() + " does not exist");
-    if (!std::filesystem::exists(j.wav))
-      throw vl::InputError(j.list_line, "no recording of '" + j.word + "': " + j.wav.string() +
-                                            " does not exist (align reads DIR/<word>.wav; extract a video's sound "
-                                            "with: ffmpeg -i " + j.word + ".mov -vn -ac 1 " + j.word + ".wav)");
-    items.push_back({j.word, vl::align::read_recording(j.wav)});
+    if (j.wav.empty())
+      throw vl::InputError(j.list_line, "no recording of '" + j.word + "': " + (j.folder / (j.word + ".wav")).string() +
+                                            " does not exist, nor a video of it (.mp4, .mov, ...)");
+    if (!std::filesystem::exists(j.wav)) throw vl::InputError("--wav", j.wav.string() + " does not exist");
+    items.push_back({j.word, vl::align::read_word_recording(j.wav)});
   }
   return items;
 }
@@ -55,7 +55,7 @@ std::vector<Job> jobs_of(const Options& o, const vl::Lexicon& lexicon) {
     if (!lexicon.contains(o.text))
       throw vl::InputError("--text", "'" + o.text + "' is not in the lexicon (" + lexicon.path().string() +
                                          "); alignment needs the lexicon's pronunciation");
-    jobs.push_back({vl::Lexicon::normalise(o.text), o.wav, "--wav"});
+    jobs.push_back({vl::Lexicon::normalise(o.text), o.wav, "", "--wav"});
     return jobs;
   }
   if (o.word_lists.empty()) throw vl::InputError("align", "give --wav REC.wav --text WORD, or --words LIST --recordings DIR");
@@ -67,7 +67,8 @@ std::vector<Job> jobs_of(const Options& o, const vl::Lexicon& lexicon) {
   for (const std::string& list : o.word_lists)
     for (const auto& w : vl::cli::load_lexicon_words(list, lexicon))  // names LIST:line of a missing word
       if (seen.insert(w.word).second)
-        jobs.push_back({w.word, std::filesystem::path(o.recordings) / (w.word + ".wav"), list + ":" + std::to_string(w.line)});
+        jobs.push_back({w.word, vl::align::word_recording_file(o.recordings, w.word), o.recordings,
+                        list + ":" + std::to_string(w.line)});
   return jobs;
 }
 
@@ -117,12 +118,13 @@ int run(const Options& o) {
 
 vl::cli::Action setup(CLI::App& cmd) {
   auto o = std::make_shared<Options>();
-  cmd.add_option("--wav", o->wav, "The recording to align (RIFF WAV, PCM or float, any rate >= 16 kHz best)");
+  cmd.add_option("--wav", o->wav, "The recording to align: RIFF WAV (PCM or float, 16 kHz or more is best), or a video whose sound ffmpeg extracts");
   cmd.add_option("--text", o->text, "The word spoken in --wav (a lexicon word)");
   cmd.add_option("--words", o->word_lists, "Word list(s) (one lexicon word a line); with --recordings DIR")
       ->take_all();
   cmd.add_option("--recordings", o->recordings,
-                 "The natural talker's recordings folder: DIR/<word>.wav for every word of the lists");
+                 "The natural talker's recordings folder: DIR/<word>.wav, else the word's video DIR/<word>.mp4, "
+                 ".mov, ... (its sound through ffmpeg), for every word of the lists");
   cmd.add_option("-o,--output", o->output,
                  "Segments file to write (with --text), or the folder for OUT/<word>.csv and OUT/alignment.csv "
                  "(with --words)")

@@ -73,6 +73,31 @@ TEST(AlignCli, AListAgainstARecordingsFolder) {
   EXPECT_THAT(summary, HasSubstr("/rec/shoe.wav,shoe.TextGrid,ok,1.000,\n"));
 }
 
+TEST(AlignCli, AVideoInTheFolderGivesItsSound) {
+  // The natural set's own form: DIR/<word>.mp4 (docs/formats.md §6), its sound taken by ffmpeg.
+  vl::test::TempDir dir("align-cli");
+  speak("moon", dir / "moon.wav");
+  fs::create_directories(dir / "rec");
+  const auto make = run_command("ffmpeg -v error -f lavfi -i color=black:s=64x48:r=25 -i '" + (dir / "moon.wav").string() +
+                                "' -shortest -c:v libx264 -c:a aac '" + (dir / "rec" / "moon.mp4").string() + "'");
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const auto list = dir.write("list.txt", "moon\n");
+  const auto r = run_command(kCli + " align --words '" + list.string() + "' --recordings '" + (dir / "rec").string() +
+                             "' -o '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(slurp(dir / "out" / "alignment.csv"), HasSubstr("/rec/moon.mp4,moon.csv,ok,"));
+  const vl::Segments segs = vl::read_segments(dir / "out" / "moon.csv");
+  ASSERT_EQ(segs.size(), 5u);
+  EXPECT_NEAR(segs[1].start_s, 0.15, 0.04);  // AAC adds its priming delay of some ms
+  // A file with a video extension that is not a video: named, exit 2.
+  dir.write("rec2/moon.mov", "not a video");
+  EXPECT_THAT(vl::test::exit_and_stderr(kCli + " align --words '" + list.string() + "' --recordings '" +
+                                        (dir / "rec2").string() + "' -o '" + (dir / "out2").string() + "'"),
+              HasSubstr("exit 2: visemelab align: " + (dir / "rec2" / "moon.mov").string() +
+                        ": ffmpeg could not extract its sound"));
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
 TEST(AlignCli, BadRecordingsAreFlaggedNotSilentlyAligned) {
   vl::test::TempDir dir("align-cli");
   silence(dir / "rec" / "moon.wav", 1.0);  // silence
@@ -117,8 +142,7 @@ TEST(AlignCli, RefusalsNameTheProblemAndWriteNothing) {
   EXPECT_EQ(align("--words '" + missing.string() + "' --recordings '" + (dir / "rec").string() + "' -o '" + out + "'"),
             "exit 2: visemelab align: " + missing.string() + ":2: no recording of 'shoe': " +
                 (dir / "rec" / "shoe.wav").string() +
-                " does not exist (align reads DIR/<word>.wav; extract a video's sound with: ffmpeg -i shoe.mov -vn "
-                "-ac 1 shoe.wav)\n");
+                " does not exist, nor a video of it (.mp4, .mov, ...)\n");
 
   // A WAV whose header says 0 channels.
   std::string bytes = slurp(dir / "rec" / "moon.wav");

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "visemelab/stimuli/manifest.hpp"
+#include "visemelab/stimuli/recordings_folder.hpp"
 #include "visemelab/stimuli/talker.hpp"
 
 namespace vl {
@@ -33,9 +34,5 @@ struct VideoSetReport {
 
 VideoSetReport build_video_set(const std::vector<std::string>& words, const TalkerSpec& talker,
                                const VideoSetOptions& options, const std::filesystem::path& out_dir);
-
-/// FOLDER/<word>.<ext> for a recognised video extension, or empty; throws InputError if a word
-/// has several recordings (ambiguous).
-std::filesystem::path find_recording(const std::filesystem::path& folder, const std::string& word);
 
 }  // namespace vl
