@@ -157,5 +157,31 @@ TEST(TextGrid, ErrorsNameFileAndLine) {
   EXPECT_NE(err(no_tiers).find("x.TextGrid: no interval tier"), std::string::npos);
 }
 
+TEST(TextGridWriter, LongFormReadsBackTierForTier) {
+  TextGrid tg;
+  tg.xmax_s = 0.646;
+  TextGridTier phones{TierKind::Interval, "phones", 0.0, 0.646, {}, {}, 0};
+  phones.intervals = {{0.0, 0.15, "", 0}, {0.15, 0.219, "S", 0}, {0.219, 0.646, "say \"uw\"", 0}};
+  TextGridTier marks{TierKind::Point, "marks", 0.0, 0.646, {}, {}, 0};
+  marks.points = {{0.219, "burst", 0}};
+  tg.tiers = {marks, phones};
+  const std::string text = to_praat_text(tg);
+  EXPECT_NE(text.find("text = \"say \"\"uw\"\"\" \n"), std::string::npos) << text;  // quotes doubled
+  const TextGrid back = TextGrid::parse(text, "w.TextGrid");
+  ASSERT_EQ(back.tiers.size(), 2u);
+  EXPECT_EQ(back.tiers[0].kind, TierKind::Point);
+  EXPECT_EQ(back.tiers[0].points[0].mark, "burst");
+  EXPECT_DOUBLE_EQ(back.tiers[0].points[0].time_s, 0.219);
+  const TextGridTier& p = back.tiers[1];
+  EXPECT_EQ(p.name, "phones");
+  ASSERT_EQ(p.intervals.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(p.intervals[k].text, phones.intervals[k].text);
+    EXPECT_DOUBLE_EQ(p.intervals[k].xmin_s, phones.intervals[k].xmin_s);
+    EXPECT_DOUBLE_EQ(p.intervals[k].xmax_s, phones.intervals[k].xmax_s);
+  }
+  EXPECT_DOUBLE_EQ(back.xmax_s, 0.646);
+}
+
 }  // namespace
 }  // namespace vl
