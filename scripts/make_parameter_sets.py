@@ -128,9 +128,11 @@ TARGETS = {
                            "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
                            "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 8.0, "jh": 8.0, "aa": -4.0,
                            "ao": -1.0, "t": 6.0, "d": 6.0, "n": 6.0},
+    # (/aa ao/ less than their backness suggests: the open jaw draws the whole tongue back, and
+    # more put the root's sides into the pharynx's lateral walls.)
     "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 3.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
                             "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
-                            "aa": -5.0, "ao": -5.0, "uh": -3.0, "w": -4.0, "r": -2.0,
+                            "aa": -2.0, "ao": -2.5, "uh": -3.0, "w": -4.0, "r": -2.0,
                             "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0, "t": 6.0, "d": 6.0, "n": 6.0},
     # Tip narrowed for the apical and grooved consonants, spread between the teeth for /th dh/.
     "tongue_tip_width": {"t": -2.0, "d": -2.0, "n": -2.0, "s": -3.0, "z": -3.0, "l": -3.0,
@@ -146,9 +148,11 @@ TARGETS = {
                             "eh": 2.0, "ae": 1.0, "y": 5.0, "k": 6.0, "g": 6.0, "ng": 6.0,
                             "r": 3.0, "er": 3.0, "th": 2.0, "dh": 2.0, "l": -4.0, "aa": -1.0,
                             "ao": -1.0},
-    # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones.
+    # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones
+    # (for /aa ao/ the open jaw already draws it back, 11 mm at /aa/: less of their own, so the root
+    # stays clear of the pharyngeal wall).
     "tongue_root_advance": {"iy": 4.0, "ih": 2.0, "ey": 2.0, "y": 4.0, "eh": 1.0, "uw": 1.0,
-                            "aa": -3.5, "ao": -3.0, "ah": -1.5, "ae": -1.5, "oy": -2.0,
+                            "aa": 0.0, "ao": -1.0, "ah": -1.5, "ae": -1.5, "oy": -2.0,
                             "aw": -2.5, "ay": -2.5, "ow": -2.0, "uh": -1.0, "er": -2.0,
                             "r": -3.0, "k": -1.0, "g": -1.0, "ng": -1.0},
     # Bunching of the dorsum: the bunched /r er/, the raised blade of the post-alveolars.
