@@ -17,7 +17,7 @@
 set(VL_STAGES synthesis articulation experiment analysis training render runner)
 set(VL_STAGE_synthesis phonemes tracks)               # espeak-ng, the lexicon, coarticulation
 set(VL_STAGE_articulation epg)                        # the above with the head mesh: tongue against palate
-set(VL_STAGE_experiment plan export simulate)         # plans, SQLite trial stores, simulation
+set(VL_STAGE_experiment plan export simulate export-jspsych import-jatos)  # plans, SQLite stores, simulation, JATOS archives
 set(VL_STAGE_analysis analyze compare epg-indices)    # scoring, statistics, EPG indices, Cairo plots
 set(VL_STAGE_training train fit-markers)              # Ceres; fit-markers adds the head mesh
 set(VL_STAGE_render render stimuli)                   # OpenGL/EGL, OpenImageIO, FFmpeg

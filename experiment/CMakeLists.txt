@@ -19,3 +19,5 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runner/CMakeLists.txt)
   add_subdirectory(runner)
 endif()
+
+add_subdirectory(online)
