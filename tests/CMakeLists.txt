@@ -22,6 +22,19 @@ if(TARGET vl_experiment)
   vl_add_test(NAME experiment_cli_test SOURCES src/experiment_cli_test.cpp LIBS vl_experiment vl_test_support)
   list(APPEND VL_CLI_TESTS experiment_cli_test)
 endif()
+if(TARGET vl_online)
+  vl_add_test(NAME online_cli_test SOURCES src/online_cli_test.cpp LIBS vl_common vl_test_support)
+  list(APPEND VL_CLI_TESTS online_cli_test)
+  # The online study in Debian's chromium (headless, as root: --no-sandbox), driven by
+  # puppeteer-core from experiment/online/web (npm ci by scripts/setup.sh). Skipped (77) only
+  # when chromium is not installed.
+  if(VISEMELAB_BUILD_TESTS AND TARGET visemelab)
+    add_test(NAME online_browser_test
+      COMMAND bash ${PROJECT_SOURCE_DIR}/experiment/online/web/test/browser_test.sh $<TARGET_FILE:visemelab>
+              ${CMAKE_CURRENT_BINARY_DIR}/online_browser_test ${CMAKE_CURRENT_BINARY_DIR}/online_browser_test/screenshots)
+    set_tests_properties(online_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+endif()
 if(TARGET vl_training AND TARGET vl_head)
   vl_add_test(NAME training_cli_test TIMEOUT 600 SOURCES src/training_cli_test.cpp
     LIBS vl_training vl_test_support nlohmann_json::nlohmann_json)
