@@ -17,6 +17,18 @@ if [ -n "${missing// /}" ]; then
   apt-get install -y -qq --no-install-recommends $missing >/dev/null
 fi
 
+# The online study's npm packages (jsPsych 8, its plugins, puppeteer-core for the browser test):
+# exactly the versions of experiment/online/web/package-lock.json, installed by `npm ci` when
+# the lock file changed since the last install, so a set-up machine builds and tests offline.
+# No browser is downloaded: the test drives Debian's chromium.
+web="$here/experiment/online/web"
+lock_sha=$(sha256sum "$web/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$web/node_modules/.visemelab-lock-sha256" 2>/dev/null)" != "$lock_sha" ]; then
+  echo "setup: npm ci in experiment/online/web" >&2
+  (cd "$web" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  echo "$lock_sha" > "$web/node_modules/.visemelab-lock-sha256"
+fi
+
 jobs=$(nproc)
 # ccache (when present) makes a rebuild of unchanged sources, or of a second checkout under the same
 # parent folder, nearly free; CCACHE_BASEDIR makes its keys independent of where the checkout lives.

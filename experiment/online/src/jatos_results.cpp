@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/online/jatos_study.hpp"
 #include "visemelab/online/zip_archive.hpp"
@@ -32,6 +33,7 @@ std::optional<double> optional_number(const json& j, const char* key) {
 
 struct Record {
   StoredTrial trial;
+  BrowserTiming browser;
   int session_trials = 0;
   std::string where;
 };
@@ -59,6 +61,8 @@ Record parse_record(const json& j, const std::string& where) {
   r.trial.software_version = j.at("software_version").get<std::string>();
   r.trial.lexicon_sha256 = j.at("lexicon_sha256").get<std::string>();
   r.session_trials = j.at("session_trials").get<int>();
+  r.browser = {t.participant, t.session, t.trial_index, j.at("browser_clip_end_ms").get<double>(),
+               j.at("browser_accepted_ms").get<double>(), j.at("browser_user_agent").get<std::string>()};
   return r;
 }
 
@@ -170,8 +174,20 @@ JatosImport import_jatos_results(const std::filesystem::path& source, const std:
     for (const auto& p : problems) msg << "\n  " << p;
     throw InputError(src, msg.str());
   }
-  for (auto& r : records) out.rows.push_back(std::move(r.trial));
+  for (auto& r : records) {
+    out.rows.push_back(std::move(r.trial));
+    out.browser.push_back(std::move(r.browser));
+  }
   return out;
+}
+
+void write_browser_timing_csv(const std::filesystem::path& path, const std::vector<BrowserTiming>& rows) {
+  std::vector<std::vector<std::string>> table;
+  for (const auto& b : rows)
+    table.push_back({b.participant, std::to_string(b.session), std::to_string(b.trial_index), format_number(b.clip_end_ms),
+                     format_number(b.accepted_ms), b.user_agent});
+  write_csv(path, {"participant", "session", "trial_index", "browser_clip_end_ms", "browser_accepted_ms", "browser_user_agent"},
+            table);
 }
 
 }  // namespace vl::online

@@ -174,6 +174,9 @@ std::vector<json> records_of(const json& study, const std::string& participant, 
     r["presented_at_utc"] = "2026-12-18T01:00:00.000Z";
     r["software_version"] = study["software_version"];
     r["lexicon_sha256"] = study["lexicon_sha256"];
+    r["browser_clip_end_ms"] = 1000 * out.size() + 800;
+    r["browser_accepted_ms"] = 1000 * out.size() + 950;
+    r["browser_user_agent"] = "Test, with a comma";
     out.push_back(r);
   }
   return out;
@@ -220,6 +223,16 @@ TEST(JatosResults, ImportGivesThePlanTrialsWithTheirResponses) {
     EXPECT_EQ(r.rows[i].response->rt_enter_s, 1.25);
   }
   EXPECT_TRUE(r.warnings.empty());
+  ASSERT_EQ(r.browser.size(), expected.size());
+  EXPECT_EQ(r.browser[2].trial_index, expected[2].trial_index);
+  EXPECT_EQ(r.browser[2].accepted_ms, 2950.0);
+  vl::online::write_browser_timing_csv(e.s.dir / "browser.csv", r.browser);
+  std::ifstream f(e.s.dir / "browser.csv");
+  std::string header, first;
+  std::getline(f, header);
+  std::getline(f, first);
+  EXPECT_EQ(header, "participant,session,trial_index,browser_clip_end_ms,browser_accepted_ms,browser_user_agent");
+  EXPECT_EQ(first, "P01,1,1,800,950,\"Test, with a comma\"");
 }
 
 TEST(JatosResults, AnotherStudyADoubledAndAMissingTrialAreNamed) {

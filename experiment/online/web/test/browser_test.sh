@@ -64,6 +64,6 @@ node -e '
 node "$here/participant.js" --assets "$assets" --jas "$jas" --participant P01 --session 1 \
   --answers answers.json --reload-after 2 --results results --screenshots "$shots" --typed typed.json
 
-"$visemelab" import-jatos results --study study.jzip -o trials.csv
-node "$here/compare.js" plan/P01.csv trials.csv typed.json 1
+"$visemelab" import-jatos results --study study.jzip -o trials.csv --browser-times browser.csv
+node "$here/compare.js" plan/P01.csv trials.csv typed.json 1 browser.csv
 echo "online_browser_test: passed ($work)"

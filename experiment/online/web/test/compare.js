@@ -10,7 +10,7 @@ function csv(file) {
   const header = lines[0].split(",");
   return lines.slice(1).map((l) => Object.fromEntries(l.split(",").map((v, i) => [header[i], v])));
 }
-const [planFile, trialsFile, typedFile, sessionArg] = process.argv.slice(2);
+const [planFile, trialsFile, typedFile, sessionArg, browserFile] = process.argv.slice(2);
 const plan = csv(planFile).filter((r) => r.session === sessionArg);
 const rows = csv(trialsFile);
 const typed = JSON.parse(fs.readFileSync(typedFile, "utf8")).typed;
@@ -27,6 +27,17 @@ for (let i = 0; i < plan.length; ++i) {
   if (!(Number(r.rt_enter_s) > 0) || !(Number(r.rt_first_key_s) > 0) || Number(r.rt_first_key_s) > Number(r.rt_enter_s))
     problems.push("row " + (i + 1) + ": response times " + r.rt_first_key_s + " / " + r.rt_enter_s);
   if (!/^[0-9a-f]{64}$/.test(r.stimulus_sha256)) problems.push("row " + (i + 1) + ": stimulus_sha256 '" + r.stimulus_sha256 + "'");
+}
+if (browserFile) {
+  // The browser's own times: one line per trial, same keys, acceptance after the clip's end.
+  const lines = fs.readFileSync(browserFile, "utf8").trim().split("\n").slice(1);
+  if (lines.length !== rows.length) problems.push(browserFile + ": " + lines.length + " rows, expected " + rows.length);
+  lines.forEach((l, i) => {
+    const f = l.split(",");
+    const r = rows[i] || {};
+    if (f[0] !== r.participant || f[1] !== r.session || f[2] !== r.trial_index) problems.push(browserFile + " row " + (i + 1) + ": keys " + f.slice(0, 3));
+    if (!(Number(f[4]) > Number(f[3]))) problems.push(browserFile + " row " + (i + 1) + ": accepted before the clip ended");
+  });
 }
 if (problems.length) {
   console.error("compare: " + problems.length + " problem(s):\n  " + problems.join("\n  "));

@@ -22,8 +22,23 @@
 
 namespace vl::online {
 
+/// What only the browser measured, per trial (docs/formats.md §11.3): kept out of the pinned
+/// trials CSV (whose exact header `analyze` checks) in a CSV of its own, keyed like it.
+struct BrowserTiming {
+  std::string participant;
+  int session = 0;
+  int trial_index = 0;
+  double clip_end_ms = 0.0;       ///< performance.now() when the silent clip ended
+  double accepted_ms = 0.0;       ///< performance.now() when the answer was accepted
+  std::string user_agent;
+};
+
+/// Columns: participant,session,trial_index,browser_clip_end_ms,browser_accepted_ms,browser_user_agent
+void write_browser_timing_csv(const std::filesystem::path& path, const std::vector<BrowserTiming>& rows);
+
 struct JatosImport {
   std::vector<StoredTrial> rows;        ///< by participant, session, trial_index
+  std::vector<BrowserTiming> browser;   ///< the same trials, same order
   std::vector<std::string> warnings;    ///< incomplete sessions
   std::string study_uuid;
   int data_files = 0;
