@@ -12,3 +12,15 @@ file(GLOB VL_ONLINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*_te
 if(VL_ONLINE_TESTS)
   vl_add_test(NAME online_test SOURCES ${VL_ONLINE_TESTS} LIBS vl_online vl_test_support PkgConfig::LIBZIP)
 endif()
+
+# Installed copy: the experiment's sources and the npm packages' browser builds that
+# write_jatos_study() packs (its web_files() list), under share/visemelab/ like the source tree.
+include(GNUInstallDirs)
+set(vl_web_share ${CMAKE_INSTALL_DATADIR}/visemelab/experiment/online/web)
+install(FILES web/session.html web/experiment.js web/normalise.js web/style.css DESTINATION ${vl_web_share})
+foreach(f jspsych/dist/index.browser.min.js jspsych/css/jspsych.css
+          @jspsych/plugin-video-keyboard-response/dist/index.browser.min.js
+          @jspsych/plugin-survey-html-form/dist/index.browser.min.js)
+  get_filename_component(d ${f} DIRECTORY)
+  install(FILES web/node_modules/${f} DESTINATION ${vl_web_share}/node_modules/${d} OPTIONAL)
+endforeach()
