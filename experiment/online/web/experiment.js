@@ -38,6 +38,29 @@
     return ms === null ? null : Math.round(ms) / 1000;
   }
 
+  // A clip that plays to its end: no key is taken and nothing ends it early (both the silent
+  // presentation and the feedback).
+  function clipStep(t) {
+    return {
+      type: jsPsychVideoKeyboardResponse,
+      stimulus: [t.clip],
+      choices: "NO_KEYS",
+      autoplay: true,
+      trial_ends_after_video: true,
+      response_allowed_while_playing: false,
+      width: 640,
+    };
+  }
+
+  // The plan's fields in jsPsych's own data of every step (jsPsych keeps its own trial_index,
+  // so the plan's is plan_trial_index there; the appended record uses the plan's names).
+  function planFields(t) {
+    return {
+      participant: t.participant, group: t.group, session: t.session, plan_trial_index: t.trial_index,
+      practice: t.practice, word: t.word, talker: t.talker, stimulus_sha256: t.stimulus_sha256,
+    };
+  }
+
   function videoOf() {
     return document.querySelector("#jspsych-video-keyboard-response-stimulus");
   }
@@ -79,14 +102,8 @@
 
       // 1. The silent clip. choices NO_KEYS and trial_ends_after_video: nothing skips it.
       timeline.push({
-        type: jsPsychVideoKeyboardResponse,
-        stimulus: [t.clip],
-        choices: "NO_KEYS",
-        autoplay: true,
-        trial_ends_after_video: true,
-        response_allowed_while_playing: false,
-        width: 640,
-        data: { visemelab_step: "silent", trial_index_in_plan: t.trial_index, practice: t.practice },
+        ...clipStep(t),
+        data: { visemelab_step: "silent", ...planFields(t) },
         on_start: () => {
           state.presentedAtUtc = new Date().toISOString();
         },
@@ -111,7 +128,7 @@
           'autocapitalize="off" spellcheck="false" maxlength="40">' + progress,
         autofocus: "visemelab-response",
         button_label: "OK",
-        data: { visemelab_step: "answer", trial_index_in_plan: t.trial_index, practice: t.practice },
+        data: { visemelab_step: "answer", ...planFields(t) },
         on_load: () => {
           const field = document.getElementById("visemelab-response");
           field.addEventListener("keydown", (e) => {
@@ -167,16 +184,10 @@
 
       // 3. Feedback: the clip with its sound, the word on the left.
       timeline.push({
-        type: jsPsychVideoKeyboardResponse,
-        stimulus: [t.clip],
-        choices: "NO_KEYS",
-        autoplay: true,
-        trial_ends_after_video: true,
-        response_allowed_while_playing: false,
-        width: 640,
+        ...clipStep(t),
         css_classes: ["visemelab-feedback"],
         prompt: '<div class="visemelab-word">' + escapeHtml(t.word) + "</div>",
-        data: { visemelab_step: "feedback", trial_index_in_plan: t.trial_index, practice: t.practice },
+        data: { visemelab_step: "feedback", ...planFields(t) },
         on_load: () => {
           const v = videoOf();
           v.muted = false;
