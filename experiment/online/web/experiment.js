@@ -82,7 +82,11 @@
     const trials = study.participants[participant].sessions[session - 1];
     const progressKey = "answered_session_" + session;
     sessionData.participant = participant;
-    const alreadyAnswered = Number(sessionData[progressKey] || 0);
+    // Progress lives in the study run (jatos.studySessionData, on JATOS's server) and, as a
+    // mirror, in this browser's localStorage: a participant who comes back through a new study
+    // run in the same browser continues too (import-jatos merges every run's results).
+    const localKey = "visemelab:" + study.study_uuid + ":" + participant + ":" + progressKey;
+    const alreadyAnswered = Math.max(Number(sessionData[progressKey] || 0), Number(localStorage.getItem(localKey) || 0));
     const words = new Set(lexicon.words);
 
     const jsPsych = initJsPsych({
@@ -176,6 +180,7 @@
           // Appended first, progress second: a reload between them would show the trial again.
           jatos.appendResultData(JSON.stringify(record) + "\n").then(() => {
             sessionData[progressKey] = t.trial_index;
+            localStorage.setItem(localKey, String(t.trial_index));
             return jatos.setStudySessionData(sessionData);
           });
         },

@@ -2,7 +2,7 @@
 # The online study in a real browser (CTest: online_browser_test). A small plan, a few tiny
 # clips made with ffmpeg, `visemelab export-jspsych`, the archive unpacked and served on
 # loopback, one session typed by a scripted participant in Debian's chromium (participant.js:
-# a refused non-word, a correction, valid words, a reload in the middle), the recorded results
+# a refused non-word, a correction, valid words, a reload in the middle, a new study run after trial 3), the recorded results
 # in JATOS's layout imported with `visemelab import-jatos`; the CSV must hold what was typed,
 # trial by trial, in the plan's order (compare.js).
 # Usage: browser_test.sh VISEMELAB WORK_DIR [SCREENSHOT_DIR]. Exit 77 (skipped) without chromium.
@@ -62,7 +62,7 @@ node -e '
   const a = [["xqzt", "bzt\b\b\bbat"], ["  FIN "], ["zzkq", "soup"], ["well"], ["nose"]];
   require("fs").writeFileSync("answers.json", JSON.stringify(a.slice(0, n)));' "$n"
 node "$here/participant.js" --assets "$assets" --jas "$jas" --participant P01 --session 1 \
-  --answers answers.json --reload-after 2 --results results --screenshots "$shots" --typed typed.json
+  --answers answers.json --reload-after 2 --new-run-after 3 --results results --screenshots "$shots" --typed typed.json
 
 "$visemelab" import-jatos results --study study.jzip -o trials.csv --browser-times browser.csv
 node "$here/compare.js" plan/P01.csv trials.csv typed.json 1 browser.csv

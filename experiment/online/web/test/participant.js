@@ -4,7 +4,7 @@
 // page once in the middle, and writes what the study sent in JATOS's results layout.
 //
 //   node participant.js --assets DIR --jas FILE --participant P01 --session 1
-//        --answers answers.json --reload-after 2 --results OUT --screenshots DIR --typed typed.json
+//        --answers answers.json --reload-after 2 [--new-run-after 4] --results OUT --screenshots DIR --typed typed.json
 // answers.json: one array of entries per trial of the session, in order; every entry but the
 // last must be refused; "\b" in an entry presses Backspace (a correction).
 "use strict";
@@ -38,6 +38,7 @@ async function main() {
   const answers = JSON.parse(fs.readFileSync(o.answers, "utf8"));
   const session = Number(o.session);
   const reloadAfter = Number(o["reload-after"] || "0");
+  const newRunAfter = Number(o["new-run-after"] || "0");
   const server = await startServer(assets, o.jas);
   const browser = await puppeteer.launch({
     executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
@@ -108,6 +109,18 @@ async function main() {
           if (Date.now() > deadline) fail("progress not saved after trial " + last);
           await new Promise((r) => setTimeout(r, 50));
         }
+        await page.reload();
+      }
+      if (answered === newRunAfter) {
+        // A new study run: JATOS's study session data starts empty; the browser's own copy of
+        // the progress must carry the session on.
+        const lines = server.state.appended[session].trim().split("\n");
+        const last = JSON.parse(lines[lines.length - 1]).trial_index;
+        while (server.state.studySessionData["answered_session_" + session] !== last) {
+          if (Date.now() > deadline) fail("progress not saved after trial " + last);
+          await new Promise((r) => setTimeout(r, 50));
+        }
+        server.state.studySessionData = {};
         await page.reload();
       }
     }
