@@ -31,6 +31,17 @@ async function typeEntry(page, entry) {
   }
 }
 
+// Waits until the study session data holds the trial_index of the last appended record.
+async function progressSaved(server, session) {
+  const lines = server.state.appended[session].trim().split("\n");
+  const last = JSON.parse(lines[lines.length - 1]).trial_index;
+  const deadline = Date.now() + 10000;
+  while (server.state.studySessionData["answered_session_" + session] !== last) {
+    if (Date.now() > deadline) fail("progress not saved after trial " + last);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+
 async function main() {
   const o = args();
   const assets = path.resolve(o.assets);
@@ -103,23 +114,13 @@ async function main() {
       if (answered === reloadAfter) {
         // Close-and-reopen in the middle of the session: wait until progress is saved, reload
         // during the feedback, and expect the next trial, not this one again.
-        const lines = server.state.appended[session].trim().split("\n");
-        const last = JSON.parse(lines[lines.length - 1]).trial_index;
-        while (server.state.studySessionData["answered_session_" + session] !== last) {
-          if (Date.now() > deadline) fail("progress not saved after trial " + last);
-          await new Promise((r) => setTimeout(r, 50));
-        }
+        await progressSaved(server, session);
         await page.reload();
       }
       if (answered === newRunAfter) {
         // A new study run: JATOS's study session data starts empty; the browser's own copy of
         // the progress must carry the session on.
-        const lines = server.state.appended[session].trim().split("\n");
-        const last = JSON.parse(lines[lines.length - 1]).trial_index;
-        while (server.state.studySessionData["answered_session_" + session] !== last) {
-          if (Date.now() > deadline) fail("progress not saved after trial " + last);
-          await new Promise((r) => setTimeout(r, 50));
-        }
+        await progressSaved(server, session);
         server.state.studySessionData = {};
         await page.reload();
       }
