@@ -121,7 +121,7 @@ TARGETS = {
                           "sh": 12.0, "zh": 12.0, "ch": 15.0, "jh": 15.0, "th": 4.0, "dh": 4.0,
                           "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
     "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 2.5, "d": 2.5, "n": 2.5, "l": 3.0,
-                           "s": 3.5, "z": 3.5, "iy": 2.0, "aa": -2.0, "ao": -2.0, "k": -3.0,
+                           "s": 3.5, "z": 3.5, "iy": 2.0, "aa": -1.0, "ao": -2.0, "k": -3.0,
                            "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0, "er": -3.0},
     "tongue_body_height": {"k": 16.0, "g": 16.0, "ng": 16.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
                            "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
@@ -148,11 +148,9 @@ TARGETS = {
                             "eh": 2.0, "ae": 1.0, "y": 5.0, "k": 6.0, "g": 6.0, "ng": 6.0,
                             "r": 3.0, "er": 3.0, "th": 2.0, "dh": 2.0, "l": -4.0, "aa": -1.0,
                             "ao": -1.0},
-    # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones
-    # (for /aa ao/ the open jaw already draws it back, 11 mm at /aa/: less of their own, so the root
-    # stays clear of the pharyngeal wall).
+    # Tongue root: advanced for the front vowels, drawn back into the pharynx for the low back ones.
     "tongue_root_advance": {"iy": 4.0, "ih": 2.0, "ey": 2.0, "y": 4.0, "eh": 1.0, "uw": 1.0,
-                            "aa": 0.0, "ao": -1.0, "ah": -1.5, "ae": -1.5, "oy": -2.0,
+                            "aa": -2.1, "ao": -2.0, "ah": -1.5, "ae": -1.5, "oy": -2.0,
                             "aw": -2.5, "ay": -2.5, "ow": -2.0, "uh": -1.0, "er": -2.0,
                             "r": -3.0, "k": -1.0, "g": -1.0, "ng": -1.0},
     # Bunching of the dorsum: the bunched /r er/, the raised blade of the post-alveolars.

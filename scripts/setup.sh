@@ -8,6 +8,9 @@ packages=$(grep -v '^\s*#' "$here/scripts/debian-packages.txt" | tr '\n' ' ')
 
 missing=""
 for p in $packages; do
+  # node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts with
+  # Debian's npm package): a machine that runs both commands needs neither package.
+  case "$p" in nodejs | npm) command -v node >/dev/null && command -v npm >/dev/null && continue ;; esac
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
 done
 if [ -n "${missing// /}" ]; then

@@ -82,6 +82,11 @@ uniform float u_shininess[kMaterials];
 uniform float u_interior[kMaterials];   // 1 for teeth, tongue, cavity, gums
 uniform vec3 u_section_srgb[kMaterials];  // flat colour of the cut faces (section caps)
 uniform float u_section;                // 1: cutaway, inward faces are the section caps
+uniform float u_cap_at_plane[kMaterials];  // 1: this material's cap is drawn at the cut plane (the tongue)
+#ifdef VL_SECTION
+out vec3 v_world_mm;
+out float v_cap_at_plane;
+#endif
 #ifdef VL_PER_VERTEX
 out vec3 v_front;                       // lit colour seen from the outward side
 out vec3 v_back;                        // ... and from the inward side (cavity, lip insides), or the cap
@@ -106,6 +111,10 @@ void main() {
   v_surface = surface;
   v_section = u_section_srgb[m];
 #endif
+#ifdef VL_SECTION
+  v_world_mm = a_position_mm;
+  v_cap_at_plane = u_cap_at_plane[m];
+#endif
   gl_Position = u_view_projection * vec4(a_position_mm, 1.0);
   gl_ClipDistance[0] = dot(u_clip_plane, vec4(a_position_mm, 1.0));
 }
@@ -123,6 +132,15 @@ in vec3 v_surface;
 in vec3 v_section;
 uniform float u_section;
 #endif
+#ifdef VL_SECTION
+in vec3 v_world_mm;
+in float v_cap_at_plane;
+uniform vec4 u_clip_plane;
+uniform mat4 u_view_projection;
+#ifdef VL_PER_VERTEX
+uniform vec3 u_eye_mm;
+#endif
+#endif
 out vec4 o_colour;
 void main() {
 #ifdef VL_PER_VERTEX
@@ -131,15 +149,32 @@ void main() {
   if (!gl_FrontFacing && u_section > 0.5) o_colour = vec4(v_section, 1.0);
   else o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), 1.0);
 #endif
+#ifdef VL_SECTION
+  // The tongue's cap at the depth of the cut plane, where the eye's ray through this back face
+  // crosses it, plus a thousandth of the way to the back face (nested caps keep their order):
+  // so a surface inside the tongue (the mouth pocket's wall where the raised tongue passes
+  // through it) cannot show through the section.
+  gl_FragDepth = gl_FragCoord.z;
+  if (!gl_FrontFacing && v_cap_at_plane > 0.5) {
+    vec3 d = v_world_mm - u_eye_mm;
+    float across = dot(u_clip_plane.xyz, d);
+    if (across != 0.0) {
+      float t = clamp(-(dot(u_clip_plane.xyz, u_eye_mm) + u_clip_plane.w) / across, 0.0, 1.0);
+      vec4 q = u_view_projection * vec4(u_eye_mm + t * d, 1.0);
+      float plane_depth = clamp(0.5 * q.z / q.w + 0.5, 0.0, 1.0);
+      gl_FragDepth = plane_depth + 0.001 * (gl_FragCoord.z - plane_depth);
+    }
+  }
+#endif
 }
 )";
 
-GLuint compile(GLenum type, const char* body, bool per_vertex) {
+GLuint compile(GLenum type, const char* body, bool per_vertex, bool section) {
   const GLuint shader = gl::CreateShader(type);
   const std::string materials = "#define VL_MATERIALS " + std::to_string(kMaterialCount) + "\n";
   const char* sources[] = {"#version 330 core\n", materials.c_str(), per_vertex ? "#define VL_PER_VERTEX\n" : "",
-                           type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
-  gl::ShaderSource(shader, 5, sources, nullptr);
+                           section ? "#define VL_SECTION\n" : "", type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
+  gl::ShaderSource(shader, 6, sources, nullptr);
   gl::CompileShader(shader);
   GLint ok = 0;
   gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -152,9 +187,11 @@ GLuint compile(GLenum type, const char* body, bool per_vertex) {
   return shader;
 }
 
-GLuint link_program(bool per_vertex) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, per_vertex);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, per_vertex);
+/// section: the cutaway's variant, which writes the tongue cap's depth (a shader writing
+/// gl_FragDepth loses early depth testing, so the front view keeps the plain one).
+GLuint link_program(bool per_vertex, bool section) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, per_vertex, section);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, per_vertex, section);
   const GLuint program = gl::CreateProgram();
   gl::AttachShader(program, vs);
   gl::AttachShader(program, fs);
@@ -197,7 +234,8 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
   for (std::uint32_t i : mesh.indices) {
     if (i >= vertex_count_) throw std::invalid_argument("HeadRenderer: index out of range");
   }
-  program_ = link_program(appearance_.lighting == Lighting::PerVertex);
+  program_ = link_program(appearance_.lighting == Lighting::PerVertex, false);
+  section_program_ = link_program(appearance_.lighting == Lighting::PerVertex, true);
   gl::GenVertexArrays(1, &vao_);
   gl::BindVertexArray(vao_);
   const auto vec3_bytes = static_cast<GLsizeiptr>(vertex_count_ * sizeof(glm::vec3));
@@ -223,8 +261,7 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
                  mesh.indices.data(), GL_STATIC_DRAW);
   gl::BindVertexArray(0);
 
-  // Material constants never change: set them once.
-  gl::UseProgram(program_);
+  // Material constants never change: set them once, in both programs.
   std::vector<glm::vec3> albedo;
   std::vector<glm::vec3> section;
   std::vector<float> specular, shininess, interior;
@@ -236,14 +273,20 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
     shininess.push_back(m.shininess);
     interior.push_back(is_interior(static_cast<head::Material>(k)) ? 1.0f : 0.0f);
   }
+  std::vector<float> cap_at_plane(kMaterialCount, 0.0f);
+  cap_at_plane[static_cast<std::size_t>(head::Material::Tongue)] = 1.0f;
   const auto n = static_cast<GLsizei>(kMaterialCount);
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_albedo"), n, glm::value_ptr(albedo[0]));
-  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_specular"), n, specular.data());
-  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_shininess"), n, shininess.data());
-  gl::Uniform1fv(gl::GetUniformLocation(program_, "u_interior"), n, interior.data());
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_section_srgb"), n, glm::value_ptr(section[0]));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_ambient"), 1, glm::value_ptr(appearance_.ambient));
-  gl::Uniform1f(gl::GetUniformLocation(program_, "u_interior_depth_mm"), appearance_.interior_depth_mm);
+  for (const GLuint program : {program_, section_program_}) {
+    gl::UseProgram(program);
+    gl::Uniform3fv(gl::GetUniformLocation(program, "u_albedo"), n, glm::value_ptr(albedo[0]));
+    gl::Uniform1fv(gl::GetUniformLocation(program, "u_specular"), n, specular.data());
+    gl::Uniform1fv(gl::GetUniformLocation(program, "u_shininess"), n, shininess.data());
+    gl::Uniform1fv(gl::GetUniformLocation(program, "u_interior"), n, interior.data());
+    gl::Uniform3fv(gl::GetUniformLocation(program, "u_section_srgb"), n, glm::value_ptr(section[0]));
+    gl::Uniform3fv(gl::GetUniformLocation(program, "u_ambient"), 1, glm::value_ptr(appearance_.ambient));
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_interior_depth_mm"), appearance_.interior_depth_mm);
+    gl::Uniform1fv(gl::GetUniformLocation(program, "u_cap_at_plane"), n, cap_at_plane.data());
+  }
   gl::UseProgram(0);
   gl::check_error("HeadRenderer setup");
 }
@@ -253,6 +296,7 @@ HeadRenderer::~HeadRenderer() {
   gl::DeleteBuffers(4, buffers);
   gl::DeleteVertexArrays(1, &vao_);
   gl::DeleteProgram(program_);
+  gl::DeleteProgram(section_program_);
 }
 
 void HeadRenderer::update(const head::HeadMesh& mesh) {
@@ -278,29 +322,30 @@ void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const
   gl::Disable(GL_CULL_FACE);  // the cavity and the insides of the lips are seen from within
   gl::Enable(GL_MULTISAMPLE);
 
-  gl::UseProgram(program_);
+  const bool cut = camera.clip_plane_mm.has_value();
+  const GLuint program = cut ? section_program_ : program_;
+  gl::UseProgram(program);
   const glm::mat4 view_projection = camera.projection * camera.view;
-  gl::UniformMatrix4fv(gl::GetUniformLocation(program_, "u_view_projection"), 1, GL_FALSE,
+  gl::UniformMatrix4fv(gl::GetUniformLocation(program, "u_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(view_projection));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_eye_mm"), 1, glm::value_ptr(camera.position_mm));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_eye_mm"), 1, glm::value_ptr(camera.position_mm));
   // Lights are fixed to the camera: turn their camera-space directions into head space.
   const auto to_world = [&](const glm::vec3& d) {
     return glm::normalize(d.x * camera.right + d.y * camera.up - d.z * camera.forward);
   };
   const glm::vec3 key = to_world(appearance_.key.direction_camera);
   const glm::vec3 fill = to_world(appearance_.fill.direction_camera);
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_key_dir"), 1, glm::value_ptr(key));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_key_colour"), 1, glm::value_ptr(appearance_.key.colour));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_dir"), 1, glm::value_ptr(fill));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_fill_colour"), 1, glm::value_ptr(appearance_.fill.colour));
-  gl::Uniform3fv(gl::GetUniformLocation(program_, "u_mouth_mm"), 1, glm::value_ptr(mouth_mm_));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_key_dir"), 1, glm::value_ptr(key));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_key_colour"), 1, glm::value_ptr(appearance_.key.colour));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_fill_dir"), 1, glm::value_ptr(fill));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_fill_colour"), 1, glm::value_ptr(appearance_.fill.colour));
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_mouth_mm"), 1, glm::value_ptr(mouth_mm_));
   // Cutaway: the clip plane removes the near half; the inside is lit as it is seen, not darkened.
-  const bool cut = camera.clip_plane_mm.has_value();
   if (cut) gl::Enable(GL_CLIP_DISTANCE0); else gl::Disable(GL_CLIP_DISTANCE0);
   const glm::vec4 plane = cut ? *camera.clip_plane_mm : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  gl::Uniform4fv(gl::GetUniformLocation(program_, "u_clip_plane"), 1, glm::value_ptr(plane));
-  gl::Uniform1f(gl::GetUniformLocation(program_, "u_occlusion"), cut ? 0.0f : 1.0f);
-  gl::Uniform1f(gl::GetUniformLocation(program_, "u_section"), cut ? 1.0f : 0.0f);
+  gl::Uniform4fv(gl::GetUniformLocation(program, "u_clip_plane"), 1, glm::value_ptr(plane));
+  gl::Uniform1f(gl::GetUniformLocation(program, "u_occlusion"), cut ? 0.0f : 1.0f);
+  gl::Uniform1f(gl::GetUniformLocation(program, "u_section"), cut ? 1.0f : 0.0f);
 
   gl::BindVertexArray(vao_);
   gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);

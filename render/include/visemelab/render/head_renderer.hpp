@@ -44,7 +44,7 @@ class HeadRenderer {
   glm::vec3 mouth_mm_{0.0f};
   std::size_t vertex_count_ = 0;
   std::size_t index_count_ = 0;
-  std::uint32_t program_ = 0, vao_ = 0, position_vbo_ = 0, normal_vbo_ = 0, material_vbo_ = 0, ebo_ = 0;
+  std::uint32_t program_ = 0, section_program_ = 0, vao_ = 0, position_vbo_ = 0, normal_vbo_ = 0, material_vbo_ = 0, ebo_ = 0;
 };
 
 }  // namespace vl::render
