@@ -22,8 +22,13 @@ target_link_libraries(vl_alignment
 vl_add_test(NAME alignment_test
   SOURCES src/recording_test.cpp src/mfcc_test.cpp src/dtw_test.cpp src/aligner_test.cpp src/alignment_output_test.cpp
   LIBS vl_alignment vl_test_support PkgConfig::SNDFILE)
-# Festival (Debian festival + festvox-kallpc16k) speaks list words at three rates with its own
-# segment times; the aligner must find those boundaries (median and 90th-percentile bounds).
+# Test support: Festival (Debian festival + festvox-kallpc16k) as a talker whose segment times
+# are exact, for the tests here and the stimulus generator's timing test.
+add_library(vl_alignment_testing STATIC testing/src/festival.cpp)
+target_include_directories(vl_alignment_testing PUBLIC testing/include)
+target_link_libraries(vl_alignment_testing PUBLIC vl_common vl_synthesis)
+# Festival speaks list words at three rates with its own segment times; the aligner must find
+# those boundaries (median and 90th-percentile bounds).
 vl_add_test(NAME alignment_festival_test TIMEOUT 600
-  SOURCES src/festival_accuracy_test.cpp src/festival_phones.cpp
-  LIBS vl_alignment vl_test_support)
+  SOURCES src/festival_accuracy_test.cpp
+  LIBS vl_alignment vl_alignment_testing vl_test_support)

@@ -25,6 +25,9 @@ struct Options {
   bool frames = false;
   bool allow_missing = false;
   bool copy = false;
+  std::string timing_from;
+  bool audio_from = false;
+  double timing_min_confidence = 0.4;
   std::string output;
 };
 
@@ -39,16 +42,29 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_flag("--frames", o->frames, "Synthetic: keep every frame as PNG too");
   cmd.add_flag("--allow-missing", o->allow_missing, "Video: build the set without words that have no recording");
   cmd.add_flag("--copy", o->copy, "Video: copy the recordings into the set instead of referencing them");
+  cmd.add_option("--timing-from", o->timing_from,
+                 "Synthetic: time each clip to the natural set's recording of the word (a set built with "
+                 "--talker NAME=video:DIR): its aligned phoneme durations and its length");
+  cmd.add_flag("--audio-from", o->audio_from,
+               "Synthetic, with --timing-from: the clip's sound is that recording's (else silence)");
+  cmd.add_option("--timing-min-confidence", o->timing_min_confidence,
+                 "Synthetic, with --timing-from: refuse alignments whose confidence is below this (0-1)")
+      ->capture_default_str();
   cmd.add_option("-o,--output", o->output, "Stimulus-set folder (manifest.csv and one subfolder per word)")->required();
   cmd.footer(
       "Examples:\n"
       "  visemelab stimuli --words wordlists/test_words.txt --talker baseline=synthetic:data/parameter_sets/baseline.json -o stim/baseline\n"
       "  visemelab stimuli --words wordlists/test_words.txt --talker natural=video:/lab/recordings -o stim/natural\n"
+      "  visemelab stimuli --words wordlists/test_words.txt --talker timed=synthetic:data/parameter_sets/baseline.json \\\n"
+      "      --timing-from stim/natural --audio-from -o stim/timed     # the natural talker's durations and sound\n"
       "Running the same command again renders only clips whose inputs changed; an interrupted run resumes.");
   return [o] {
     const std::vector<std::string> words = vl::load_word_lists(o->word_files);
     const vl::TalkerSpec talker = vl::cli::parse_talker(o->talker);
     if (talker.kind == vl::TalkerKind::Video) {
+      if (!o->timing_from.empty() || o->audio_from)
+        throw vl::OptionError(o->audio_from ? "--audio-from" : "--timing-from",
+                              "is for a synthetic talker; '" + talker.name + "' is a video talker");
       vl::VideoSetOptions vo;
       vo.allow_missing = o->allow_missing;
       vo.copy = o->copy;
@@ -68,12 +84,22 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.view = o->view;
     so.workers = o->workers;
     so.write_frames = o->frames;
-    vl::cli::validated(so, {{"width_px", "--size"}, {"height_px", "--size"}, {"fps", "--fps"}, {"view", "--view"},
-                            {"workers", "--workers"}});
-    auto r = vl::build_synthetic_set(words, talker, so, o->output);
+    so.timing_from = o->timing_from;
+    so.audio_from_recording = o->audio_from;
+    so.timing_min_confidence = o->timing_min_confidence;
+    const vl::cli::FieldFlags flags = {{"width_px", "--size"},        {"height_px", "--size"},
+                                       {"fps", "--fps"},              {"view", "--view"},
+                                       {"workers", "--workers"},      {"audio_from_recording", "--audio-from"},
+                                       {"timing_from", "--timing-from"},
+                                       {"timing_min_confidence", "--timing-min-confidence"}};
+    vl::cli::validated(so, flags);
+    auto r = vl::cli::with_flags(flags, [&] { return vl::build_synthetic_set(words, talker, so, o->output); });
     std::cerr << "stimuli: " << talker.name << ": " << r.rendered << " rendered (" << r.frames << " frames), "
               << r.reused << " unchanged; wall " << vl::format_duration(r.wall_s) << " for "
-              << vl::format_duration(r.clips_duration_s) << " of clips -> " << o->output << "/manifest.csv\n";
+              << vl::format_duration(r.clips_duration_s) << " of clips";
+    if (!so.timing_from.empty())
+      std::cerr << "; timed from " << so.timing_from.string() << " (aligning " << vl::format_duration(r.timing_wall_s) << ")";
+    std::cerr << " -> " << o->output << "/manifest.csv\n";
     return 0;
   };
 }

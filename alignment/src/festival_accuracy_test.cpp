@@ -3,7 +3,7 @@
 // saving each wave and its own segment times. The aligner, given only the wave and the word,
 // must find Festival's boundaries: median error at most 20 ms, 90th percentile at most 40 ms,
 // at every rate. Only words whose Festival phones equal the lexicon pronunciation after the
-// phone mapping (festival_phones.hpp) are compared, boundary for boundary; the others are
+// phone mapping (alignment/testing: festival.hpp) are compared, boundary for boundary; the others are
 // counted and printed. Skipped when festival or its voice is not installed.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "festival_phones.hpp"
+#include "visemelab/alignment/testing/festival.hpp"
 #include "visemelab/alignment/aligner.hpp"
 #include "visemelab/test/temp_dir.hpp"
 #include "visemelab/wordlists/word_list.hpp"

@@ -11,7 +11,7 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
   for (const Segment& s : m.segments) {
     segments.push_back({{"phoneme", std::string(arpabet(s.phoneme))}, {"start_s", s.start_s}, {"end_s", s.end_s}});
   }
-  return {
+  nlohmann::ordered_json doc = {
       {"format", kClipFormat},
       {"word", m.word},
       {"segments", segments},
@@ -37,6 +37,15 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
       {"renderer", m.renderer},
       {"software_version", m.software_version},
   };
+  // Only timed clips carry the key, so every other clip.json is byte for byte as before.
+  if (m.timing) {
+    const ClipTiming& t = *m.timing;
+    doc["timing"] = {{"natural_set", t.natural_set},           {"talker", t.talker},
+                     {"recording", t.recording},               {"recording_sha256", t.recording_sha256},
+                     {"alignment", t.alignment},               {"alignment_sha256", t.alignment_sha256},
+                     {"confidence", t.confidence}};
+  }
+  return doc;
 }
 
 ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
@@ -82,6 +91,13 @@ ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
     m.audio_codec = field("audio_codec").get<std::string>();
     m.renderer = field("renderer").get<std::string>();
     m.software_version = field("software_version").get<std::string>();
+    if (doc.contains("timing")) {
+      const auto& t = doc.at("timing");
+      m.timing = ClipTiming{t.at("natural_set").get<std::string>(),   t.at("talker").get<std::string>(),
+                            t.at("recording").get<std::string>(),     t.at("recording_sha256").get<std::string>(),
+                            t.at("alignment").get<std::string>(),     t.at("alignment_sha256").get<std::string>(),
+                            t.at("confidence").get<double>()};
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("mistyped field: ") + e.what());
   }

@@ -90,8 +90,13 @@ std::vector<double> ClipRenderer::neutral_values() const {
   return values;
 }
 
-Tracks ClipRenderer::tracks(const Segments& segments) const {
-  const std::vector<double> times = frame_times(segments.back().end_s, impl_->settings.fps);
+Tracks ClipRenderer::tracks(const Segments& segments, std::optional<std::size_t> frames) const {
+  std::vector<double> times;
+  if (frames) {
+    for (std::size_t k = 0; k < *frames; ++k) times.push_back(static_cast<double>(k) / impl_->settings.fps);
+  } else {
+    times = frame_times(segments.back().end_s, impl_->settings.fps);
+  }
   return impl_->model->evaluate(impl_->set, segments, times);
 }
 
@@ -124,6 +129,7 @@ std::string check_request(const ClipRequest& request) {
   if (request.speech.samples.empty() || request.speech.sample_rate_hz <= 0) {
     throw InputError(source, "no audio to go with the segments");
   }
+  if (request.frames && *request.frames == 0) throw InputError(source, "a clip needs at least one frame");
   return source;
 }
 
@@ -208,6 +214,7 @@ ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& reque
   meta.frames_written = m.settings.write_frames;
   meta.renderer = m.context.description();
   meta.software_version = software_version();
+  meta.timing = request.timing;
   return meta;
 }
 
@@ -217,7 +224,7 @@ ClipResult ClipRenderer::render(const ClipRequest& request, const std::filesyste
   const Stopwatch watch;
   Impl& m = *impl_;
   check_request(request);
-  const Tracks tracks = this->tracks(request.segments);  // everything the frames show, computed first
+  const Tracks tracks = this->tracks(request.segments, request.frames);  // everything the frames show, computed first
 
   std::filesystem::create_directories(folder);
   // A stale clip.json would vouch for files about to be replaced: remove it first.

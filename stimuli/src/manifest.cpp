@@ -42,6 +42,12 @@ const std::vector<std::string>& StimulusManifest::columns() {
   return kColumns;
 }
 
+const std::vector<std::string>& StimulusManifest::timing_columns() {
+  static const std::vector<std::string> kColumns = {"timing_set", "timing_talker", "timing_recording_sha256",
+                                                    "timing_alignment_sha256"};
+  return kColumns;
+}
+
 StimulusManifest::StimulusManifest(std::filesystem::path folder) : folder_(std::move(folder)) {}
 
 void StimulusManifest::check_entry(const ManifestEntry& e, const std::string& where) const {
@@ -58,6 +64,16 @@ void StimulusManifest::check_entry(const ManifestEntry& e, const std::string& wh
   if (!(e.duration_s > 0.0) || !std::isfinite(e.duration_s)) fail("column 'duration_s': must be > 0");
   if (e.frames <= 0) fail("column 'frames': must be > 0");
   if (!(e.fps > 0.0) || !std::isfinite(e.fps)) fail("column 'fps': must be > 0");
+  const bool any_timing = !e.timing_set.empty() || !e.timing_talker.empty() || !e.timing_recording_sha256.empty() ||
+                          !e.timing_alignment_sha256.empty();
+  if (any_timing) {
+    if (e.timing_talker.empty() || e.timing_set.empty())
+      fail("columns 'timing_set', 'timing_talker': both must be given for a timed clip, or all timing columns empty");
+    if (!is_sha256_hex(e.timing_recording_sha256))
+      fail("column 'timing_recording_sha256': '" + e.timing_recording_sha256 + "' is not 64 lower-case hex digits");
+    if (!is_sha256_hex(e.timing_alignment_sha256))
+      fail("column 'timing_alignment_sha256': '" + e.timing_alignment_sha256 + "' is not 64 lower-case hex digits");
+  }
 }
 
 StimulusManifest StimulusManifest::load(const std::filesystem::path& path) {
@@ -68,7 +84,10 @@ StimulusManifest StimulusManifest::load(const std::filesystem::path& path) {
   const std::string text = read_file(file);
   m.sha256_ = sha256_hex(text);
   CsvTable t = parse_csv(text, file.string());
-  t.require_exact_header(columns());
+  std::vector<std::string> with_timing = columns();
+  with_timing.insert(with_timing.end(), timing_columns().begin(), timing_columns().end());
+  const bool has_timing = t.header == with_timing;
+  if (!has_timing) t.require_exact_header(columns());
   for (const CsvRow& row : t.rows) {
     ManifestEntry e;
     e.word = t.text(row, "word");
@@ -82,6 +101,12 @@ StimulusManifest StimulusManifest::load(const std::filesystem::path& path) {
     e.parameter_set = t.text(row, "parameter_set");
     e.parameter_set_sha256 = t.text(row, "parameter_set_sha256");
     e.software_version = t.text(row, "software_version");
+    if (has_timing) {
+      e.timing_set = t.text(row, "timing_set");
+      e.timing_talker = t.text(row, "timing_talker");
+      e.timing_recording_sha256 = t.text(row, "timing_recording_sha256");
+      e.timing_alignment_sha256 = t.text(row, "timing_alignment_sha256");
+    }
     const std::string where = SourceLocation{file.string(), row.line}.to_string();
     m.check_entry(e, where);
     if (m.find(e.word, e.talker))
@@ -111,13 +136,24 @@ void StimulusManifest::save() const {
   std::sort(sorted.begin(), sorted.end(), [](const ManifestEntry* a, const ManifestEntry* b) {
     return std::tie(a->talker, a->word) < std::tie(b->talker, b->word);
   });
+  // The timing columns only in a set with a timed clip: every other set is written byte for
+  // byte as before they existed (its hash, recorded by sessions, does not change).
+  const bool timing = std::any_of(entries_.begin(), entries_.end(), [](const ManifestEntry& e) { return e.timed(); });
   std::ostringstream out;
   CsvWriter w(out);
-  w.row(columns());
-  for (const ManifestEntry* e : sorted)
-    w.row({e->word, e->talker, e->clip.generic_string(), e->audio.generic_string(), e->sha256,
-           format_number(e->duration_s), std::to_string(e->frames), format_number(e->fps),
-           e->parameter_set, e->parameter_set_sha256, e->software_version});
+  std::vector<std::string> header = columns();
+  if (timing) header.insert(header.end(), timing_columns().begin(), timing_columns().end());
+  w.row(header);
+  for (const ManifestEntry* e : sorted) {
+    std::vector<std::string> fields = {e->word, e->talker, e->clip.generic_string(), e->audio.generic_string(),
+                                       e->sha256, format_number(e->duration_s), std::to_string(e->frames),
+                                       format_number(e->fps), e->parameter_set, e->parameter_set_sha256,
+                                       e->software_version};
+    if (timing)
+      fields.insert(fields.end(), {e->timing_set.generic_string(), e->timing_talker, e->timing_recording_sha256,
+                                   e->timing_alignment_sha256});
+    w.row(fields);
+  }
   std::filesystem::create_directories(folder_);
   const std::string text = out.str();
   write_file_atomically(manifest_path(), text);
@@ -146,6 +182,29 @@ std::filesystem::path StimulusManifest::audio_path(const ManifestEntry& e) const
 
 namespace {
 
+std::string row_name(const ManifestEntry& e) { return "row for '" + e.word + "', talker '" + e.talker + "'"; }
+
+// A timed clip: its alignment file must still be the one it was timed with, and the natural
+// talker's clip of the word, when one of the sets holds it, must be the recording that timed it.
+void verify_timing(std::span<const StimulusManifest> sets, const StimulusManifest& m, const ManifestEntry& e,
+                   std::vector<ManifestProblem>& problems) {
+  const auto alignment = m.timing_alignment_path(e);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(alignment, ec)) {
+    problems.push_back({alignment, "missing (the alignment that timed the " + row_name(e) + ")"});
+  } else if (const std::string actual = sha256_file(alignment); actual != e.timing_alignment_sha256) {
+    problems.push_back({alignment, "sha256 is " + actual + ", manifest column 'timing_alignment_sha256' says " +
+                                       e.timing_alignment_sha256 + " (" + row_name(e) + ")"});
+  }
+  const auto natural = find_stimulus(sets, e.word, e.timing_talker);
+  if (natural && natural->entry->sha256 != e.timing_recording_sha256)
+    problems.push_back({m.clip_path(e), "timed from a different recording than the natural talker's clip: column "
+                                        "'timing_recording_sha256' is " + e.timing_recording_sha256 + ", but " +
+                                        natural->set->manifest_path().string() + " gives '" + e.word + "', talker '" +
+                                        e.timing_talker + "' sha256 " + natural->entry->sha256 +
+                                        " (the recording changed after the clip was timed from it: rebuild the synthetic set timed from this natural set)"});
+}
+
 void verify_entry(const StimulusManifest& m, const ManifestEntry& e, std::vector<ManifestProblem>& problems) {
   const auto clip = m.clip_path(e);
   std::error_code ec;
@@ -173,7 +232,10 @@ void verify_entry(const StimulusManifest& m, const ManifestEntry& e, std::vector
 
 std::vector<ManifestProblem> StimulusManifest::verify() const {
   std::vector<ManifestProblem> problems;
-  for (const auto& e : entries_) verify_entry(*this, e, problems);
+  for (const auto& e : entries_) {
+    verify_entry(*this, e, problems);
+    if (e.timed()) verify_timing(std::span<const StimulusManifest>(this, 1), *this, e, problems);
+  }
   return problems;
 }
 
@@ -207,6 +269,7 @@ std::vector<ManifestProblem> verify_stimuli(std::span<const StimulusManifest> se
     if (std::find(checked.begin(), checked.end(), found->entry) != checked.end()) continue;
     checked.push_back(found->entry);
     verify_entry(*found->set, *found->entry, problems);
+    if (found->entry->timed()) verify_timing(sets, *found->set, *found->entry, problems);
   }
   return problems;
 }

@@ -95,6 +95,48 @@ TEST_F(ManifestFixture, VerificationNamesTamperedAndMissingFiles) {
   EXPECT_NE(gone[0].problem.find("missing"), std::string::npos);
 }
 
+TEST_F(ManifestFixture, TimingColumnsOnlyInASetWithATimedClipAndRefusedHalfFilled) {
+  StimulusManifest m(dir);
+  m.add(entry("dip", "baseline"));
+  ManifestEntry timed = entry("bin", "baseline");
+  timed.timing_set = "../natural";
+  timed.timing_talker = "natural";
+  timed.timing_recording_sha256 = std::string(64, 'b');
+  timed.timing_alignment_sha256 = std::string(64, 'c');
+  m.add(timed);
+  m.save();
+  const std::string text = read_file(dir / "manifest.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version,"
+            "timing_set,timing_talker,timing_recording_sha256,timing_alignment_sha256");
+  const StimulusManifest back = StimulusManifest::load(dir);
+  const ManifestEntry* e = back.find("bin", "baseline");
+  ASSERT_NE(e, nullptr);
+  EXPECT_TRUE(e->timed());
+  EXPECT_EQ(e->timing_set, std::filesystem::path("../natural"));
+  EXPECT_EQ(e->timing_recording_sha256, std::string(64, 'b'));
+  EXPECT_EQ(e->timing_alignment_sha256, std::string(64, 'c'));
+  EXPECT_FALSE(back.find("dip", "baseline")->timed());
+  EXPECT_EQ(back.timing_alignment_path(*e), dir / "bin" / "timing.csv");
+  // Its alignment file is missing: verify() says so.
+  const auto problems = back.verify();
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].file, dir / "bin" / "timing.csv");
+
+  // Half a timing record is refused, naming the column.
+  timed.timing_alignment_sha256 = "";
+  StimulusManifest half(dir);
+  EXPECT_THROW(half.add(timed), InputError);
+  timed.timing_alignment_sha256 = std::string(64, 'c');
+  timed.timing_talker = "";
+  try {
+    half.add(timed);
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("columns 'timing_set', 'timing_talker'"), std::string::npos) << err.what();
+  }
+}
+
 TEST_F(ManifestFixture, BadManifestsAreRefusedWithFileAndLine) {
   write("manifest.csv", "word,talker,clip\nbin,baseline,bin/clip.mp4\n");
   EXPECT_THROW(StimulusManifest::load(dir), InputError);

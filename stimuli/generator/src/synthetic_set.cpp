@@ -1,8 +1,12 @@
 #include "visemelab/stimuli/synthetic_set.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
+#include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/progress.hpp"
@@ -13,6 +17,7 @@
 #include "visemelab/render/clip_renderer.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/stimuli/manifest.hpp"
+#include "visemelab/stimuli/natural_timing.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
 
 namespace vl {
@@ -30,7 +35,8 @@ render::ClipSettings clip_settings(const SyntheticSetOptions& o) {
   return s;
 }
 
-ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker, const std::string& word) {
+ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker, const std::string& word,
+                        const fs::path& out_dir) {
   ManifestEntry e;
   e.word = word;
   e.talker = talker;
@@ -43,12 +49,44 @@ ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker
   e.parameter_set = m.parameter_set;
   e.parameter_set_sha256 = m.parameter_set_sha256;
   e.software_version = m.software_version;
+  if (m.timing) {
+    e.timing_set = fs::absolute(m.timing->natural_set).lexically_normal().lexically_relative(
+        fs::absolute(out_dir).lexically_normal());
+    e.timing_talker = m.timing->talker;
+    e.timing_recording_sha256 = m.timing->recording_sha256;
+    e.timing_alignment_sha256 = m.timing->alignment_sha256;
+  }
   return e;
+}
+
+// What clip.json says of a clip timed to `w` (the alignment is written beside it as timing.csv).
+render::ClipTiming clip_timing(const NaturalTiming& t, const WordTiming& w) {
+  return {t.set_folder.string(), t.talker, w.recording.string(), w.recording_sha256,
+          std::string(StimulusManifest::kTimingFileName), w.alignment_sha256, w.confidence};
+}
+
+// A clip timed to a recording: as many frames as the recording has at the set's fps
+// (round(duration x fps), frame k at k / fps), its sound the recording's or silence.
+render::ClipRequest timed_request(const std::string& word, const NaturalTiming& t, const WordTiming& w,
+                                  double fps, bool with_audio) {
+  render::ClipRequest req;
+  req.word = word;
+  req.segments = w.segments;
+  req.speech = render::silent_speech(word, w.segments);
+  req.audio_source = "silence";
+  if (with_audio) {
+    req.speech.samples = w.audio;
+    req.audio_source = "recording";
+  }
+  req.frames = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(w.segments.back().end_s * fps)));
+  req.timing = clip_timing(t, w);
+  return req;
 }
 
 // An existing clip can be kept when everything that went into it is unchanged and the video
 // on disk is still the one it describes.
 bool reusable(const fs::path& folder, const std::string& word, const ParameterSet& set, const render::ClipSettings& s,
+              const std::optional<render::ClipTiming>& timing, const std::string& audio_source,
               render::ClipMetadata& out) {
   const fs::path json = folder / "clip.json";
   if (!fs::exists(json) || !fs::exists(folder / "clip.mp4") || !fs::exists(folder / "speech.wav")) return false;
@@ -60,7 +98,10 @@ bool reusable(const fs::path& folder, const std::string& word, const ParameterSe
   return out.word == word && out.parameter_set_sha256 == set.sha256() && out.fps == s.fps &&
          out.width_px == s.width_px && out.height_px == s.height_px && out.view == render::view_name(s.view) &&
          out.coarticulation_model == s.model && out.software_version == software_version() &&
-         (out.frames_written || !s.write_frames) && sha256_file(folder / "clip.mp4") == out.clip_sha256;
+         (out.frames_written || !s.write_frames) && out.timing == timing &&
+         (!timing || out.audio_source == audio_source) && sha256_file(folder / "clip.mp4") == out.clip_sha256 &&
+         (!timing || (fs::exists(folder / StimulusManifest::kTimingFileName) &&
+                      sha256_file(folder / StimulusManifest::kTimingFileName) == timing->alignment_sha256));
 }
 
 }  // namespace
@@ -74,6 +115,10 @@ void SyntheticSetOptions::validate() const {
   if (!(fps > 0 && fps <= 240)) throw OptionError("fps", "must be in (0, 240], got " + std::to_string(fps));
   render::view_from_name(view);
   if (workers < 1 || workers > 16) throw OptionError("workers", "must be 1 to 16, got " + std::to_string(workers));
+  if (audio_from_recording && timing_from.empty())
+    throw OptionError("audio_from_recording", "needs timing_from: the sound is that of the recording a clip is timed to");
+  if (!(timing_min_confidence >= 0.0 && timing_min_confidence <= 1.0))
+    throw OptionError("timing_min_confidence", "must be in [0, 1], got " + std::to_string(timing_min_confidence));
 }
 
 SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
@@ -86,6 +131,17 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
   const ParameterSet set = ParameterSet::load(talker.source);
   const render::ClipSettings settings = clip_settings(options);
   const Lexicon& lexicon = Lexicon::bundled();
+  // The natural talker's timing, every word checked before anything is written.
+  std::optional<NaturalTiming> timing;
+  if (!options.timing_from.empty()) {
+    NaturalTimingOptions to;
+    to.min_confidence = options.timing_min_confidence;
+    to.with_audio = options.audio_from_recording;
+    to.workers = options.workers;
+    timing = load_natural_timing(words, options.timing_from, to);
+  }
+  const double timing_wall_s = watch.elapsed_s();
+  const std::string timed_audio = options.audio_from_recording ? "recording" : "silence";
 
   StimulusManifest manifest = fs::exists(out_dir / StimulusManifest::kFileName) ? StimulusManifest::load(out_dir)
                                                                                : StimulusManifest(out_dir);
@@ -99,8 +155,10 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
   std::vector<std::string> todo;
   for (const auto& w : words) {
     render::ClipMetadata m;
-    if (reusable(out_dir / w, w, set, settings, m)) {
-      current.add(entry_for(m, talker.name, w));
+    const std::optional<render::ClipTiming> expected =
+        timing ? std::optional(clip_timing(*timing, timing->at(w))) : std::nullopt;
+    if (reusable(out_dir / w, w, set, settings, expected, timed_audio, m)) {
+      current.add(entry_for(m, talker.name, w, out_dir));
       ++report.reused;
       report.clips_duration_s += m.duration_s;
     } else {
@@ -121,13 +179,21 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
       render::ClipRenderer renderer(set, settings);
       while (const auto i = next()) {
         const std::string& word = todo[*i];
-        Speech speech = synthesize_word(word, &lexicon);
-        render::ClipRequest req{word, to_segments(speech), speech, "espeak-ng"};
+        render::ClipRequest req;
+        if (timing) {
+          const WordTiming& w = timing->at(word);
+          req = timed_request(word, *timing, w, options.fps, options.audio_from_recording);
+          fs::create_directories(out_dir / word);
+          write_file_atomically(out_dir / word / StimulusManifest::kTimingFileName, w.alignment_csv);
+        } else {
+          Speech speech = synthesize_word(word, &lexicon);
+          req = render::ClipRequest{word, to_segments(speech), speech, "espeak-ng"};
+        }
         render::ClipResult r = renderer.render(req, out_dir / word);
         render::ClipMetadata m = render::read_clip_metadata(out_dir / word / "clip.json");
         {
           std::lock_guard lock(mutex);
-          current.add(entry_for(m, talker.name, word));
+          current.add(entry_for(m, talker.name, word, out_dir));
           current.save();
           ++report.rendered;
           report.frames += r.frames;
@@ -139,6 +205,7 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
   }
   progress.finish();
   report.wall_s = watch.elapsed_s();
+  report.timing_wall_s = timing_wall_s;
   return report;
 }
 

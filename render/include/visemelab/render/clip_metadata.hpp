@@ -7,6 +7,7 @@
 #pragma once
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,19 @@
 namespace vl::render {
 
 inline constexpr const char* kClipFormat = "visemelab.clip.v1";
+
+/// Where a clip's timing came from when it was timed to a natural recording (`stimuli
+/// --timing-from`, docs/formats.md §5 "timing"): the natural set, the recording and the alignment.
+struct ClipTiming {
+  std::string natural_set;        ///< the natural stimulus set's folder, as given
+  std::string talker;             ///< the natural talker's name in that set's manifest
+  std::string recording;          ///< the recording the clip was timed from (the natural clip file)
+  std::string recording_sha256;   ///< of that file (= the natural manifest's sha256)
+  std::string alignment;          ///< the alignment file in the clip folder ("timing.csv")
+  std::string alignment_sha256;   ///< of that file
+  double confidence = 0.0;        ///< the alignment's word confidence, in [0, 1]
+  bool operator==(const ClipTiming&) const = default;
+};
 
 struct ClipMetadata {
   std::string word;
@@ -29,7 +43,7 @@ struct ClipMetadata {
   double duration_s = 0.0;
   int width_px = 0, height_px = 0;
   std::string view;                  ///< "front", "three-quarter", "side"
-  std::string audio_source;          ///< "espeak-ng" or "silence"
+  std::string audio_source;          ///< "espeak-ng", "silence" or "recording"
   int audio_sample_rate_hz = 0;
   std::string speech_sha256;         ///< of speech.wav
   std::string clip_sha256;           ///< of clip.mp4 (empty if no video was written)
@@ -38,6 +52,7 @@ struct ClipMetadata {
   bool frames_written = true;        ///< frames/NNNNN.png present
   std::string renderer;              ///< GL_RENDERER; GL_VERSION
   std::string software_version;
+  std::optional<ClipTiming> timing;  ///< only for a clip timed to a natural recording
 };
 
 nlohmann::ordered_json to_json(const ClipMetadata& m);

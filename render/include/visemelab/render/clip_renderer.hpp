@@ -30,6 +30,7 @@
 #include "visemelab/render/camera.hpp"
 #include "visemelab/render/image.hpp"
 #include "visemelab/media/video_writer.hpp"
+#include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/synthesis/parameter_set.hpp"
 #include "visemelab/synthesis/segments.hpp"
@@ -54,7 +55,12 @@ struct ClipRequest {
   std::string word;
   Segments segments;                     ///< contiguous, from 0 s; the clip lasts until the last end
   Speech speech;                         ///< its samples become speech.wav and the MP4's audio
-  std::string audio_source = "espeak-ng";  ///< recorded in clip.json ("espeak-ng", "silence")
+  std::string audio_source = "espeak-ng";  ///< recorded in clip.json ("espeak-ng", "silence", "recording")
+  /// Frames to draw, frame k at k / fps. Default frame_times(): up to and including the last
+  /// end. A clip timed to a recording takes the recording's round(duration x fps) instead, so
+  /// that both clips have as many frames (docs/formats.md §5).
+  std::optional<std::size_t> frames = std::nullopt;
+  std::optional<ClipTiming> timing = std::nullopt;  ///< recorded in clip.json when the clip is timed to a recording
 };
 
 struct ClipResult {
@@ -75,8 +81,9 @@ class ClipRenderer {
   /// Renders and writes the clip folder (see above). Throws InputError for bad segments.
   ClipResult render(const ClipRequest& request, const std::filesystem::path& folder);
 
-  /// The tracks the clip shows: the model at frame_times(duration, fps).
-  Tracks tracks(const Segments& segments) const;
+  /// The tracks the clip shows: the model at frame_times(duration, fps), or at k / fps for
+  /// k < frames when a frame count is given.
+  Tracks tracks(const Segments& segments, std::optional<std::size_t> frames = std::nullopt) const;
   /// One picture of the head at the given parameter values (set order).
   Image draw(std::span<const double> values);
   /// One picture at time t of the utterance (the model evaluated at t).

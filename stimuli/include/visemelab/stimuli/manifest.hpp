@@ -5,6 +5,8 @@
 // a session needs exists and still has the SHA-256 the manifest recorded (the runner's preflight, docs/formats.md §7).
 // Columns, exactly and in this order (docs/formats.md §6.1):
 //   word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version
+// and, in a set holding a clip timed to a natural recording (`stimuli --timing-from`), four more:
+//   timing_set,timing_talker,timing_recording_sha256,timing_alignment_sha256
 // `clip` and `audio` are relative to the manifest's folder (`audio` may be empty when the
 // clip's own audio stream is the feedback sound); `sha256` is that of the clip file.
 //
@@ -38,6 +40,12 @@ struct ManifestEntry {
   std::string parameter_set;           ///< name or file of the parameter set ("" for natural video)
   std::string parameter_set_sha256;    ///< "" for natural video
   std::string software_version;        ///< of the program that made the row
+  // A clip timed to a natural recording (all four set, or all four empty):
+  std::filesystem::path timing_set{};  ///< the natural set's folder, relative to the manifest's folder
+  std::string timing_talker{};         ///< the natural talker whose recording of the word timed the clip
+  std::string timing_recording_sha256{};  ///< of that recording (the natural row's sha256 when timed)
+  std::string timing_alignment_sha256{};  ///< of the alignment beside the clip (timing_alignment_path)
+  bool timed() const { return !timing_talker.empty(); }
 };
 
 /// A problem found by verification; always names the file concerned.
@@ -51,8 +59,11 @@ class StimulusManifest {
  public:
   /// The file name inside a stimulus-set folder.
   static constexpr std::string_view kFileName = "manifest.csv";
-  /// The pinned column order.
+  /// The pinned column order; timing_columns() follow them in a set with a timed clip.
   static const std::vector<std::string>& columns();
+  static const std::vector<std::string>& timing_columns();
+  /// The alignment file of a timed clip: "timing.csv" beside the clip.
+  static constexpr std::string_view kTimingFileName = "timing.csv";
 
   /// An empty manifest for a set in `folder` (nothing is read or written yet).
   explicit StimulusManifest(std::filesystem::path folder);
@@ -79,6 +90,10 @@ class StimulusManifest {
   std::filesystem::path clip_path(const ManifestEntry& e) const { return folder_ / e.clip; }
   /// folder()/audio, or an empty path when the row has no separate audio file.
   std::filesystem::path audio_path(const ManifestEntry& e) const;
+  /// The alignment a timed clip was timed with: timing.csv beside the clip.
+  std::filesystem::path timing_alignment_path(const ManifestEntry& e) const {
+    return clip_path(e).parent_path() / kTimingFileName;
+  }
   /// SHA-256 of manifest.csv as loaded ("" for a manifest built in memory and not yet saved).
   const std::string& sha256() const { return sha256_; }
 
@@ -108,7 +123,10 @@ std::optional<ResolvedStimulus> find_stimulus(std::span<const StimulusManifest> 
                                               std::string_view word, std::string_view talker);
 
 /// Preflight over several sets: every needed (word, talker) must be in some set, and its clip
-/// must exist and match its hash. Empty result = ready to run.
+/// must exist and match its hash. A clip timed to a natural recording must also still have its
+/// alignment (timing.csv hashing to timing_alignment_sha256), and when one of the sets holds
+/// (word, timing_talker), that row's sha256 must equal timing_recording_sha256: the natural
+/// clip shown beside the synthetic one is the recording that timed it. Empty result = ready.
 std::vector<ManifestProblem> verify_stimuli(std::span<const StimulusManifest> sets,
                                             std::span<const std::pair<std::string, std::string>> needed);
 

@@ -9,6 +9,14 @@
 // Rows of other talkers in an existing manifest are kept; rows of this talker for words no
 // longer in the list are dropped (their folders stay on disk).
 //
+// Timed to the natural talker (timing_from, natural_timing.hpp): each clip takes the segments
+// aligned from the natural set's recording of the same word instead of espeak-ng's, lasts as
+// long as that recording (round(duration x fps) frames, frame k at k / fps) and is silent, or,
+// with audio_from_recording, carries that recording's sound. The alignment is kept beside the
+// clip as DIR/<word>/timing.csv; clip.json ("timing") and the manifest (timing_* columns)
+// record the natural set, the recording's SHA-256 and the alignment's (docs/formats.md §5, §6.1).
+// Every word is aligned and checked before anything is written.
+//
 // Both cores: `workers` threads, each with its own offscreen GL context and ClipRenderer, take
 // words from a shared counter (espeak-ng calls are serialised inside vl_speech).
 //
@@ -32,9 +40,13 @@ struct SyntheticSetOptions {
   int workers = 2;             ///< render threads (one GL context each)
   bool write_frames = false;   ///< also keep DIR/<word>/frames/*.png (slow: PNG encoding)
   bool quiet = false;          ///< no progress on stderr
+  std::filesystem::path timing_from;   ///< a natural stimulus set: time each clip to its recording
+  bool audio_from_recording = false;   ///< with timing_from: the clip's sound is that recording's
+  double timing_min_confidence = 0.4;  ///< with timing_from: alignments below are refused
 
   /// Throws OptionError naming the field: sides even and within [16, 4096] (H.264 with
-  /// yuv420p), fps in (0, 240], a known view, workers 1 to 16.
+  /// yuv420p), fps in (0, 240], a known view, workers 1 to 16, audio_from_recording only with
+  /// timing_from, timing_min_confidence in [0, 1].
   void validate() const;
 };
 
@@ -44,10 +56,13 @@ struct SyntheticSetReport {
   std::size_t frames = 0;          ///< frames of the clips rendered in this run
   double clips_duration_s = 0.0;   ///< total duration of all clips of the set
   double wall_s = 0.0;             ///< wall time of this run
+  double timing_wall_s = 0.0;      ///< of which reading and aligning the natural recordings
 };
 
 /// Throws OptionError for a bad option or talker field, InputError naming the parameter-set file
 /// or a word that cannot be synthesised; clips finished before the error stay in the manifest.
+/// With timing_from, every problem of the natural set (load_natural_timing) is found first and
+/// nothing is written.
 /// `talker` must be synthetic (std::invalid_argument otherwise).
 SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, const TalkerSpec& talker,
                                        const SyntheticSetOptions& options, const std::filesystem::path& out_dir);

@@ -1,4 +1,4 @@
-#include "festival_phones.hpp"
+#include "visemelab/alignment/testing/festival.hpp"
 
 #include <cstdlib>
 #include <fstream>

@@ -1,4 +1,5 @@
-// Festival as an independent talker for the aligner's accuracy test and benchmark (not part of
+// Festival as an independent talker for the aligner's accuracy test and benchmark and the timed
+// stimuli test (vl_alignment_testing, not part of
 // vl_alignment): Debian's `festival` with the `kal_diphone` voice (festvox-kallpc16k) speaks
 // words at a duration stretch and saves the wave (16 kHz) and its segment end times, which are
 // exact for a diphone synthesiser: they are where it joined its units.
