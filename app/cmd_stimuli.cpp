@@ -9,6 +9,7 @@
 #include "talker_option.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/progress.hpp"
+#include "visemelab/stimuli/natural_timing.hpp"
 #include "visemelab/stimuli/synthetic_set.hpp"
 #include "visemelab/stimuli/video_set.hpp"
 #include "visemelab/wordlists/word_list.hpp"
@@ -93,7 +94,14 @@ vl::cli::Action setup(CLI::App& cmd) {
                                        {"timing_from", "--timing-from"},
                                        {"timing_min_confidence", "--timing-min-confidence"}};
     vl::cli::validated(so, flags);
-    auto r = vl::cli::with_flags(flags, [&] { return vl::build_synthetic_set(words, talker, so, o->output); });
+    vl::SyntheticSetReport r;
+    try {
+      r = vl::cli::with_flags(flags, [&] { return vl::build_synthetic_set(words, talker, so, o->output); });
+    } catch (const vl::LowTimingConfidenceError& e) {
+      throw vl::InputError(e.where(), e.problem() +
+                                          "\n  (listen to those recordings first; --timing-min-confidence C accepts "
+                                          "alignments down to confidence C, and clip.json records each one's)");
+    }
     std::cerr << "stimuli: " << talker.name << ": " << r.rendered << " rendered (" << r.frames << " frames), "
               << r.reused << " unchanged; wall " << vl::format_duration(r.wall_s) << " for "
               << vl::format_duration(r.clips_duration_s) << " of clips";

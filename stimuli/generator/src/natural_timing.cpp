@@ -106,10 +106,12 @@ NaturalTiming load_natural_timing(const std::vector<std::string>& words, const f
     }
     timing.words.push_back(std::move(w));
   }
+  bool only_low_confidence = false;  // set while the alignments are checked
   auto refuse_if_any = [&] {
     if (problems.empty()) return;
     std::string message = "timing refused, nothing written:";
     for (const auto& p : problems) message += "\n  " + p;
+    if (only_low_confidence) throw LowTimingConfidenceError(natural_set.string(), message);
     throw InputError(natural_set.string(), message);
   };
   refuse_if_any();
@@ -132,10 +134,12 @@ NaturalTiming load_natural_timing(const std::vector<std::string>& words, const f
   ao.workers = options.workers;
   const align::Aligner aligner(Lexicon::bundled(), ao);
   const std::vector<align::WordAlignment> aligned = aligner.align(items);
+  only_low_confidence = true;
   for (std::size_t i = 0; i < aligned.size(); ++i) {
     const align::WordAlignment& a = aligned[i];
     WordTiming& w = timing.words[i];
     if (a.status != align::AlignStatus::Ok || a.word_confidence < options.min_confidence) {
+      only_low_confidence = only_low_confidence && a.status == align::AlignStatus::LowConfidence;
       problems.push_back("'" + w.word + "': alignment of " + w.recording.string() + " refused (" +
                          std::string(align::to_string(a.status)) + ", confidence " + fixed2(a.word_confidence) +
                          ", at least " + fixed2(options.min_confidence) + " needed): " + a.problem);
@@ -147,6 +151,7 @@ NaturalTiming load_natural_timing(const std::vector<std::string>& words, const f
     w.alignment_sha256 = sha256_hex(w.alignment_csv);
   }
   refuse_if_any();
+  only_low_confidence = false;
 
   if (options.with_audio) {
     std::vector<std::string> audio_errors(timing.words.size());

@@ -116,7 +116,8 @@ void SyntheticSetOptions::validate() const {
   render::view_from_name(view);
   if (workers < 1 || workers > 16) throw OptionError("workers", "must be 1 to 16, got " + std::to_string(workers));
   if (audio_from_recording && timing_from.empty())
-    throw OptionError("audio_from_recording", "needs timing_from: the sound is that of the recording a clip is timed to");
+    throw OptionError("audio_from_recording",
+                      "needs a natural set to time the clips to (the sound is that of the recording a clip is timed to)");
   if (!(timing_min_confidence >= 0.0 && timing_min_confidence <= 1.0))
     throw OptionError("timing_min_confidence", "must be in [0, 1], got " + std::to_string(timing_min_confidence));
 }

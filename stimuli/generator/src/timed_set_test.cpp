@@ -199,6 +199,7 @@ TEST_F(TimedSet, RefusesAMissingSetAMissingWordAndALowConfidenceNamingEachAndWri
   const std::string low = test::error_of<InputError>([&] { timed_set({"bin", "shoe"}); });
   EXPECT_NE(low.find("'shoe': alignment of"), std::string::npos) << low;
   EXPECT_NE(low.find("refused (low_confidence, confidence 0."), std::string::npos) << low;
+  EXPECT_THROW(timed_set({"bin", "shoe"}), LowTimingConfidenceError);
   EXPECT_EQ(low.find("'bin'"), std::string::npos) << low;
   EXPECT_FALSE(fs::exists(root / "syn"));
 

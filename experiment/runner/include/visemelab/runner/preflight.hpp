@@ -2,8 +2,11 @@
 //
 // Every (word, talker) clip of the session's trials (answered ones included: a session is
 // verified as a whole) must be found in one of the stimulus sets, exist, and hash to its
-// manifest's sha256 (vl::verify_stimuli). Problems are collected, not thrown one by one, so
-// the experimenter sees the whole list at once; the runner then refuses to start (exit 2).
+// manifest's sha256 (vl::verify_stimuli); a synthetic clip timed to the natural talker must
+// still have its alignment, and the natural clip of its word, when a set holds it, must be the
+// recording it was timed from (docs/formats.md §6.1, "Preflight of timed clips"). Problems are
+// collected, not thrown one by one, so the experimenter sees the whole list at once; the runner
+// then refuses to start (exit 2).
 //   auto problems = vl::runner::preflight_stimuli(sets, trials);
 //   for (auto& p : problems) std::cerr << p << "\n";
 #pragma once

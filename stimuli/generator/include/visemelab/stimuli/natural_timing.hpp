@@ -56,9 +56,18 @@ struct NaturalTiming {
   const WordTiming& at(const std::string& word) const;
 };
 
+/// The refusal when the only problem is alignments below min_confidence (every recording was
+/// found, unchanged, and neither silent nor short): lowering min_confidence would accept them,
+/// so a command adds the option that sets it.
+class LowTimingConfidenceError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 /// Throws InputError naming the folder (missing, or no manifest.csv; a set with no natural
 /// talker or with several), or listing every word's problem (no recording in the set, a recording
-/// whose hash changed or that cannot be read, an alignment refused with its status and confidence).
+/// whose hash changed or that cannot be read, an alignment refused with its status and confidence;
+/// LowTimingConfidenceError when low confidences are all that is wrong).
 NaturalTiming load_natural_timing(const std::vector<std::string>& words, const std::filesystem::path& natural_set,
                                   const NaturalTimingOptions& options);
 
