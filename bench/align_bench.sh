@@ -7,19 +7,12 @@ set -euo pipefail
 build=$1
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cli="$build/app/visemelab"
-command -v festival >/dev/null || { echo "align bench: festival not installed (scripts/debian-packages.txt)"; exit 1; }
+source "$here/bench/festival.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 grep -hv '^#' "$here/wordlists/test_words.txt" "$here/wordlists/practice_words.txt" | grep . > "$work/words.txt"
 n=$(wc -l < "$work/words.txt")
-mkdir -p "$work/rec"
-{
-  echo "(voice_kal_diphone)"
-  while read -r w; do
-    echo "(set! utt (Utterance Text \"$w\")) (utt.synth utt) (utt.save.wave utt \"$work/rec/$w.wav\" 'riff)"
-  done < "$work/words.txt"
-} > "$work/speak.scm"
-festival -b "$work/speak.scm"
+festival_speak "$work/words.txt" "$work/rec"
 
 seconds() {  # seconds COMMAND...: wall time of one run, best of three
   local best=""

@@ -6,22 +6,16 @@
 # that sound by ffmpeg and indexed as the natural set, all before timing. Figures in
 # bench/README.md.
 set -euo pipefail
-build=$1
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cli="$build/app/visemelab"
-command -v festival >/dev/null || { echo "timing bench: festival not installed (scripts/debian-packages.txt)"; exit 1; }
+source "$here/bench/festival.sh"
+cli="$1/app/visemelab"
+params="$here/data/parameter_sets/baseline.json"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 grep -hv '^#' "$here/wordlists/test_words.txt" "$here/wordlists/practice_words.txt" | grep . | awk 'NR % 4 == 1' \
   > "$work/candidates.txt"
-mkdir -p "$work/wav" "$work/rec"
-{
-  echo "(voice_kal_diphone)"
-  while read -r w; do
-    echo "(set! utt (Utterance Text \"$w\")) (utt.synth utt) (utt.save.wave utt \"$work/wav/$w.wav\" 'riff)"
-  done < "$work/candidates.txt"
-} > "$work/speak.scm"
-festival -b "$work/speak.scm"
+festival_speak "$work/candidates.txt" "$work/wav"
+mkdir -p "$work/rec"
 # Words whose Festival recording aligns `ok` (a timed set refuses the others), 36 of them.
 "$cli" align --words "$work/candidates.txt" --recordings "$work/wav" -o "$work/aligned" 2>/dev/null
 tail -n +2 "$work/aligned/alignment.csv" | awk -F, '$4 == "ok" {print $1}' | awk 'NR % 2 == 1' | head -36 > "$work/words.txt"
@@ -43,7 +37,6 @@ seconds() {  # seconds OUT COMMAND...: wall time of one run into a fresh folder 
   echo "$t0 $t1" | awk '{print $2 - $1}'
 }
 clip_seconds() { tail -n +2 "$1/manifest.csv" | awk -F, '{s += $6} END {printf "%.2f", s}'; }
-params="$here/data/parameter_sets/baseline.json"
 untimed=$(seconds "$work/untimed" "$cli" stimuli --words "$work/words.txt" --talker syn=synthetic:"$params")
 timed=$(seconds "$work/timed" "$cli" stimuli --words "$work/words.txt" --talker syn=synthetic:"$params" \
   --timing-from "$work/natural" --audio-from)
