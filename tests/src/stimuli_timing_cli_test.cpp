@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "visemelab/test/clip_maker.hpp"
@@ -20,7 +21,7 @@ struct StimuliTimingCli : ::testing::Test {
   fs::path dir = vl::test::fresh_dir("stimuli_timing_cli");
   std::string words(const std::string& list) {
     const fs::path f = dir / "words.txt";
-    vl::test::run_command("printf '" + list + "' > '" + f.string() + "'");
+    std::ofstream(f) << list;
     return f.string();
   }
   std::string timed(const std::string& list, const std::string& extra) {
@@ -37,16 +38,16 @@ TEST_F(StimuliTimingCli, HelpShowsTheOptionsWithAnExample) {
 }
 
 TEST_F(StimuliTimingCli, AMissingSetOrWordExitsTwoNamingItAndWritesNothing) {
-  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\\n", "--timing-from " + (dir / "natural").string())),
+  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\n", "--timing-from " + (dir / "natural").string())),
             "exit 2: visemelab stimuli: " + (dir / "natural").string() +
                 ": natural stimulus set (timing source) does not exist\n");
   fs::create_directories(dir / "rec");
   vl::test::make_test_clip(dir / "rec" / "bin.mov", {.seconds = 0.9});
-  const auto natural = vl::test::run_command(kCli + " stimuli --words " + words("bin\\n") +
+  const auto natural = vl::test::run_command(kCli + " stimuli --words " + words("bin\n") +
                                              " --talker natural=video:" + (dir / "rec").string() + " -o " +
                                              (dir / "natural").string());
   ASSERT_EQ(natural.exit_code, 0) << natural.err;
-  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\\nmoon\\n", "--timing-from " + (dir / "natural").string())),
+  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\nmoon\n", "--timing-from " + (dir / "natural").string())),
             "exit 2: visemelab stimuli: " + (dir / "natural").string() +
                 ": timing refused, nothing written:\n  no recording of 'moon' in the natural set " +
                 (dir / "natural").string() + " (talker 'natural')\n");
@@ -54,10 +55,10 @@ TEST_F(StimuliTimingCli, AMissingSetOrWordExitsTwoNamingItAndWritesNothing) {
 }
 
 TEST_F(StimuliTimingCli, AudioFromNeedsTimingFromAndTimingIsForSyntheticTalkers) {
-  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\\n", "--audio-from")),
+  EXPECT_EQ(vl::test::exit_and_stderr(timed("bin\n", "--audio-from")),
             "exit 2: visemelab stimuli: --audio-from: needs a natural set to time the clips to (the sound is that "
             "of the recording a clip is timed to)\n");
-  EXPECT_EQ(vl::test::exit_and_stderr(kCli + " stimuli --words " + words("bin\\n") + " --talker natural=video:" +
+  EXPECT_EQ(vl::test::exit_and_stderr(kCli + " stimuli --words " + words("bin\n") + " --talker natural=video:" +
                                       dir.string() + " --timing-from " + dir.string() + " -o " +
                                       (dir / "out").string()),
             "exit 2: visemelab stimuli: --timing-from: is for a synthetic talker; 'natural' is a video talker\n");

@@ -187,6 +187,7 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
           fs::create_directories(out_dir / word);
           write_file_atomically(out_dir / word / StimulusManifest::kTimingFileName, w.alignment_csv);
         } else {
+          fs::remove(out_dir / word / StimulusManifest::kTimingFileName);  // left by an earlier timed clip
           Speech speech = synthesize_word(word, &lexicon);
           req = render::ClipRequest{word, to_segments(speech), speech, "espeak-ng"};
         }

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "visemelab/common/error.hpp"
 #include "visemelab/synthesis/segments.hpp"
 
 namespace vl {

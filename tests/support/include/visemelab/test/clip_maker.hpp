@@ -16,7 +16,7 @@ struct TestClip {
   bool audio = true;   ///< an AAC sine tone at 22050 Hz
   int tone_hz = 440;
   /// The sound of this WAV file instead of the tone, padded with silence or cut to `seconds`.
-  std::filesystem::path audio_wav;
+  std::filesystem::path audio_wav{};
   bool pcm_audio = false;  ///< 16-bit PCM instead of AAC (exact length; .mov, .mkv)
 };
 
