@@ -141,7 +141,7 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
     to.workers = options.workers;
     timing = load_natural_timing(words, options.timing_from, to);
   }
-  const double timing_wall_s = watch.elapsed_s();
+  const double timing_wall_s = timing ? watch.elapsed_s() : 0.0;
   const std::string timed_audio = options.audio_from_recording ? "recording" : "silence";
 
   StimulusManifest manifest = fs::exists(out_dir / StimulusManifest::kFileName) ? StimulusManifest::load(out_dir)
