@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "visemelab/alignment/testing/festival.hpp"
 #include "visemelab/test/clip_maker.hpp"
 #include "visemelab/test/process.hpp"
 
@@ -64,6 +65,26 @@ TEST_F(StimuliTimingCli, AudioFromNeedsTimingFromAndTimingIsForSyntheticTalkers)
             "exit 2: visemelab stimuli: --timing-from: is for a synthetic talker; 'natural' is a video talker\n");
   EXPECT_FALSE(fs::exists(dir / "syn"));
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(StimuliTimingCli, ALowConfidenceNamesTheWordAndTheOptionThatAcceptsIt) {
+  if (!vl::align::testing::festival_available()) GTEST_SKIP() << "festival or festvox-kallpc16k not installed";
+  const auto said = vl::align::testing::speak_with_festival({"bad"}, 1.0, dir / "festival");
+  fs::create_directories(dir / "rec");
+  vl::test::make_test_clip(dir / "rec" / "shoe.mov", {.seconds = 0.9, .audio_wav = said.front().wav});  // the wrong word
+  const auto natural = vl::test::run_command(kCli + " stimuli --words " + words("shoe\n") +
+                                             " --talker natural=video:" + (dir / "rec").string() + " -o " +
+                                             (dir / "natural").string());
+  ASSERT_EQ(natural.exit_code, 0) << natural.err;
+  const std::string refused = vl::test::exit_and_stderr(timed("shoe\n", "--timing-from " + (dir / "natural").string()));
+  EXPECT_EQ(refused.rfind("exit 2: visemelab stimuli: " + (dir / "natural").string() +
+                              ": timing refused, nothing written:\n  'shoe': alignment of " +
+                              (dir / "rec" / "shoe.mov").string() + " refused (low_confidence, confidence 0.",
+                          0),
+            0u) << refused;
+  EXPECT_NE(refused.find("--timing-min-confidence C accepts alignments down to confidence C"), std::string::npos)
+      << refused;
+  EXPECT_FALSE(fs::exists(dir / "syn"));
 }
 
 }  // namespace
