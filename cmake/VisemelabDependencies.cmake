@@ -29,3 +29,5 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+# Synchronised stations (experiment/stations): ZeroMQ through its C++ binding (header-only; pulls libzmq).
+pkg_check_modules(CPPZMQ IMPORTED_TARGET cppzmq)

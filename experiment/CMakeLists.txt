@@ -19,5 +19,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runner/CMakeLists.txt)
   add_subdirectory(runner)
 endif()
+if(TARGET vl_runner)
+  add_subdirectory(stations)
+endif()
 
 add_subdirectory(online)

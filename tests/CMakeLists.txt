@@ -49,6 +49,13 @@ if(TARGET vl_runner)
     LIBS vl_runner vl_experiment vl_stimuli vl_test_support)
   list(APPEND VL_CLI_TESTS run_cli_test runner_window_test)
 endif()
+if(TARGET vl_stations)
+  # `visemelab run --stations` and four `visemelab station` windows on one Xvfb, audio through JACK.
+  vl_add_test(NAME stations_window_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
+    SOURCES src/stations_window_test.cpp
+    LIBS vl_experiment vl_stimuli vl_test_support)
+  list(APPEND VL_CLI_TESTS stations_window_test)
+endif()
 if(TARGET vl_speech)
   vl_add_test(NAME phonemes_cli_test SOURCES src/phonemes_cli_test.cpp LIBS vl_speech PkgConfig::SNDFILE)
   list(APPEND VL_CLI_TESTS phonemes_cli_test)

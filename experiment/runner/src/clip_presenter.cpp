@@ -1,5 +1,7 @@
 #include "visemelab/runner/clip_presenter.hpp"
 
+#include <algorithm>
+
 namespace vl::runner {
 
 PresentationReport present_clip(Window& window, const DisplayPacing& pacing, const media::DecodedClip& clip,
@@ -12,7 +14,8 @@ PresentationReport present_clip(Window& window, const DisplayPacing& pacing, con
     window.finish_drawing();
   };
   draw(0);
-  const TimePoint start = after_seconds(monotonic_now(), req.lead_s);
+  const TimePoint earliest = after_seconds(monotonic_now(), req.lead_s);
+  const TimePoint start = !req.start_at ? earliest : req.audio ? std::max(*req.start_at, earliest) : *req.start_at;
   FrameSchedule schedule(start, clip.fps, n);
   const double swap_lead_s = pacing.swap_lead_s();
   if (req.audio) req.audio->play_at(clip.audio, start);

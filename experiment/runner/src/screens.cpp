@@ -57,6 +57,10 @@ void feedback_word(Window& w, const std::string& word, const media::DecodedClip&
 
 void blank(Window&) {}
 
+void waiting(Window& w, const std::string& message) {
+  w.draw_text(message, TextSize::medium, {0.5f, 0.5f}, Align::centre, TextTone::dim);
+}
+
 void confirm_end(Window& w, const Progress& p) {
   corner_label(w, p);
   w.draw_text("End the session now?", TextSize::large, {0.5f, 0.4f});

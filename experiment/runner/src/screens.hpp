@@ -27,6 +27,8 @@ void response_prompt(Window& w, const Progress& p, const std::string& typed, con
 /// Drawn over every feedback frame: the written word on the left of the clip.
 void feedback_word(Window& w, const std::string& word, const media::DecodedClip& clip);
 void blank(Window& w);
+/// In a group of stations: waiting for the others (or for the coordinator).
+void waiting(Window& w, const std::string& message);
 /// Escape pressed: asks for y/n over a dimmed hint of where the session is.
 void confirm_end(Window& w, const Progress& p);
 /// `already_answered`: a rerun that found every answer in the store and only ended the session.

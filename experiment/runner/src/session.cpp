@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 #include <map>
+#include <set>
 
 #include "screens.hpp"
 #include "visemelab/common/error.hpp"
@@ -17,6 +18,7 @@
 #include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/runner/event_log.hpp"
 #include "visemelab/runner/frame_pacer.hpp"
+#include "visemelab/runner/group_gate.hpp"
 #include "visemelab/runner/preflight.hpp"
 #include "visemelab/runner/response_field.hpp"
 #include "visemelab/stimuli/manifest.hpp"
@@ -79,9 +81,10 @@ const Lexicon& session_lexicon(const SessionOptions& opt) {
 class SessionRun {
  public:
   SessionRun(const SessionOptions& opt, Window& win, EventLog& log, TrialStore& store, SessionId id,
-             const DisplayPacing& pacing, AudioOutput* audio, const std::vector<StimulusManifest>& sets, int total)
+             const DisplayPacing& pacing, AudioOutput* audio, const std::vector<StimulusManifest>& sets,
+             const std::vector<PlanTrial>& trials)
       : opt_(opt), win_(win), log_(log), store_(store), id_(id), pacing_(pacing), audio_(audio), sets_(sets),
-        total_(total) {}
+        trials_(trials), total_(static_cast<int>(trials.size())) {}
 
   ExitCode run(bool resumed, int first_trial) {
     if (instructions(resumed, first_trial) == Flow::end_requested) return pause();
@@ -250,11 +253,13 @@ class SessionRun {
   /// keys typed during the clip are dropped. Logs presentation_start, presentation_end and
   /// response_prompt.
   SilentPresentation present_silent(const PlanTrial& trial, const screens::Progress& progress,
-                                    const media::DecodedClip& clip) {
+                                    const media::DecodedClip& clip, std::optional<TimePoint> start_at = std::nullopt) {
     SilentPresentation p;
     p.presented_at_utc = utc_now_iso8601();
     log_.emit("presentation_start", {{"trial_index", trial.trial_index}, {"kind", "silent"}});
-    p.shown = present_clip(win_, pacing_, clip, silent_request());
+    PresentationRequest request = silent_request();
+    request.start_at = start_at;
+    p.shown = present_clip(win_, pacing_, clip, request);
     p.clip_end = show([&] { screens::response_prompt(win_, progress, "", ""); }, p.shown.end);
     json timing = timing_json(p.shown, p.clip_end);
     timing["trial_index"] = trial.trial_index;
@@ -270,19 +275,24 @@ class SessionRun {
     std::string accepted;               ///< the lexicon's spelling of the accepted entry
     std::vector<std::string> refused;   ///< non-words entered before it
     ResponseTimes rt;
+    bool timed_out = false;             ///< the deadline passed with no accepted entry
   };
 
   /// Letters echoed, Backspace, Enter; a non-word is refused (kept, with the lexicon's message
   /// shown) and the field cleared. Every key is logged (deferred: an fsync here would delay the
   /// next key's time stamp). Nothing if Escape (or closing the window) ended the session.
   std::optional<TypedAnswer> collect_answer(const PlanTrial& trial, const screens::Progress& progress,
-                                            TimePoint clip_end) {
+                                            TimePoint clip_end, std::optional<TimePoint> deadline = std::nullopt) {
     ResponseField field;
     std::string message;
     auto draw_prompt = [&] { screens::response_prompt(win_, progress, field.text(), message); };
     TypedAnswer answer;
     while (answer.accepted.empty()) {
-      win_.wait_for_input(0.5);
+      if (deadline && monotonic_now() >= *deadline) {
+        answer.timed_out = true;
+        break;
+      }
+      win_.wait_for_input(deadline ? std::clamp(seconds_between(monotonic_now(), *deadline), 0.0, 0.5) : 0.5);
       bool dirty = false;
       bool escape = win_.close_requested();
       for (const KeyInput& k : win_.take_input()) {
@@ -355,9 +365,11 @@ class SessionRun {
 
   /// Feedback: the clip again with its audio, the written word on the left; then the blank
   /// between trials. Logs feedback_start, feedback_end (with the audio's timing) and trial_end.
-  Flow feedback(const PlanTrial& trial, const screens::Progress& progress, const LoadedClip& loaded) {
+  Flow feedback(const PlanTrial& trial, const screens::Progress& progress, const LoadedClip& loaded,
+                std::optional<TimePoint> at = std::nullopt) {
     const media::DecodedClip& clip = loaded.clip;
     PresentationRequest fb = silent_request();
+    fb.start_at = at;
     fb.audio = audio_;
     fb.lead_s = audio_ ? audio_->output_latency_s() + 0.1 : 0.05;
     fb.overlay = [&] { screens::feedback_word(win_, trial.word, clip); };
@@ -395,6 +407,126 @@ class SessionRun {
       if (fed.av_offset_s) fj["av_offset_s"] = *fed.av_offset_s;
     }
     return fj;
+  }
+
+  // --- in a group of stations (group_gate.hpp; docs/architecture.md, "Synchronised stations") --
+ public:
+  /// The coordinator picks each trial and when its clip starts; the answer is committed (or
+  /// recorded as no response at the timeout) before this station says so, and the feedback
+  /// starts when the coordinator has heard from every station.
+  ExitCode run_grouped(GroupGate& gate, const GroupJoin& who, int first_trial) {
+    gate.join(who);
+    std::set<int> settled;
+    for (const SettledTrial& t : who.settled) settled.insert(t.trial_index);
+    if (instructions(!settled.empty(), first_trial) == Flow::end_requested) return pause_group(gate);
+    gate.report(group_status(GroupStatus::Phase::idle));
+    using Kind = GroupDirective::Kind;
+    while (true) {
+      const auto d = await_group(gate, "Waiting for the other participants...", [](const GroupDirective& g) {
+        return g.kind == Kind::prepare || g.kind == Kind::finished || g.kind == Kind::refused;
+      });
+      if (!d) return pause_group(gate);
+      record_absent(d->absent, settled);
+      if (d->kind == Kind::refused) throw InputError("coordinator", d->message);
+      if (d->kind == Kind::finished) {
+        gate.report(group_status(GroupStatus::Phase::finished));
+        return complete(false);
+      }
+      const int k = d->trial_index;
+      if (k < 1 || k > total_ || settled.count(k)) {
+        throw std::runtime_error("coordinator asked for trial " + std::to_string(k) + ", which this station cannot run");
+      }
+      const std::optional<Flow> flow = run_group_trial(gate, trials_[static_cast<std::size_t>(k - 1)], settled);
+      if (!flow || *flow == Flow::end_requested) return pause_group(gate);
+    }
+  }
+
+ private:
+  /// One trial in the group; nullopt or end_requested when the participant ended the session.
+  std::optional<Flow> run_group_trial(GroupGate& gate, const PlanTrial& trial, std::set<int>& settled) {
+    using Kind = GroupDirective::Kind;
+    const int k = trial.trial_index;
+    const screens::Progress progress{k, total_, trial.practice};
+    const LoadedClip loaded = load_clip(trial);
+    gate.report(group_status(GroupStatus::Phase::ready, k));
+    const auto s = await_group(gate, "Waiting for the other participants...", [k](const GroupDirective& g) {
+      return g.kind != Kind::connecting && !(g.kind == Kind::prepare && g.trial_index == k);
+    });
+    if (!s) return std::nullopt;
+    if (s->kind != Kind::start || s->trial_index != k) return Flow::go_on;  // the group moved on: ask again
+    gate.report(group_status(GroupStatus::Phase::answering, k));
+    log_.emit("group_start", {{"trial_index", k}, {"start_at_s", monotonic_s(s->at)},
+                              {"start_at_group_s", gate.group_clock_s(s->at)},
+                              {"answer_timeout_s", s->answer_timeout_s}});
+    const double cue_s = std::max(0.0, seconds_between(monotonic_now(), s->at) - 0.1);
+    if (hold([&] { screens::ready_cue(win_, progress); }, cue_s, progress) == Flow::end_requested) return std::nullopt;
+    const SilentPresentation silent = present_silent(trial, progress, loaded.clip, s->at);
+    log_.emit("group_onset", {{"trial_index", k}, {"first_frame_s", monotonic_s(silent.shown.first_frame)},
+                              {"onset_group_s", gate.group_clock_s(silent.shown.first_frame)},
+                              {"scheduled_group_s", gate.group_clock_s(s->at)},
+                              {"start_error_s", seconds_between(s->at, silent.shown.first_frame)}});
+    const auto answer =
+        collect_answer(trial, progress, silent.clip_end, after_seconds(silent.clip_end, s->answer_timeout_s));
+    if (!answer) return std::nullopt;
+    std::string outcome = "answered";
+    if (answer->timed_out) {
+      outcome = "timeout";
+      log_.emit("no_response", {{"trial_index", k}, {"reason", outcome}, {"refused_entries", answer->refused},
+                                {"answer_timeout_s", s->answer_timeout_s}});
+    } else {
+      commit(trial, response_of(*answer, silent, *loaded.stim.entry));
+    }
+    settled.insert(k);
+    gate.report(group_status(GroupStatus::Phase::committed, k, outcome));
+    const auto f = await_group(gate, "Waiting for the other participants...", [k](const GroupDirective& g) {
+      return g.kind != Kind::connecting && !((g.kind == Kind::start || g.kind == Kind::prepare) && g.trial_index == k);
+    });
+    if (!f) return std::nullopt;
+    Flow flow = Flow::go_on;
+    if (f->kind == Kind::feedback && f->trial_index == k) {
+      flow = feedback(trial, progress, loaded, f->at);
+    } else {
+      log_.emit("feedback_skipped", {{"trial_index", k}, {"directive_trial_index", f->trial_index}});
+    }
+    gate.report(group_status(GroupStatus::Phase::idle, k));
+    return flow;
+  }
+
+  /// Shows `message` until the directive satisfies `done`, logging clock synchronisations;
+  /// nullopt if the participant ended the session (Escape + Y) meanwhile.
+  template <class Done>
+  std::optional<GroupDirective> await_group(GroupGate& gate, const std::string& message, Done done) {
+    const screens::Progress none{0, total_, false};
+    auto draw = [&] { screens::waiting(win_, message); };
+    show(draw);
+    while (true) {
+      if (auto c = gate.take_clock_sync()) {
+        log_.emit("clock_sync", {{"generation", c->generation}, {"offset_s", c->offset_s}, {"rtt_s", c->rtt_s},
+                                 {"samples", c->samples}, {"coordinator", c->coordinator}});
+      }
+      GroupDirective d = gate.directive();
+      if (done(d)) return d;
+      win_.wait_for_input(0.005);
+      bool escape = win_.close_requested();
+      for (const KeyInput& k : win_.take_input()) escape = escape || k.kind == KeyInput::Kind::escape;
+      if (escape) {
+        if (confirm_end(none)) return std::nullopt;
+        show(draw);
+      }
+    }
+  }
+
+  /// Trials the group did while this station was away: no response, reason "absent".
+  void record_absent(const std::vector<int>& absent, std::set<int>& settled) {
+    for (int k : absent) {
+      if (!settled.insert(k).second) continue;
+      log_.emit("no_response", {{"trial_index", k}, {"reason", "absent"}});
+    }
+  }
+
+  ExitCode pause_group(GroupGate& gate) {
+    gate.report(group_status(GroupStatus::Phase::paused));
+    return pause();
   }
 
   // --- the end -------------------------------------------------------------------------------
@@ -438,6 +570,7 @@ class SessionRun {
   DisplayPacing pacing_;
   AudioOutput* audio_;
   const std::vector<StimulusManifest>& sets_;
+  const std::vector<PlanTrial>& trials_;
   int total_;
 };
 
@@ -451,6 +584,21 @@ void refuse_if_complete(const SessionOptions& opt) {
       throw SessionCompleteError(opt.store.string(), opt.participant, opt.session, s.answered, s.total);
     }
   }
+}
+
+/// The trials of a session that a group need not run again: answered, or recorded as no
+/// response (timeout, absent) by a no_response event (docs/formats.md §7).
+std::vector<SettledTrial> settled_trials(const TrialStore& store, SessionId id) {
+  std::map<int, std::string> settled;
+  for (const StoredTrial& t : store.trials(id)) {
+    if (t.response) settled[t.plan.trial_index] = "answered";
+  }
+  for (const StoredEvent& e : store.events(id)) {
+    if (e.type == "no_response") settled.emplace(e.payload.at("trial_index").get<int>(), e.payload.at("reason").get<std::string>());
+  }
+  std::vector<SettledTrial> out;
+  for (const auto& [k, outcome] : settled) out.push_back({k, outcome});
+  return out;
 }
 
 json pacing_json(const DisplayPacing& p) {
@@ -590,7 +738,12 @@ ExitCode run_session(const SessionOptions& opt) {
               << " ms apart, refresh " << pacing.refresh_interval_s() * 1e3
               << " ms): vsync is not pacing this display; frames are paced by the clock\n";
   }
-  SessionRun run(opt, *window, log, store, started.id, pacing, audio.get(), sets, started.total);
+  SessionRun run(opt, *window, log, store, started.id, pacing, audio.get(), sets, trials);
+  if (opt.group) {
+    const GroupJoin who{opt.participant, spec.group, opt.session, spec.plan_sha256, started.total,
+                        settled_trials(store, started.id)};
+    return run.run_grouped(*opt.group, who, first_trial);
+  }
   if (started.all_answered()) return run.finish_answered(started);
   return run.run(started.resumed && started.answered > 0, first_trial);
 }

@@ -30,6 +30,10 @@ struct PresentationRequest {
   float max_width = 0.6f, max_height = 0.75f;  ///< fractions of the window
   std::function<void()> overlay;            ///< drawn on every frame (e.g. the feedback word)
   AudioOutput* audio = nullptr;             ///< play the clip's audio (feedback); null = silent
+  /// Frame 0 due at this time instead of lead_s after it was drawn (a group's common start,
+  /// group_gate.hpp). With audio it is not earlier than lead_s after drawing (the audio path
+  /// needs that long); silent, a start already past skips the frames whose time has gone.
+  std::optional<TimePoint> start_at;
 };
 
 struct PresentationReport {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "visemelab/common/error.hpp"
+#include "visemelab/runner/group_gate.hpp"
 #include "visemelab/runner/window.hpp"
 
 namespace vl::runner {
@@ -37,6 +38,9 @@ struct SessionOptions {
   double ready_cue_s = 1.0;        ///< fixation cross before each clip
   double inter_trial_s = 0.6;      ///< blank screen after feedback
   double closing_timeout_s = 60;   ///< the closing screen closes itself after this long
+  /// Run as one station of a group (group_gate.hpp): the group picks each trial, its start and
+  /// its feedback. Null: alone, trials in order. Must outlive run_session().
+  GroupGate* group = nullptr;
 
   /// Throws vl::OptionError naming the field when a setting that shapes what the participant
   /// sees is out of range: ready_cue_s, inter_trial_s, closing_timeout_s 0..60 s;
