@@ -200,23 +200,30 @@ TEST_F(Stations, FourBoothsSeeEachTrialTogetherAndFeedbackWaitsForTheLastAnswerO
   std::set<std::string> groups;
   for (const auto& p : kBooths) groups.insert(study_->loaded.group_of(p));
   ASSERT_GT(groups.size(), 1u) << "the four participants belong to different counterbalancing groups";
-  auto coordinator = start_coordinator("wait", 3);
+  auto coordinator = start_coordinator("wait", 4);
   EventFollower cev(*coordinator);
   cev.wait_for("coordinator_start", 30);
   auto bs = booths();
   for (Booth& b : bs) start_station(b);
-  SeededRandom random(11);
   const int trials = static_cast<int>(study_->loaded.session_trials("P01", 1).size());
   constexpr int kTimeoutTrial = 3;   // P04 does not answer it
-  for (int k = 1; k <= trials; ++k) {
-    std::vector<std::size_t> order = {0, 1, 2, 3};
-    random.shuffle(order);
-    for (std::size_t i : order) {
-      if (k == kTimeoutTrial && bs[i].participant == "P04") continue;
-      answer(bs[i], k, random);
-    }
-    for (Booth& b : bs) b.events->wait_for("feedback_end", 30, [k](const json& j) { return j["trial_index"] == k; });
+  // Four participants typing at once, each at their own pace.
+  std::vector<std::thread> typing;
+  for (std::size_t i = 0; i < bs.size(); ++i) {
+    typing.emplace_back([&, i] {
+      SeededRandom random(11 + i);
+      try {
+        for (int k = 1; k <= trials; ++k) {
+          if (!(k == kTimeoutTrial && bs[i].participant == "P04")) answer(bs[i], k, random);
+          bs[i].events->wait_for("feedback_end", 30, [k](const json& j) { return j["trial_index"] == k; });
+        }
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << bs[i].participant << ": " << e.what();
+      }
+    });
   }
+  for (auto& t : typing) t.join();
+  ASSERT_FALSE(HasFailure());
   for (Booth& b : bs) {
     b.events->wait_for("closing_done", 30);
     EXPECT_EQ(b.process->wait(30), 0) << b.participant;

@@ -478,8 +478,10 @@ class SessionRun {
     }
     settled.insert(k);
     gate.report(group_status(GroupStatus::Phase::committed, k, outcome));
+    // Until this trial's feedback; or the group went on without releasing it (a new trial, the end).
     const auto f = await_group(gate, "Waiting for the other participants...", [k](const GroupDirective& g) {
-      return g.kind != Kind::connecting && !((g.kind == Kind::start || g.kind == Kind::prepare) && g.trial_index == k);
+      return g.kind != Kind::connecting && g.kind != Kind::wait &&
+             !((g.kind == Kind::start || g.kind == Kind::prepare) && g.trial_index == k);
     });
     if (!f) return std::nullopt;
     Flow flow = Flow::go_on;

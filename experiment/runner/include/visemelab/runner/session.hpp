@@ -9,6 +9,10 @@
 // exactly-once responses); a rerun after a crash that came after the last answer was committed
 // (during the last feedback, say) asks nothing, marks the session complete and shows the
 // closing screen. Every event is stored and printed as a JSON line (event_log.hpp).
+// In a group of stations (SessionOptions::group, group_gate.hpp) the same steps run in the
+// order and at the times the group's coordinator directs: one start per trial for all, the
+// answer committed (or, after the timeout, a no_response event) before the station says so,
+// feedback when every station has answered (docs/architecture.md, "Synchronised stations").
 //
 //   vl::runner::SessionOptions o; o.plan = "PLAN"; o.participant = "P03"; o.session = 2; ...
 //   int exit_code = vl::runner::run_session(o);   // see ExitCode
