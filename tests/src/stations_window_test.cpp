@@ -51,6 +51,7 @@ struct Booth {
   std::unique_ptr<Typist> keyboard;
   std::vector<json> seen;              ///< every line of earlier runs (killed ones)
   std::map<int, std::string> typed;    ///< trial -> the accepted answer we typed
+  int returns_resent = 0;
   std::vector<json> all() const {
     std::vector<json> out = seen;
     if (events) out.insert(out.end(), events->seen().begin(), events->seen().end());
@@ -108,7 +109,21 @@ class Stations : public ::testing::Test {
     const std::string word = study_->loaded.session_trials(b.participant, 1)[static_cast<std::size_t>(k - 1)].word;
     b.keyboard->type(word);
     b.keyboard->key("Return");
-    const json a = b.events->wait_for("response_accepted", 30, [k](const json& j) { return j["trial_index"] == k; });
+    // Now and then a window stops taking xdotool's Return (XSendEvent, time stamp 0) while it
+    // still takes letters and BackSpace: GLFW 3.3 drops a key press whose time stamp is not
+    // after the last one it saw for that key (its XIM duplicate filter). The keypad's Enter (a
+    // key of its own, which the runner takes as Enter) then submits; counted.
+    json a;
+    for (int attempt = 0;; ++attempt) {
+      try {
+        a = b.events->wait_for("response_accepted", 5, [k](const json& j) { return j["trial_index"] == k; });
+        break;
+      } catch (const std::runtime_error&) {
+        if (attempt == 2) throw;
+        ++b.returns_resent;
+        b.keyboard->key("KP_Enter");
+      }
+    }
     EXPECT_EQ(a["response"], word);
     b.typed[k] = word;
   }
@@ -241,6 +256,9 @@ TEST_F(Stations, FourBoothsSeeEachTrialTogetherAndFeedbackWaitsForTheLastAnswerO
   std::printf("stations: onset spread across 4 booths, worst of %d trials: %.2f ms; feedback at least %.0f ms after "
               "the last answer\n", trials, worst_spread_s * 1e3, min_margin_s * 1e3);
   EXPECT_LT(worst_spread_s, 0.020);
+  int resent = 0;
+  for (const Booth& b : bs) resent += b.returns_resent;
+  std::printf("stations: %d Enter resent as KP_Enter\n", resent);
   for (const Booth& b : bs) {
     expect_store_holds(b, b.participant == "P04" ? std::set<int>{kTimeoutTrial} : std::set<int>{});
     // Each booth showed its own plan's talker (mixed groups): the store's trials are its plan's.
@@ -274,8 +292,8 @@ TEST_F(Stations, KillNineOfAStationAndOfTheCoordinatorMidTrialLosesAndDoublesNot
       cev->wait_for("away_policy", 30, [](const json& j) { return j["station"] == "P02" && j["action"] == "waiting"; });
       start_station(bs[1]);   // resumes at trial 2, the one it had not answered
       answer(bs[1], k, random);
-    } else if (k == 3) {  // the coordinator killed while every booth is at trial 3's prompt
-      bs[0].events->wait_for("response_prompt", 60, [](const json& j) { return j["trial_index"] == 3; });
+    } else if (k == 3) {  // the coordinator killed while trial 3's silent clip plays at every booth
+      bs[0].events->wait_for("presentation_start", 60, [](const json& j) { return j["trial_index"] == 3; });
       coordinator->kill_now(SIGKILL);
       ASSERT_EQ(coordinator->wait(10), 128 + SIGKILL);
       for (std::size_t i : {2u, 0u, 3u, 1u}) answer(bs[i], k, random);   // committed at each booth meanwhile
@@ -295,6 +313,10 @@ TEST_F(Stations, KillNineOfAStationAndOfTheCoordinatorMidTrialLosesAndDoublesNot
   }
   EXPECT_EQ(coordinator->wait(30), 0);
   for (const Booth& b : bs) expect_store_holds(b, {});
+  int resent = 0;
+  for (const Booth& b : bs) resent += b.returns_resent;
+  std::printf("stations: kill -9 of P02 during a silent clip and of the coordinator during another: every answer "
+              "kept once (%d Enter resent as KP_Enter)\n", resent);
   // The restarted P02 asked nothing twice: its first run answered trial 1 only.
   int p02_prompts_1 = 0;
   for (const json& j : bs[1].all()) p02_prompts_1 += j["type"] == "response_prompt" && j["trial_index"] == 1;

@@ -69,6 +69,7 @@ std::string GroupSchedule::hello(const runner::GroupJoin& who, double now_s) {
   s.joined = true;
   s.last_heard_s = now_s;
   s.status = {};
+  starts_.erase(who.participant);  // a station back from a crash needs a start of its own
   for (const auto& t : who.settled) {
     if (state_.settle(who.participant, t.trial_index, t.outcome)) {
       log_("station_settled", {{"station", who.participant}, {"trial_index", t.trial_index}, {"outcome", t.outcome},
