@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -9,7 +10,8 @@
 #include <set>
 
 #include <zmq.hpp>
-#include <zmq_addon.hpp>
+
+#include "receive_all.hpp"
 
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
@@ -142,15 +144,10 @@ struct Coordinator::Impl {
   }
 
   bool run(const std::atomic<bool>& stop) {
-    zmq::pollitem_t items[] = {{router.handle(), 0, ZMQ_POLLIN, 0}};
     while (!stop.load()) {
-      zmq::poll(items, 1, std::chrono::milliseconds(5));
-      while (true) {
-        std::vector<zmq::message_t> parts;
-        const auto got = zmq::recv_multipart(router, std::back_inserter(parts), zmq::recv_flags::dontwait);
-        if (!got) break;
-        if (parts.size() == 2) handle(parts[0].to_string(), parts[1].to_string());
-      }
+      detail::receive_all(router, std::chrono::milliseconds(5), [this](const std::vector<std::string>& frames) {
+        if (frames.size() == 2) handle(frames[0], frames[1]);
+      });
       const double now = monotonic_now_s();
       schedule.tick(now);
       for (const auto& name : spec.stations) {  // push a changed directive at once

@@ -7,7 +7,8 @@
 #include <thread>
 
 #include <zmq.hpp>
-#include <zmq_addon.hpp>
+
+#include "receive_all.hpp"
 
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
@@ -156,21 +157,15 @@ struct StationLink::Impl {
   }
 
   void loop() {
-    zmq::pollitem_t items[] = {{dealer.handle(), 0, ZMQ_POLLIN, 0}};
     while (!stop.load()) {
-      zmq::poll(items, 1, std::chrono::milliseconds(2));
-      while (true) {
-        std::vector<zmq::message_t> parts;
-        const auto got = zmq::recv_multipart(dealer, std::back_inserter(parts), zmq::recv_flags::dontwait);
-        if (!got) break;
-        if (parts.size() != 1) continue;
-        const double now = monotonic_now_s();
+      detail::receive_all(dealer, std::chrono::milliseconds(2), [this](const std::vector<std::string>& frames) {
+        if (frames.size() != 1) return;
         try {
-          receive(decode_coordinator_message(parts[0].to_string()), now);
+          receive(decode_coordinator_message(frames[0]), monotonic_now_s());
         } catch (const InputError&) {
           // not a coordinator of this protocol: ignored (the coordinator logs what it refuses)
         }
-      }
+      });
       step(monotonic_now_s());
     }
   }
