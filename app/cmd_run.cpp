@@ -16,6 +16,7 @@ namespace {
 
 /// The CoordinatorOptions field each flag sets.
 const vl::cli::FieldFlags kCoordinatorFlags = {{"stations", "--stations"},
+                                               {"participant", "--stations"},
                                                {"session", "--session"},
                                                {"state", "--coordinator-state"},
                                                {"endpoint", "--listen"},

@@ -21,5 +21,5 @@ target_link_libraries(vl_stations
 
 # The protocol with fake stations in-process (threads over loopback TCP): no window, no audio.
 vl_add_test(NAME stations_test
-  SOURCES src/messages_test.cpp src/clock_sync_test.cpp src/coordinator_test.cpp
-  LIBS vl_stations vl_test_support)
+  SOURCES src/messages_test.cpp src/clock_sync_test.cpp src/coordinator_state_test.cpp src/coordinator_test.cpp
+  LIBS vl_stations vl_experiment vl_test_support)

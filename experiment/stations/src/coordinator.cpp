@@ -79,7 +79,11 @@ struct Coordinator::Impl {
     }
     router.set(zmq::sockopt::router_handover, 1);
     router.set(zmq::sockopt::linger, 0);
-    router.bind(o.endpoint);
+    try {
+      router.bind(o.endpoint);
+    } catch (const zmq::error_t& e) {
+      throw OptionError("endpoint", "cannot listen on " + o.endpoint + ": " + e.what());
+    }
     log("coordinator_start", {{"coordinator", instance}, {"endpoint", router.get(zmq::sockopt::last_endpoint)},
                               {"stations", o.stations}, {"groups", groups}, {"session", o.session},
                               {"trials", spec.trials}, {"plan_sha256", spec.plan_sha256},

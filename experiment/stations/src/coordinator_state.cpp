@@ -44,6 +44,20 @@ CoordinatorState CoordinatorState::open(const std::filesystem::path& path, const
     throw InputError(path.string(), "cannot open the coordinator state: " + msg);
   }
   CoordinatorState state(db);
+  bool foreign = false;
+  try {
+    // Another kind of SQLite file (a trial store, say) is refused before anything is written to it.
+    Stmt tables(db, "SELECT name FROM sqlite_master WHERE type = 'table'");
+    bool any = false, ours = false;
+    while (tables.step()) {
+      any = true;
+      ours = ours || tables.text(0) == "group_session";
+    }
+    foreign = any && !ours;
+  } catch (const std::exception& e) {
+    throw InputError(path.string(), std::string("not a coordinator state file: ") + e.what());
+  }
+  if (foreign) throw InputError(path.string(), "not a coordinator state file (it has no group_session table)");
   try {
     detail::exec(db, "PRAGMA journal_mode=DELETE");
     detail::exec(db, "PRAGMA synchronous=FULL");
