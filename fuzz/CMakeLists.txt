@@ -19,6 +19,13 @@ add_library(vl_fuzz_wav_reader STATIC ${PROJECT_SOURCE_DIR}/alignment/src/record
 target_include_directories(vl_fuzz_wav_reader PUBLIC ${PROJECT_SOURCE_DIR}/alignment/include)
 target_link_libraries(vl_fuzz_wav_reader PUBLIC vl_common PRIVATE PkgConfig::SNDFILE)
 
+# The stations protocol's messages are one file of vl_stations (which brings the runner, GLFW
+# and ZeroMQ); its header needs only the runner's GroupGate types.
+add_library(vl_fuzz_station_messages STATIC ${PROJECT_SOURCE_DIR}/experiment/stations/src/messages.cpp)
+target_include_directories(vl_fuzz_station_messages
+  PUBLIC ${PROJECT_SOURCE_DIR}/experiment/stations/include ${PROJECT_SOURCE_DIR}/experiment/runner/include)
+target_link_libraries(vl_fuzz_station_messages PUBLIC vl_common nlohmann_json::nlohmann_json)
+
 set(VL_FUZZ_TARGETS "")
 function(vl_add_fuzzer name)
   add_executable(fuzz_${name} ${name}.cpp)
@@ -44,6 +51,7 @@ vl_add_fuzzer(corpus vl_fuzz_training_readers)
 vl_add_fuzzer(markers vl_fuzz_training_readers)
 vl_add_fuzzer(marker_points vl_fuzz_training_readers)
 vl_add_fuzzer(wav_header vl_fuzz_wav_reader)
+vl_add_fuzzer(station_messages vl_fuzz_station_messages)
 
 # `cmake --build build-fuzz --target fuzzers` builds them all and nothing else.
 add_custom_target(fuzzers DEPENDS ${VL_FUZZ_TARGETS})

@@ -35,6 +35,8 @@ asan_without_leak_check=(
   # appears only on this GLX path: the runner's own tests (audio, clips, store, options) and
   # every EGL rendering test are leak-checked and clean.
   'runner_window_test\.'
+  # the same GLX path: four `visemelab station` windows (tests/src/stations_window_test.cpp)
+  'stations_window_test\.'
 )
 tsan_tests=(
   # training: the trainer's worker threads (vl::parallel_for over parameters). Only the trainer's
@@ -53,6 +55,9 @@ tsan_tests=(
   # event log's background writer
   'runner_media_test\.'
   'runner_window_test\.'
+  # the stations: each StationLink's network thread against the session thread, a coordinator
+  # and fake stations on threads of one process (ZeroMQ's own I/O threads are not instrumented)
+  'stations_test\.'
 )
 # Of those, the ones that measure real time (JACK's dummy driver delivering every sample on
 # schedule): under TSan's 5-15x slowdown they keep their timings only with a core to themselves,
@@ -62,7 +67,7 @@ tsan_serial=(
   'runner_media_test\.RunnerAudioOutput\.'
 )
 tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test alignment_test runner_media_test
-              runner_window_test visemelab)
+              runner_window_test stations_test visemelab)
 
 join() { local IFS='|'; echo "$*"; }
 

@@ -259,13 +259,28 @@ TEST_F(Stations, FourBoothsSeeEachTrialTogetherAndFeedbackWaitsForTheLastAnswerO
   int resent = 0;
   for (const Booth& b : bs) resent += b.returns_resent;
   std::printf("stations: %d Enter resent as KP_Enter\n", resent);
+  // Mixed groups: at some trial k the booths showed different talkers, each its own plan's.
+  bool talkers_differ = false;
+  for (int k = 1; k <= trials; ++k) {
+    std::set<std::string> talkers;
+    for (const auto& p : kBooths) talkers.insert(study_->loaded.session_trials(p, 1)[static_cast<std::size_t>(k - 1)].talker);
+    talkers_differ = talkers_differ || talkers.size() > 1;
+  }
+  EXPECT_TRUE(talkers_differ);
   for (const Booth& b : bs) {
     expect_store_holds(b, b.participant == "P04" ? std::set<int>{kTimeoutTrial} : std::set<int>{});
-    // Each booth showed its own plan's talker (mixed groups): the store's trials are its plan's.
-    const TrialStore s = TrialStore::open_read_only(store(b.participant));
-    const auto stored = s.trials(s.latest_sessions()[0].id);
+    // Each booth showed its own plan's word and talker for trial k (the clip it loaded).
     const auto planned = study_->loaded.session_trials(b.participant, 1);
-    for (std::size_t i = 0; i < planned.size(); ++i) EXPECT_EQ(stored[i].plan.talker, planned[i].talker);
+    int shown = 0;
+    for (const json& j : b.all()) {
+      if (j["type"] != "trial_start") continue;
+      const PlanTrial& t = planned.at(j["trial_index"].get<std::size_t>() - 1);
+      EXPECT_EQ(j["talker"], t.talker) << b.participant << " trial " << t.trial_index;
+      EXPECT_EQ(j["word"], t.word) << b.participant << " trial " << t.trial_index;
+      EXPECT_EQ(j["clip"], study_->clip_of.at({t.word, t.talker}).string());
+      ++shown;
+    }
+    EXPECT_EQ(shown, trials) << b.participant;
   }
   // The coordinator logged each station's clock offset? The stations did, per synchronisation.
   for (const Booth& b : bs) {

@@ -1,6 +1,10 @@
 #include "visemelab/stations/messages.hpp"
 
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -38,15 +42,38 @@ T parse_name(const std::array<std::pair<T, const char*>, N>& names, const std::s
 
 json envelope(const char* type) { return {{"format", kProtocolFormat}, {"type", type}}; }
 
-/// The field, of the type asked for; InputError naming it otherwise.
+[[noreturn]] void wrong_type(const char* name, const json& v) {
+  throw InputError("message", std::string("field '") + name + "' has the wrong type: " + v.dump().substr(0, 80));
+}
+
+/// The field, of the type asked for; InputError naming it otherwise. Integers must be JSON
+/// integers in int's range (a float is not truncated), numbers finite.
 template <class T>
 T field(const json& j, const char* name) {
   const auto it = j.find(name);
   if (it == j.end()) throw InputError("message", std::string("field '") + name + "' is missing");
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    throw InputError("message", std::string("field '") + name + "' has the wrong type: " + it->dump());
+  if constexpr (std::is_same_v<T, int>) {
+    if (!it->is_number_integer()) wrong_type(name, *it);
+    const auto v = it->is_number_unsigned() ? static_cast<long double>(it->get<std::uint64_t>())
+                                            : static_cast<long double>(it->get<std::int64_t>());
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) wrong_type(name, *it);
+    return static_cast<int>(v);
+  } else if constexpr (std::is_same_v<T, double>) {
+    if (!it->is_number()) wrong_type(name, *it);
+    const double v = it->get<double>();
+    if (!std::isfinite(v)) wrong_type(name, *it);
+    return v;
+  } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+    if (!it->is_array()) wrong_type(name, *it);
+    std::vector<int> out;
+    for (std::size_t i = 0; i < it->size(); ++i) out.push_back(field<int>(json{{name, (*it)[i]}}, name));
+    return out;
+  } else {
+    try {
+      return it->get<T>();
+    } catch (const json::exception&) {
+      wrong_type(name, *it);
+    }
   }
 }
 
@@ -136,7 +163,9 @@ StationMessage decode_station_message(std::string_view text) {
     h.who.session = field<int>(j, "session");
     h.who.plan_sha256 = field<std::string>(j, "plan_sha256");
     h.who.trials = field<int>(j, "trials");
-    for (const json& s : field<json>(j, "settled")) {
+    const json settled = field<json>(j, "settled");
+    if (!settled.is_array()) wrong_type("settled", settled);
+    for (const json& s : settled) {
       h.who.settled.push_back({field<int>(s, "trial_index"), field<std::string>(s, "outcome")});
     }
     return h;

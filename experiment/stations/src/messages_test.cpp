@@ -52,6 +52,16 @@ TEST(StationMessages, MalformedMessagesAreRefusedNamingWhatIsWrong) {
             std::string::npos);
   EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"ping","ping_id":1})").find("'station_s' is missing"),
             std::string::npos);
+  EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"ping","ping_id":1e300,"station_s":1})")
+                .find("'ping_id' has the wrong type"),
+            std::string::npos);
+  EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"ping","ping_id":1.5,"station_s":1})")
+                .find("'ping_id' has the wrong type"),
+            std::string::npos);
+  EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"hello","participant":"P1","group":"A","session":1,)"
+                    R"("plan_sha256":"x","trials":3,"settled":{"a":1}})")
+                .find("'settled' has the wrong type"),
+            std::string::npos);
   EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"status","participant":"P1","phase":"dozing",)"
                     R"("trial_index":1,"outcome":""})")
                 .find("unknown value 'dozing'"),
