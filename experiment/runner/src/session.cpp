@@ -414,10 +414,12 @@ class SessionRun {
   /// The coordinator picks each trial and when its clip starts; the answer is committed (or
   /// recorded as no response at the timeout) before this station says so, and the feedback
   /// starts when the coordinator has heard from every station.
-  ExitCode run_grouped(GroupGate& gate, const GroupJoin& who, int first_trial) {
+  ExitCode run_grouped(GroupGate& gate, const GroupJoin& who) {
     gate.join(who);
     std::set<int> settled;
     for (const SettledTrial& t : who.settled) settled.insert(t.trial_index);
+    int first_trial = 1;  // a timed-out trial is settled too: the first one this station has not settled
+    while (settled.count(first_trial)) ++first_trial;
     if (instructions(!settled.empty(), first_trial) == Flow::end_requested) return pause_group(gate);
     gate.report(group_status(GroupStatus::Phase::idle));
     using Kind = GroupDirective::Kind;
@@ -744,7 +746,7 @@ ExitCode run_session(const SessionOptions& opt) {
   if (opt.group) {
     const GroupJoin who{opt.participant, spec.group, opt.session, spec.plan_sha256, started.total,
                         settled_trials(store, started.id)};
-    return run.run_grouped(*opt.group, who, first_trial);
+    return run.run_grouped(*opt.group, who);
   }
   if (started.all_answered()) return run.finish_answered(started);
   return run.run(started.resumed && started.answered > 0, first_trial);
