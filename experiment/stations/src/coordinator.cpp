@@ -126,7 +126,7 @@ struct Coordinator::Impl {
       send(from, Pong{instance, p->ping_id, p->station_s, monotonic_now_s()});
     } else if (const auto* h = std::get_if<Hello>(&m)) {
       const std::string refusal =
-          h->who.participant == from ? schedule.hello(h->who, now) : "routing id " + from + " is not " + h->who.participant;
+          h->who.participant == from ? schedule.hello(h->who, h->station, now) : "routing id " + from + " is not " + h->who.participant;
       if (!refusal.empty()) return send(from, Refused{instance, refusal});
       send(from, Welcome{instance, options.schedule.answer_timeout_s, away_policy_name(options.schedule.away)});
     } else {

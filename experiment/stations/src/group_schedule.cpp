@@ -51,7 +51,7 @@ bool GroupSchedule::is_present(const StationState& s, double now_s) const {
   return s.joined && now_s - s.last_heard_s < options_.away_after_s && s.status.phase != Phase::paused;
 }
 
-std::string GroupSchedule::hello(const runner::GroupJoin& who, double now_s) {
+std::string GroupSchedule::hello(const runner::GroupJoin& who, const std::string& instance, double now_s) {
   const auto it = stations_.find(who.participant);
   std::string refusal;
   if (it == stations_.end()) refusal = "participant " + who.participant + " is not one of this group's stations";
@@ -66,6 +66,11 @@ std::string GroupSchedule::hello(const runner::GroupJoin& who, double now_s) {
     return refusal;
   }
   StationState& s = it->second;
+  if (s.joined && s.instance == instance) {  // the same process again (its hellos queued while we were away)
+    s.last_heard_s = now_s;
+    return "";
+  }
+  s.instance = instance;
   s.joined = true;
   s.last_heard_s = now_s;
   s.status = {};

@@ -119,7 +119,8 @@ std::string encode(const StationMessage& m) {
   if (const auto* h = std::get_if<Hello>(&m)) {
     j = envelope("hello");
     j.update({{"participant", h->who.participant}, {"group", h->who.group}, {"session", h->who.session},
-              {"plan_sha256", h->who.plan_sha256}, {"trials", h->who.trials}, {"settled", settled_json(h->who.settled)}});
+              {"plan_sha256", h->who.plan_sha256}, {"trials", h->who.trials}, {"settled", settled_json(h->who.settled)},
+              {"station", h->station}});
   } else if (const auto* p = std::get_if<Ping>(&m)) {
     j = envelope("ping");
     j.update({{"ping_id", p->ping_id}, {"station_s", p->station_s}});
@@ -163,6 +164,7 @@ StationMessage decode_station_message(std::string_view text) {
     h.who.session = field<int>(j, "session");
     h.who.plan_sha256 = field<std::string>(j, "plan_sha256");
     h.who.trials = field<int>(j, "trials");
+    h.station = field<std::string>(j, "station");
     const json settled = field<json>(j, "settled");
     if (!settled.is_array()) wrong_type("settled", settled);
     for (const json& s : settled) {

@@ -13,11 +13,13 @@ using Phase = runner::GroupStatus::Phase;
 TEST(StationMessages, EveryMessageRoundTripsThroughItsWireText) {
   Hello h;
   h.who = {"P02", "B", 1, "abc", 6, {{1, "answered"}, {2, "timeout"}}};
+  h.station = "s12-34";
   const auto hello = std::get<Hello>(decode_station_message(encode(h)));
   EXPECT_EQ(hello.who.participant, "P02");
   EXPECT_EQ(hello.who.group, "B");
   EXPECT_EQ(hello.who.trials, 6);
   EXPECT_EQ(hello.who.settled, h.who.settled);
+  EXPECT_EQ(hello.station, "s12-34");
 
   const auto status = std::get<Status>(decode_station_message(encode(Status{"P02", {Phase::committed, 4, "answered"}})));
   EXPECT_EQ(status.status, (runner::GroupStatus{Phase::committed, 4, "answered"}));
@@ -59,7 +61,7 @@ TEST(StationMessages, MalformedMessagesAreRefusedNamingWhatIsWrong) {
                 .find("'ping_id' has the wrong type"),
             std::string::npos);
   EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"hello","participant":"P1","group":"A","session":1,)"
-                    R"("plan_sha256":"x","trials":3,"settled":{"a":1}})")
+                    R"("plan_sha256":"x","trials":3,"settled":{"a":1},"station":"s1"})")
                 .find("'settled' has the wrong type"),
             std::string::npos);
   EXPECT_NE(problem(R"({"format":"visemelab.stations.v1","type":"status","participant":"P1","phase":"dozing",)"

@@ -1,5 +1,7 @@
 #include "visemelab/stations/station_link.hpp"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <iterator>
 #include <map>
@@ -28,6 +30,9 @@ struct StationLink::Impl {
     dealer.set(zmq::sockopt::routing_id, o.participant);
     dealer.set(zmq::sockopt::linger, 300);
     dealer.set(zmq::sockopt::reconnect_ivl, 50);
+    // Queue nothing while the coordinator is away: a restarted one must not receive seconds of
+    // stale hellos and statuses (each hello it logs costs a commit).
+    dealer.set(zmq::sockopt::immediate, 1);
     dealer.connect(o.endpoint);
     worker = std::thread([this] { loop(); });
   }
@@ -126,7 +131,7 @@ struct StationLink::Impl {
     if (welcomed && now - last_heard_s > opt.coordinator_silent_s) restart_handshake();
     if (!welcomed) {
       if (now - last_hello_s >= kHelloEvery_s) {
-        send(Hello{*who_now});
+        send(Hello{*who_now, instance});
         last_hello_s = now;
       }
       return;
@@ -190,6 +195,8 @@ struct StationLink::Impl {
   bool synced_shared = false;
 
   // The worker's own.
+  const std::string instance =
+      "s" + std::to_string(::getpid()) + "-" + std::to_string(MonotonicClock::now().time_since_epoch().count());
   std::string coordinator;
   bool welcomed = false, synced = false;
   ClockSyncEstimator estimator;

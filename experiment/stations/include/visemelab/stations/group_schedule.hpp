@@ -52,7 +52,8 @@ class GroupSchedule {
 
   /// A station (re)joins. Returns why it is refused ("" if it is not): not in the group,
   /// another plan, session or trial count.
-  std::string hello(const runner::GroupJoin& who, double now_s);
+  /// A repeated hello of the same station process (`instance`) only counts as a heartbeat.
+  std::string hello(const runner::GroupJoin& who, const std::string& instance, double now_s);
   void status(const std::string& station, const runner::GroupStatus& s, double now_s);
   /// Any message from the station (its heartbeat).
   void heard(const std::string& station, double now_s);
@@ -70,6 +71,7 @@ class GroupSchedule {
  private:
   struct StationState {
     bool joined = false;
+    std::string instance;   ///< the station process that joined
     bool present = false;
     double last_heard_s = -1e300;
     runner::GroupStatus status;

@@ -24,6 +24,7 @@ inline constexpr std::string_view kProtocolFormat = "visemelab.stations.v1";
 /// Joining (again): who the station is and which trials its store has settled.
 struct Hello {
   runner::GroupJoin who;
+  std::string station;   ///< this station process's instance id: a repeated hello from it changes nothing
 };
 /// A clock-synchronisation probe: the station's monotonic time when sent.
 struct Ping {
