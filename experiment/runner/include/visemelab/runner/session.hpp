@@ -9,6 +9,10 @@
 // exactly-once responses); a rerun after a crash that came after the last answer was committed
 // (during the last feedback, say) asks nothing, marks the session complete and shows the
 // closing screen. Every event is stored and printed as a JSON line (event_log.hpp).
+// In a group of stations (SessionOptions::group, group_gate.hpp) the same steps run in the
+// order and at the times the group's coordinator directs: one start per trial for all, the
+// answer committed (or, after the timeout, a no_response event) before the station says so,
+// feedback when every station has answered (docs/architecture.md, "Synchronised stations").
 //
 //   vl::runner::SessionOptions o; o.plan = "PLAN"; o.participant = "P03"; o.session = 2; ...
 //   int exit_code = vl::runner::run_session(o);   // see ExitCode
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "visemelab/common/error.hpp"
+#include "visemelab/runner/group_gate.hpp"
 #include "visemelab/runner/window.hpp"
 
 namespace vl::runner {
@@ -37,6 +42,9 @@ struct SessionOptions {
   double ready_cue_s = 1.0;        ///< fixation cross before each clip
   double inter_trial_s = 0.6;      ///< blank screen after feedback
   double closing_timeout_s = 60;   ///< the closing screen closes itself after this long
+  /// Run as one station of a group (group_gate.hpp): the group picks each trial, its start and
+  /// its feedback. Null: alone, trials in order. Must outlive run_session().
+  GroupGate* group = nullptr;
 
   /// Throws vl::OptionError naming the field when a setting that shapes what the participant
   /// sees is out of range: ready_cue_s, inter_trial_s, closing_timeout_s 0..60 s;
