@@ -37,7 +37,7 @@ endif()
 # VISEMELAB_PARTS limits the build to some folders (e.g. "common;wordlists;synthesis") while
 # others are being written; the default builds everything. media (FFmpeg decode and encode)
 # comes with any part that reads or writes clips.
-set(VISEMELAB_ALL_PARTS common wordlists synthesis media render stimuli alignment experiment analysis training app tests)
+set(VISEMELAB_ALL_PARTS common wordlists synthesis media render stimuli features alignment experiment analysis training app tests)
 set(VISEMELAB_PARTS "${VISEMELAB_ALL_PARTS}" CACHE STRING "Folders to build")
 set(vl_parts ${VISEMELAB_PARTS})
 foreach(part render stimuli experiment)
@@ -45,6 +45,11 @@ foreach(part render stimuli experiment)
     list(APPEND vl_parts media)
   endif()
 endforeach()
+# The experiment's visible observer reads features files (features/); a build folder configured
+# before that part existed has it missing from its cached VISEMELAB_PARTS.
+if("experiment" IN_LIST vl_parts AND NOT "features" IN_LIST vl_parts)
+  list(APPEND vl_parts features)
+endif()
 # Test support (temporary folders, running programs, test clips) for every part's tests.
 if(VISEMELAB_BUILD_TESTS)
   add_subdirectory(tests/support)

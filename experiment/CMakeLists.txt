@@ -5,10 +5,12 @@ add_library(vl_experiment
   src/trial_store.cpp
   src/trials_csv.cpp
   src/observer.cpp
-  src/simulate.cpp)
+  src/simulate.cpp
+  src/visible_observer.cpp
+  src/simulation_record.cpp)
 target_include_directories(vl_experiment PUBLIC include)
 target_link_libraries(vl_experiment
-  PUBLIC vl_common vl_wordlists vl_stimuli nlohmann_json::nlohmann_json
+  PUBLIC vl_common vl_wordlists vl_stimuli vl_features nlohmann_json::nlohmann_json
   PRIVATE SQLite::SQLite3)
 
 file(GLOB VL_EXPERIMENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*_test.cpp)

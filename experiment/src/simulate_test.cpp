@@ -141,7 +141,7 @@ TEST_F(SimulateFixture, EmpiricalAccuracyApproachesTheObserver) {
     }
     EXPECT_EQ(total, 12 * 264);
     // class_accuracy (the summary `visemelab simulate` prints) counts the same trials.
-    const auto summary = class_accuracy(out, *lexicon, obs);
+    const auto summary = class_accuracy(out, *lexicon, obs.viseme_map());
     ASSERT_EQ(summary.size(), 2u);
     const ClassAccuracy& mine = summary[std::string(t) == "natural" ? 0 : 1];
     EXPECT_EQ(mine.talker, t);
@@ -169,14 +169,14 @@ TEST_F(SimulateFixture, SeededPerParticipantAndWrittenAsSimulatedRows) {
   EXPECT_NE(trials_csv_text(p03), trials_csv_text(other));
 
   // The summary the CLI prints: rows, distinct participants, class accuracy per talker.
-  const SimulationSummary one = summarize_simulation(p03, *lexicon, obs);
+  const SimulationSummary one = summarize_simulation(p03, *lexicon, obs.viseme_map());
   EXPECT_EQ(one.trials, 548u);
   EXPECT_EQ(one.participants, 1u);
-  const SimulationSummary every = summarize_simulation(all, *lexicon, obs);
+  const SimulationSummary every = summarize_simulation(all, *lexicon, obs.viseme_map());
   EXPECT_EQ(every.trials, all.size());
   EXPECT_EQ(every.participants, plan->participants().size());
   ASSERT_EQ(every.accuracy.size(), 2u);
-  const auto accuracy = class_accuracy(all, *lexicon, obs);
+  const auto accuracy = class_accuracy(all, *lexicon, obs.viseme_map());
   EXPECT_EQ(every.accuracy[0].talker, "natural");
   EXPECT_EQ(every.accuracy[1].correct, accuracy[1].correct);
   EXPECT_EQ(every.accuracy[1].total, accuracy[1].total);

@@ -46,7 +46,7 @@ TEST(ExperimentCli, SimulateWritesTheLibrarysRowsAndReportsAccuracy) {
   EXPECT_EQ(csv.substr(csv.find('\n', csv.find('\n') + 1) - row_tail.size(), row_tail.size()), row_tail);
   // The summary line is the library's.
   EXPECT_EQ(r.err, "wrote " + (dir / "sim.csv").string() + ": " +
-                       summarize_simulation(rows, Lexicon::bundled(), model).text() + "\n");
+                       summarize_simulation(rows, Lexicon::bundled(), model.viseme_map()).text() + "\n");
 
   r = test::run_command(kCli + " simulate --plan " + (dir / "plan").string() + " --participant P09 --observer " +
                         observer + " -o " + (dir / "bad.csv").string());

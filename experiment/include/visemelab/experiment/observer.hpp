@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "visemelab/wordlists/lexicon.hpp"
 #include "visemelab/wordlists/viseme_map.hpp"
 
 namespace vl {
@@ -56,5 +57,10 @@ class ObserverModel {
   std::string sha256_;
   std::filesystem::path path_;
 };
+
+/// Index of a word's initial class among the map's classes, then "vowel" (= the number of
+/// the map's classes) for a vowel onset: the first phoneme of its primary lexicon
+/// pronunciation. Throws InputError if the word is not in the lexicon.
+std::size_t initial_class(std::string_view word, const Lexicon& lexicon, const VisemeMap& map);
 
 }  // namespace vl

@@ -22,6 +22,7 @@
 
 #include "visemelab/experiment/observer.hpp"
 #include "visemelab/experiment/plan.hpp"
+#include "visemelab/experiment/visible_observer.hpp"
 #include "visemelab/experiment/trial_store.hpp"
 #include "visemelab/stimuli/manifest.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
@@ -52,10 +53,23 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
                                          const ObserverModel& observer, const Lexicon& lexicon,
                                          const SimulateOptions& options = {});
 
+/// The same with the visible observer (visible_observer.hpp): each response is a candidate word
+/// drawn from the observer's P(response word | stimulus clip) for the trial's talker.
+std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std::string>& participants,
+                                         const VisibleObserver& observer, const Lexicon& lexicon,
+                                         const SimulateOptions& options = {});
+
+/// The distinct words of a plan: its test words (sorted), then the practice words (sorted).
+struct PlanWords {
+  std::vector<std::string> words;
+  std::size_t test_count = 0;
+};
+PlanWords plan_words(const Plan& plan);
+
 /// Initial-class accuracy of the answered test trials per talker (sorted by talker): what a
 /// simulation run reports, and what the observer's matrix should give back on average.
 std::vector<ClassAccuracy> class_accuracy(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
-                                          const ObserverModel& observer);
+                                          const VisemeMap& map);
 
 /// What a simulation produced: its rows, whose they are, and the accuracy the observer gave.
 struct SimulationSummary {
@@ -65,7 +79,6 @@ struct SimulationSummary {
   /// "1096 simulated trials of 2 participant(s); class accuracy natural 0.68 synthetic 0.61"
   std::string text() const;
 };
-SimulationSummary summarize_simulation(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
-                                       const ObserverModel& observer);
+SimulationSummary summarize_simulation(const std::vector<StoredTrial>& rows, const Lexicon& lexicon, const VisemeMap& map);
 
 }  // namespace vl
