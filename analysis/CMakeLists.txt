@@ -13,6 +13,7 @@ add_library(vl_analysis
   src/plots.cpp
   src/report_html.cpp
   src/analysis_report.cpp
+  src/simulation_note.cpp
   src/comparison.cpp)
 target_include_directories(vl_analysis PUBLIC include)
 target_link_libraries(vl_analysis PUBLIC vl_common vl_wordlists PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO)

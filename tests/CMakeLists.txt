@@ -62,6 +62,12 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
+if(TARGET vl_features_extract AND TARGET vl_experiment)
+  # observe + the visible observer on small sets rendered by the test (observe_cli_test.cpp).
+  vl_add_test(NAME observe_cli_test TIMEOUT 600 RESOURCE_LOCK observe_cli_sets SOURCES src/observe_cli_test.cpp
+    LIBS vl_common vl_test_support nlohmann_json::nlohmann_json)
+  list(APPEND VL_CLI_TESTS observe_cli_test)
+endif()
 if(TARGET vl_experiment AND TARGET vl_analysis)
   # The example observer through plan, simulate and analyze (data/observers/README.md).
   vl_add_test(NAME example_observer_test SOURCES src/example_observer_test.cpp

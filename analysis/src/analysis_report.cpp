@@ -12,6 +12,7 @@
 #include "visemelab/analysis/information_transfer.hpp"
 #include "visemelab/analysis/plots.hpp"
 #include "visemelab/analysis/report_html.hpp"
+#include "visemelab/analysis/simulation_note.hpp"
 #include "visemelab/common/atomic_file.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/common/error.hpp"
@@ -194,6 +195,7 @@ struct Report {
   std::vector<TalkerInformation> info;
   std::vector<std::size_t> unscorable_per_talker;
   std::size_t n_simulated = 0, n_test = 0;
+  std::vector<SimulationNote> simulation;  ///< the observers that made simulated inputs
   PairEstimate main_pair{std::nan(""), std::nan(""), std::nan("")};
   std::vector<CsvFile> csvs;  ///< in write order
   CsvFile per_viseme, unscorable, information_transfer;
@@ -219,6 +221,7 @@ void add_estimates(const Analysis& a, Report& r) {
     if (auto t = a.set.talker_index(a.log.trials[u.trial].talker)) ++r.unscorable_per_talker[*t];
   for (const Trial& t : a.log.trials)
     if (!t.practice) ++r.n_test, r.n_simulated += t.simulated ? 1 : 0;
+  r.simulation = simulation_notes(a.log.inputs);
   if (a.candidate) r.main_pair = a.point.versus_reference[*a.candidate];
 }
 
@@ -415,6 +418,10 @@ Json summary_of(const Analysis& a, const AnalysisOptions& o, const Report& r) {
   summary["lexicon"] = {{"path", a.lexicon_path}, {"sha256", a.lexicon_sha256}};
   summary["simulated"] = r.n_simulated > 0;
   summary["n_simulated_trials"] = r.n_simulated;
+  Json simulated_by = Json::array();
+  for (const auto& n : r.simulation)
+    simulated_by.push_back({{"trials", n.trials.string()}, {"record", n.record.string()}, {"kind", n.kind}, {"summary", n.summary}});
+  summary["simulated_by"] = simulated_by;
   summary["n_test_trials"] = r.n_test;
   summary["n_scored"] = a.set.scored.size();
   summary["n_practice_left_out"] = a.set.practice_trials;
@@ -444,6 +451,12 @@ std::string page_body(const Analysis& a, const AnalysisOptions& o, const Report&
   if (n_simulated > 0)
     body += "<p class=\"warn\">SIMULATED DATA: " + std::to_string(n_simulated) + " of " + std::to_string(n_test) +
             " test trials come from simulated observers, not people.</p>\n";
+  for (const auto& n : r.simulation)
+    body += "<p class=\"warn\">Observer of " + html::escape(n.trials.filename().string()) + " (" + html::escape(n.kind) +
+            "): " + html::escape(n.summary) + "</p>\n";
+  if (n_simulated > 0 && r.simulation.empty())
+    body += "<p class=\"warn\">No record says which observer simulated them (TRIALS.observer.json, written by "
+            "<code>visemelab simulate</code>, is not beside the trials file).</p>\n";
   body += "<p>Word-initial consonants scored through the lexicon and grouped into the viseme classes of <b>" +
           html::escape(a.map.name()) + "</b>; pooled across sessions and participants. 95% intervals: bootstrap, " +
           std::to_string(a.boot_options.replicates) + " replicates resampling " + resample_description(a.boot_options) +

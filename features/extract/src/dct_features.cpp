@@ -45,7 +45,7 @@ DctFeatures::DctFeatures() {
 
 std::string DctFeatures::method() {
   return "grey (BT.601 luma, 0..1) mouth region averaged by area into 32x24 cells; orthonormal 2-D DCT-II; "
-         "coefficients u+v<=6 (28), each divided by sqrt(32*24): Euclidean distance = RMS grey difference of the "
+         "coefficients u+v<=10 (66), each divided by sqrt(32*24): Euclidean distance = RMS grey difference of the "
          "low-pass mouth regions";
 }
 

@@ -22,7 +22,7 @@ std::vector<std::uint8_t> frame_of(int w, int h, auto grey_at) {
 
 TEST(DctFeatures, AUniformRegionIsItsGreyInTheDcTermAlone) {
   const DctFeatures dct;
-  ASSERT_EQ(dct.names().size(), 28u);
+  ASSERT_EQ(dct.names().size(), 66u);
   EXPECT_EQ(dct.names()[0], "dct_0_0");
   EXPECT_EQ(dct.names()[1], "dct_1_0");
   EXPECT_EQ(dct.names()[2], "dct_0_1");
@@ -54,11 +54,12 @@ TEST(MouthRoi, TheBaselineHeadsRegionHoldsTheMouthInTheFrontView) {
   const head::Head head(set);
   const MouthRoi r = synthetic_mouth_roi(head, render::View::Front, 640, 480);
   check_roi_in_frame(r, 640, 480, "roi");
-  // 640x480 front view: ~1.9 px/mm; the region is ~70 mm wide, ~50 mm high.
+  // 640x480 front view: ~1.9 px/mm; the region is ~67 mm wide, ~60 mm high (measured 114 px:
+  // the lips mesh reaches into the mouth, so its extent is taller than the vermilion).
   EXPECT_GT(r.width_px, 100);
-  EXPECT_LT(r.width_px, 200);
-  EXPECT_GT(r.height_px, 70);
-  EXPECT_LT(r.height_px, 160);
+  EXPECT_LT(r.width_px, 170);
+  EXPECT_GT(r.height_px, 55);
+  EXPECT_LT(r.height_px, 130);
   // Centred across the frame (the head is symmetric, the camera on its midline), in its lower half.
   EXPECT_NEAR(r.x_px + r.width_px / 2.0, 320.0, 2.0);
   EXPECT_GT(r.y_px, 240);

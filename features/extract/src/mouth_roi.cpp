@@ -20,8 +20,8 @@ MouthRoi synthetic_mouth_roi(const head::Head& head, render::View view, int widt
   }
   if (lo.x > hi.x) throw std::logic_error("synthetic_mouth_roi: the head has no lip vertices");
   const float w = hi.x - lo.x;
-  const float x0 = lo.x - 0.2f * w, x1 = hi.x + 0.2f * w;
-  const float y0 = lo.y - 0.6f * w, y1 = hi.y + 0.15f * w;
+  const float x0 = lo.x - 0.1f * w, x1 = hi.x + 0.1f * w;
+  const float y0 = lo.y - 0.35f * w, y1 = hi.y + 0.08f * w;
   render::FaceLandmarks marks{head.mouth_centre_mm(), head.eye_centre_mm(false), head.eye_centre_mm(true)};
   const render::Camera cam = render::make_camera(view, marks, static_cast<double>(width_px) / height_px);
   const glm::mat4 m = cam.projection * cam.view;

@@ -130,7 +130,10 @@ Observation observe_sets(const std::vector<fs::path>& set_dirs, const ObserveOpt
                                                                    ") is also in another set given: " + it.clip.string());
       Item item{e.talker, e.word, e.sha256, manifest.clip_path(e), {}};
       const fs::path json = item.clip.parent_path() / "clip.json";
-      const bool synthetic = !e.parameter_set.empty() && fs::exists(json);
+      const bool synthetic = !e.parameter_set.empty();  // the manifest names the set of a synthetic clip
+      if (synthetic && !fs::exists(json))
+        throw InputError(json.string(), "missing: a synthetic clip's folder needs its clip.json (its camera and "
+                                        "parameter set give the mouth region)");
       Talker& t = talkers[e.talker];
       if (t.info.talker.empty()) {
         t.info.talker = e.talker;
@@ -148,7 +151,7 @@ Observation observe_sets(const std::vector<fs::path>& set_dirs, const ObserveOpt
           t.info.frame_height_px = m.height_px;
           t.head = std::make_unique<head::Head>(*t.set);
           t.info.mouth_roi = synthetic_mouth_roi(*t.head, t.view, m.width_px, m.height_px);
-          t.info.roi_source = "synthetic head: the neutral lips' extent widened by 0.2 and extended down 0.6, up 0.15 "
+          t.info.roi_source = "synthetic head: the neutral lips' extent widened by 0.1 and extended down 0.35, up 0.08 "
                               "of the mouth's width, projected with the clip's camera (" + m.view + ", " +
                               std::to_string(m.width_px) + "x" + std::to_string(m.height_px) + "); parameter set " +
                               t.set->name() + " " + t.set->sha256();

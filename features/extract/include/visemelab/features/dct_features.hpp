@@ -6,9 +6,11 @@
 // Per frame: the region's pixels are turned to grey (BT.601 luma, 0..1), averaged into a
 // 32 x 24 grid by area (each grid cell the mean of the pixels it covers, fractional pixels
 // weighted), and transformed by the orthonormal 2-D DCT-II; the coefficients (u, v) with
-// u + v <= 6 are kept (28; u horizontal, v vertical; DC first, then by u + v, then by v), each
+// u + v <= 10 are kept (66; u horizontal, v vertical; DC first, then by u + v, then by v), each
 // divided by sqrt(32 * 24). By Parseval the Euclidean distance between two frames' vectors is
-// then the RMS grey difference of their low-pass filtered mouth regions (0..1 units).
+// then the RMS grey difference of their low-pass filtered mouth regions (0..1 units). Order 10
+// resolves about a tenth of the region (4 mm of a 40 mm-high region): enough for the gap between
+// the lips and the teeth's edge; order 6 gave the same class ranking on the baseline head.
 //
 //   vl::features::DctFeatures dct;
 //   std::vector<double> f = dct.of(frame_view, roi);   // dct.names() are the CSV columns
@@ -23,7 +25,7 @@ namespace vl::features {
 
 class DctFeatures {
  public:
-  static constexpr int kGridColumns = 32, kGridRows = 24, kMaxOrder = 6;
+  static constexpr int kGridColumns = 32, kGridRows = 24, kMaxOrder = 10;
   DctFeatures();
   /// "dct_0_0", "dct_0_1", "dct_1_0", ... in vector order.
   const std::vector<std::string>& names() const { return names_; }

@@ -2,9 +2,10 @@
 //
 // Synthetic talkers: the region is known from the head. The lips' vertices of the neutral mesh
 // give the mouth's extent (corner to corner, top of the upper vermilion to the bottom of the
-// lower); the region is that box widened by a fifth of the mouth's width on each side and
-// extended down by 60 % of the width (the jaw opens the lower lip about 20 mm for /aa/) and up
-// by 15 %, in head millimetres at the lips' front, projected with the clip's own camera (the
+// lower); the region is that box widened by a tenth of the mouth's width on each side and
+// extended down by 35 % of the width (20 mm for the head's 56 mm mouth: the jaw lowers the lower
+// lip about that much for /aa/) and up by 8 %, in head millimetres at the lips' front, so it
+// holds the lips and what shows between them, not the nose and chin, projected with the clip's own camera (the
 // view, frame size and landmarks the renderer framed the clip with, render/camera.hpp).
 // Video talkers: the lab gives it once per talker (a fixed camera), checked against the frame.
 //
