@@ -21,4 +21,5 @@ target_link_libraries(vl_analysis PUBLIC vl_common vl_wordlists PRIVATE nlohmann
 vl_add_test(NAME analysis_test
   SOURCES src/trials_test.cpp src/scoring_test.cpp src/statistics_test.cpp src/bootstrap_test.cpp
           src/information_transfer_test.cpp src/clustering_test.cpp src/analysis_report_test.cpp src/comparison_test.cpp
+          src/simulation_note_test.cpp
   LIBS vl_analysis vl_test_support nlohmann_json::nlohmann_json PkgConfig::CAIRO)

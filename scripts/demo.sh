@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job on the bundled defaults: two synthetic talkers (the bundled baseline and revised
 # parameter sets; no natural recordings ship), stimulus sets for the test and practice lists,
-# a 12-participant plan, simulated participants, and the analysis report.
+# what a speechreader can see in every clip (observe), a 12-participant plan, participants
+# simulated by the visible observer (answers from the clips' features, its noise calibrated on
+# baseline), and the analysis report.
 #   bash scripts/demo.sh [OUT_DIR]      (default: demo/)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,12 +25,15 @@ for set in baseline revised; do
     --talker "$set=synthetic:data/parameter_sets/$set.json" -o "$out/stimuli/$set"
 done
 
+step "visible-speech features of both sets"
+"$vl" observe --stimuli "$out/stimuli/baseline,$out/stimuli/revised" -o "$out/features"
+
 step "plan: 12 participants"
 "$vl" plan --words wordlists/test_words.txt --practice wordlists/practice_words.txt \
   --talkers baseline,revised --participants 12 --seed 7 -o "$out/plan"
 
-step "simulated participants"
-"$vl" simulate --plan "$out/plan" --all --observer data/observers/example.json \
+step "simulated participants (the visible observer, calibrated on baseline to .652)"
+"$vl" simulate --plan "$out/plan" --all --observer "visible:$out/features" --reference-talker baseline \
   --stimuli "$out/stimuli/baseline,$out/stimuli/revised" -o "$out/trials.csv"
 
 step "analysis"

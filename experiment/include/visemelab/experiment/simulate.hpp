@@ -3,7 +3,9 @@
 // the lexicon's primary pronunciation and the observer's viseme map; "vowel" for a vowel onset)
 // selects a row of the observer's matrix for the trial's talker; a response class is drawn from
 // it and the response is a lexicon word, drawn uniformly, whose pronunciation starts with a
-// consonant of that class (a vowel for "vowel"). Rows are marked simulated = 1 and carry the
+// consonant of that class (a vowel for "vowel"). With the visible observer (visible_observer.hpp)
+// the response is a candidate word drawn from the observer's P(word | stimulus clip) instead.
+// Rows are marked simulated = 1 and carry the
 // lexicon's SHA-256 (trials CSV column lexicon_sha256).
 // The draws use vl::SeededRandom (common/random.hpp) seeded per participant from (seed,
 // participant id), so one participant simulated alone gives the same rows as when all are
