@@ -57,6 +57,11 @@ if(TARGET vl_alignment)
   vl_add_test(NAME align_cli_test SOURCES src/align_cli_test.cpp LIBS vl_synthesis vl_test_support)
   list(APPEND VL_CLI_TESTS align_cli_test)
 endif()
+if(TARGET vl_stimuli_generator AND TARGET vl_alignment)
+  vl_add_test(NAME stimuli_timing_cli_test SOURCES src/stimuli_timing_cli_test.cpp
+    LIBS vl_alignment_testing vl_test_support)
+  list(APPEND VL_CLI_TESTS stimuli_timing_cli_test)
+endif()
 if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
   vl_add_test(NAME render_cli_test TIMEOUT 600 SOURCES src/render_cli_test.cpp
     LIBS vl_render nlohmann_json::nlohmann_json)
