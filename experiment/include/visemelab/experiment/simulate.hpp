@@ -3,7 +3,9 @@
 // the lexicon's primary pronunciation and the observer's viseme map; "vowel" for a vowel onset)
 // selects a row of the observer's matrix for the trial's talker; a response class is drawn from
 // it and the response is a lexicon word, drawn uniformly, whose pronunciation starts with a
-// consonant of that class (a vowel for "vowel"). Rows are marked simulated = 1 and carry the
+// consonant of that class (a vowel for "vowel"). With the visible observer (visible_observer.hpp)
+// the response is a candidate word drawn from the observer's P(word | stimulus clip) instead.
+// Rows are marked simulated = 1 and carry the
 // lexicon's SHA-256 (trials CSV column lexicon_sha256).
 // The draws use vl::SeededRandom (common/random.hpp) seeded per participant from (seed,
 // participant id), so one participant simulated alone gives the same rows as when all are
@@ -22,6 +24,7 @@
 
 #include "visemelab/experiment/observer.hpp"
 #include "visemelab/experiment/plan.hpp"
+#include "visemelab/experiment/visible_observer.hpp"
 #include "visemelab/experiment/trial_store.hpp"
 #include "visemelab/stimuli/manifest.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
@@ -52,10 +55,23 @@ std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std
                                          const ObserverModel& observer, const Lexicon& lexicon,
                                          const SimulateOptions& options = {});
 
+/// The same with the visible observer (visible_observer.hpp): each response is a candidate word
+/// drawn from the observer's P(response word | stimulus clip) for the trial's talker.
+std::vector<StoredTrial> simulate_trials(const Plan& plan, const std::vector<std::string>& participants,
+                                         const VisibleObserver& observer, const Lexicon& lexicon,
+                                         const SimulateOptions& options = {});
+
+/// The distinct words of a plan: its test words (sorted), then the practice words (sorted).
+struct PlanWords {
+  std::vector<std::string> words;
+  std::size_t test_count = 0;
+};
+PlanWords plan_words(const Plan& plan);
+
 /// Initial-class accuracy of the answered test trials per talker (sorted by talker): what a
 /// simulation run reports, and what the observer's matrix should give back on average.
 std::vector<ClassAccuracy> class_accuracy(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
-                                          const ObserverModel& observer);
+                                          const VisemeMap& map);
 
 /// What a simulation produced: its rows, whose they are, and the accuracy the observer gave.
 struct SimulationSummary {
@@ -65,7 +81,6 @@ struct SimulationSummary {
   /// "1096 simulated trials of 2 participant(s); class accuracy natural 0.68 synthetic 0.61"
   std::string text() const;
 };
-SimulationSummary summarize_simulation(const std::vector<StoredTrial>& rows, const Lexicon& lexicon,
-                                       const ObserverModel& observer);
+SimulationSummary summarize_simulation(const std::vector<StoredTrial>& rows, const Lexicon& lexicon, const VisemeMap& map);
 
 }  // namespace vl
