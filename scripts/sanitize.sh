@@ -25,6 +25,14 @@ configure() {
 # Tests not run under a sanitizer, as ctest -E regexes, each with its reason. They still run in
 # the normal build (scripts/test.sh).
 asan_excluded=(
+  # four station windows whose first frames must agree within 20 ms: a real-time measurement,
+  # which the sanitizer's slowdown on two shared cores would turn into a test of the machine.
+  # The stations' protocol, clock sync, coordinator and store run under ASan in stations_test.
+  'stations_window_test\.'
+  # renders three stimulus sets (about 2 CPU minutes normally) before it measures anything: under
+  # ASan it would approach its 600 s timeout. The code it drives runs under ASan in features_test
+  # (the features folder, the DTW model) and features_extract_test (DCT, mouth region, geometry).
+  'observe_cli_test\.'
 )
 # Tests run under ASan + UBSan with LeakSanitizer off, each with its reason (memory errors and
 # undefined behaviour are still fatal there):
@@ -35,8 +43,6 @@ asan_without_leak_check=(
   # appears only on this GLX path: the runner's own tests (audio, clips, store, options) and
   # every EGL rendering test are leak-checked and clean.
   'runner_window_test\.'
-  # the same GLX path: four `visemelab station` windows (tests/src/stations_window_test.cpp)
-  'stations_window_test\.'
 )
 tsan_tests=(
   # training: the trainer's worker threads (vl::parallel_for over parameters). Only the trainer's
