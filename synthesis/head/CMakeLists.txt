@@ -12,7 +12,8 @@ add_library(vl_head
   src/vertex_subset.cpp
   src/tongue_collision.cpp
   src/proximity.cpp
-  src/triangle_set.cpp)
+  src/triangle_set.cpp
+  src/tongue_model.cpp)
 target_include_directories(vl_head PUBLIC include PRIVATE src)
 target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE OpenMeshCore)
 
@@ -47,6 +48,12 @@ vl_add_test(NAME tongue_collision_test
   LIBS vl_head vl_head_testing)
 if(TARGET tongue_collision_test)
   target_include_directories(tongue_collision_test PRIVATE src)
+endif()
+vl_add_test(NAME tongue_model_test
+  SOURCES src/tongue_model_test.cpp
+  LIBS vl_head vl_head_testing)
+if(TARGET tongue_model_test)
+  target_include_directories(tongue_model_test PRIVATE src)
 endif()
 vl_add_test(NAME liner_test
   SOURCES src/liner_test.cpp
