@@ -20,7 +20,7 @@ set(VL_STAGE_alignment align)                        # the above with FFTW: reco
 set(VL_STAGE_articulation epg)                        # the above with the head mesh: tongue against palate
 set(VL_STAGE_experiment plan export simulate export-jspsych import-jatos)  # plans, SQLite stores, simulation, JATOS archives
 set(VL_STAGE_analysis analyze compare epg-indices)    # scoring, statistics, EPG indices, Cairo plots
-set(VL_STAGE_training train fit-markers)              # Ceres; fit-markers adds the head mesh
+set(VL_STAGE_training train fit-markers fit-tongue)   # Ceres; fit-markers and fit-tongue add the head mesh, fit-tongue Cairo
 set(VL_STAGE_render render stimuli)                   # OpenGL/EGL, OpenImageIO, FFmpeg
 set(VL_STAGE_runner run)                              # GLFW window, ImGui, PortAudio, FFmpeg
 # Stages that must stay free of the render, media and window stacks (checked by a test).

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "layout_option.hpp"
 #include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "utterance_options.hpp"
@@ -28,19 +29,6 @@ struct Options {
 };
 
 const vl::cli::FieldFlags kFlags = {{"fps", "--fps"}, {"contact_distance_mm", "--contact-distance"}};
-
-// `--layout NAME|FILE`: a bundled layout by name, or a layout file.
-vl::epg::ElectrodeLayout load_layout(const std::string& value) {
-  const std::filesystem::path given(value);
-  const bool bare_name = !given.has_parent_path() && !given.has_extension();
-  if (bare_name && !std::filesystem::exists(given)) {
-    const auto bundled = vl::epg::ElectrodeLayout::bundled_path(value);
-    if (!std::filesystem::exists(bundled))
-      throw vl::InputError("--layout", "'" + value + "' is neither a layout file nor a bundled layout (reading62, palatometer96)");
-    return vl::epg::ElectrodeLayout::load(bundled);
-  }
-  return vl::epg::ElectrodeLayout::load(given);
-}
 
 // One palatogram per segment, at its midpoint: "<k>_<phoneme>_<time_s>.png", k from 1.
 struct Palatogram {
@@ -82,7 +70,7 @@ vl::cli::Action setup(CLI::App& cmd) {
       "  visemelab epg-indices tee.epg.csv -o tee.indices.csv");
   return [o] {
     // Everything is read and checked, then computed; only then is anything written.
-    const vl::epg::ElectrodeLayout layout = load_layout(o->layout);
+    const vl::epg::ElectrodeLayout layout = vl::cli::load_layout_option(o->layout);
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
     const vl::cli::Utterance utterance = o->utterance.load("epg");
     const auto model = vl::make_coarticulation_model("cohen-massaro");

@@ -40,6 +40,11 @@ if(TARGET vl_training AND TARGET vl_head)
     LIBS vl_training vl_test_support nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS training_cli_test)
 endif()
+if(TARGET vl_training AND TARGET vl_epg_synthetic)
+  vl_add_test(NAME tongue_fit_cli_test TIMEOUT 600 SOURCES src/tongue_fit_cli_test.cpp
+    LIBS vl_training vl_test_support nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  list(APPEND VL_CLI_TESTS tongue_fit_cli_test)
+endif()
 if(TARGET vl_runner)
   # Refusals before any window opens: no display needed.
   vl_add_test(NAME run_cli_test SOURCES src/run_cli_test.cpp LIBS vl_experiment vl_test_support)

@@ -4,13 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <ceres/ceres.h>
 #include <glm/geometric.hpp>
 
 #include "tongue_rays.hpp"
+#include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/common/version.hpp"
 #include "visemelab/head/tongue_model.hpp"
 
 namespace vl::training {
@@ -104,6 +107,25 @@ class TongueCost : public ceres::CostFunction {
   mutable std::vector<RayMatch> matches_;
 };
 
+/// Ends the solve at the next iteration when the stop flag is set (Ctrl-C): Ceres keeps the
+/// best step so far.
+class StopCallback : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const std::atomic<bool>* stop) : stop_(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    if (stop_ && stop_->load()) {
+      stopped_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool stopped() const { return stopped_; }
+
+ private:
+  const std::atomic<bool>* stop_;
+  bool stopped_ = false;
+};
+
 struct Errors {
   double rms_mm = 0.0;
   std::size_t unmatched = 0;
@@ -126,23 +148,87 @@ Errors errors_at(const head::TongueModel& model, std::span<const double> values,
 }  // namespace
 
 std::vector<double> tongue_point_errors_mm(const head::TongueModel& model, std::span<const double> values, const glm::dvec3& origin,
-                                           std::span<const glm::dvec3> points, std::size_t* unmatched) {
+                                           std::span<const glm::dvec3> points, std::size_t* unmatched, std::vector<double>* facing_out) {
   TongueRays rays(origin, points);
   std::vector<glm::dvec3> p;
   model.evaluate(values, p);
   std::vector<RayMatch> matches;
   rays.match(p, model.triangles(), matches);
   std::vector<double> r(matches.size(), 0.0);
+  if (facing_out) facing_out->assign(matches.size(), 0.0);
   std::size_t missed = 0;
   for (std::size_t k = 0; k < matches.size(); ++k) {
     double facing = 0.0;
-    if (matches[k].hit && crossing_facing(p, model.triangles(), matches[k], facing))
+    if (matches[k].hit && crossing_facing(p, model.triangles(), matches[k], facing)) {
       r[k] = facing * (matches[k].model_mm - rays.measured_mm()[k]);
-    else
+      if (facing_out) (*facing_out)[k] = facing;
+    } else {
       ++missed;
+    }
   }
   if (unmatched) *unmatched = missed;
   return r;
+}
+
+FittedParameters fitted_parameters(const ParameterSet& set, const std::vector<std::string>& names, bool fit_jaw) {
+  FittedParameters f;
+  const std::vector<ParameterSpec>& specs = set.parameters();
+  if (names.empty()) {
+    for (std::size_t k = 0; k < specs.size(); ++k)
+      if (specs[k].name.rfind("tongue_", 0) == 0) f.indices.push_back(k);
+  } else {
+    for (const std::string& name : names) {
+      const auto k = set.index_of(name);
+      if (!k) throw OptionError("parameters", "'" + name + "' is not a parameter of set '" + set.name() + "'");
+      f.indices.push_back(*k);
+    }
+  }
+  if (fit_jaw) {
+    const auto k = set.index_of("jaw_rotation");
+    if (!k) throw OptionError("fit_jaw", "set '" + set.name() + "' has no jaw_rotation");
+    if (std::find(f.indices.begin(), f.indices.end(), *k) == f.indices.end()) f.indices.push_back(*k);
+  }
+  std::sort(f.indices.begin(), f.indices.end());
+  f.indices.erase(std::unique(f.indices.begin(), f.indices.end()), f.indices.end());
+  if (f.indices.empty()) throw OptionError("parameters", "set '" + set.name() + "' has no tongue parameters to fit");
+  for (std::size_t k : f.indices) f.names.push_back(specs[k].name);
+  return f;
+}
+
+nlohmann::ordered_json tongue_fit_header_json(const TongueFitInputs& inputs) {
+  nlohmann::ordered_json doc;
+  doc["format"] = "visemelab.tongue-fit.v1";
+  doc["software_version"] = software_version();
+  doc["date"] = utc_now_iso8601();
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < inputs.files.size(); ++k) files.push_back({{"path", inputs.files[k]}, {"sha256", inputs.sha256[k]}});
+  doc["inputs"] = {{"kind", inputs.kind}, {"files", files}, {"registration", inputs.registration}};
+  return doc;
+}
+
+glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set) {
+  std::vector<double> values;
+  for (const ParameterSpec& p : set.parameters()) values.push_back(p.neutral);
+  std::vector<glm::dvec3> neutral;
+  model.evaluate(values, neutral);
+  glm::dvec3 c(0.0);
+  for (const glm::dvec3& p : neutral) c += p;
+  return c / static_cast<double>(neutral.size()) - glm::dvec3(0.0, kOriginBelowCentroid_mm, 0.0);
+}
+
+void tongue_fit_cycle(const head::TongueModel& model, std::span<const double> values, std::span<const std::size_t> fitted,
+                      const glm::dvec3& origin, std::span<const glm::dvec3> points, std::vector<double>& residuals,
+                      std::vector<double>& jacobian) {
+  TongueRays rays(origin, points);
+  std::vector<double> start(values.begin(), values.end());
+  std::vector<double> x;
+  for (std::size_t k : fitted) x.push_back(values[k]);
+  const TongueCost cost(model, start, std::vector<std::size_t>(fitted.begin(), fitted.end()), rays, 0.0, 1.0);
+  residuals.assign(points.size(), 0.0);
+  jacobian.assign(points.size() * fitted.size(), 0.0);
+  const double* params[] = {x.data()};
+  double* jac[] = {jacobian.data()};
+  cost.Evaluate(params, residuals.data(), jac);
 }
 
 void TongueFitOptions::validate() const {
@@ -158,24 +244,9 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
   options.validate();
   TongueFitResult result;
   const std::vector<ParameterSpec>& specs = set.parameters();
-  if (options.parameters.empty()) {
-    for (std::size_t k = 0; k < specs.size(); ++k)
-      if (specs[k].name.rfind("tongue_", 0) == 0) result.indices.push_back(k);
-  } else {
-    for (const std::string& name : options.parameters) {
-      const auto k = set.index_of(name);
-      if (!k) throw OptionError("parameters", "'" + name + "' is not a parameter of set '" + set.name() + "'");
-      result.indices.push_back(*k);
-    }
-  }
-  if (options.fit_jaw) {
-    const auto k = set.index_of("jaw_rotation");
-    if (!k) throw OptionError("fit_jaw", "set '" + set.name() + "' has no jaw_rotation");
-    if (std::find(result.indices.begin(), result.indices.end(), *k) == result.indices.end()) result.indices.push_back(*k);
-  }
-  std::sort(result.indices.begin(), result.indices.end());
-  if (result.indices.empty()) throw OptionError("parameters", "set '" + set.name() + "' has no tongue parameters to fit");
-  for (std::size_t k : result.indices) result.parameters.push_back(specs[k].name);
+  const FittedParameters fp = fitted_parameters(set, options.parameters, options.fit_jaw);
+  result.parameters = fp.names;
+  result.indices = fp.indices;
 
   // Check every observation before solving anything.
   std::set<Phoneme> seen;
@@ -192,13 +263,7 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
   std::vector<glm::dvec3> neutral;
   model.evaluate(neutral_values, neutral);
   result.neutral_volume_mm3 = head::closed_volume_mm3(neutral, model.triangles());
-  if (options.origin_mm) {
-    result.origin_mm = *options.origin_mm;
-  } else {
-    glm::dvec3 c(0.0);
-    for (const glm::dvec3& p : neutral) c += p;
-    result.origin_mm = c / static_cast<double>(neutral.size()) - glm::dvec3(0.0, kOriginBelowCentroid_mm, 0.0);
-  }
+  result.origin_mm = options.origin_mm ? *options.origin_mm : default_tongue_fit_origin_mm(model, set);
 
   for (const TongueObservation& o : observations) {
     if (options.stop && options.stop->load()) {
@@ -231,8 +296,11 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
     so.function_tolerance = 1e-10;
     so.parameter_tolerance = 1e-10;
     so.num_threads = 1;
+    StopCallback stop(options.stop);
+    so.callbacks.push_back(&stop);
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
+    if (stop.stopped()) result.interrupted = true;
     fit.iterations = static_cast<int>(summary.iterations.size());
     fit.after = x;
     std::vector<double> end = start;
@@ -246,8 +314,20 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
   return result;
 }
 
-ParameterSet with_fitted_tongue(const ParameterSet& set, const TongueFitResult& result) {
+ParameterSet with_fitted_tongue(const ParameterSet& set, const TongueFitResult& result, const TongueFitInputs& inputs) {
   ParameterSet out = set;
+  out.set_name(set.name() + "-tongue");
+  std::ostringstream d;
+  d << "Tongue targets fitted by visemelab " << software_version() << " (visemelab fit-tongue) on " << utc_now_iso8601()
+    << " from set '" << set.name() << "' (sha256 " << set.sha256() << ") to " << inputs.kind;
+  for (std::size_t k = 0; k < inputs.files.size(); ++k) d << (k ? ", " : " ") << inputs.files[k] << " (sha256 " << inputs.sha256[k] << ")";
+  d << "; phonemes";
+  for (const PhonemeTongueFit& f : result.phonemes) d << " " << arpabet(f.phoneme);
+  d << "; parameters";
+  for (const std::string& p : result.parameters) d << " " << p;
+  if (result.interrupted) d << "; INTERRUPTED (best so far)";
+  d << ".";
+  out.set_description(d.str());
   for (const PhonemeTongueFit& f : result.phonemes)
     for (std::size_t m = 0; m < result.indices.size(); ++m) {
       Definition d = set.definition(f.phoneme, result.indices[m]);
@@ -257,9 +337,9 @@ ParameterSet with_fitted_tongue(const ParameterSet& set, const TongueFitResult& 
   return out;
 }
 
-nlohmann::ordered_json tongue_fit_json(const TongueFitResult& r) {
-  nlohmann::ordered_json doc;
-  doc["format"] = "visemelab.tongue-fit.v1";
+nlohmann::ordered_json tongue_fit_json(const TongueFitResult& r, const TongueFitInputs& inputs) {
+  nlohmann::ordered_json doc = tongue_fit_header_json(inputs);
+  doc["data"] = inputs.kind;
   doc["origin_mm"] = {r.origin_mm.x, r.origin_mm.y, r.origin_mm.z};
   doc["neutral_volume_mm3"] = r.neutral_volume_mm3;
   doc["parameters"] = r.parameters;

@@ -15,6 +15,7 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/head/tongue_model.hpp"
+#include "visemelab/training/synthetic_tongue.hpp"
 
 namespace vl::training {
 namespace {
@@ -32,58 +33,12 @@ const head::TongueModel& model() {
   return m;
 }
 
-enum class Kind { Surface, UpperSurface, Contour };
+using Kind = TongueDataKind;
 
-/// Points of the model's tongue at `values`: vertices (upper surface: those whose normal points
-/// up, as ultrasound sees it; contour: the upper surface's crossings with x = 0, as a traced MRI
-/// or X-ray contour of the dorsum), 30 % dropped, 0.2 mm noise.
 std::vector<glm::dvec3> measured(const std::vector<double>& values, Kind kind, std::mt19937_64& rng) {
-  std::vector<glm::dvec3> p;
-  model().evaluate(values, p);
-  const std::vector<std::uint32_t>& tri = model().triangles();
-  std::vector<glm::dvec3> normal(p.size(), glm::dvec3(0.0));
-  for (std::size_t k = 0; k < tri.size(); k += 3) {
-    const glm::dvec3 n = glm::cross(p[tri[k + 1]] - p[tri[k]], p[tri[k + 2]] - p[tri[k]]);
-    for (int m = 0; m < 3; ++m) normal[tri[k + static_cast<std::size_t>(m)]] += n;
-  }
-  std::vector<glm::dvec3> raw;
-  if (kind == Kind::Contour) {
-    for (std::size_t k = 0; k < tri.size(); k += 3)
-      for (int e = 0; e < 3; ++e) {
-        const glm::dvec3 a = p[tri[k + static_cast<std::size_t>(e)]], b = p[tri[k + static_cast<std::size_t>((e + 1) % 3)]];
-        const std::uint32_t ia = tri[k + static_cast<std::size_t>(e)], ib = tri[k + static_cast<std::size_t>((e + 1) % 3)];
-        if ((a.x < 0.0) != (b.x < 0.0) && ia < ib && glm::normalize(normal[ia] + normal[ib]).y > 0.3)
-          raw.push_back(a + (b - a) * (a.x / (a.x - b.x)));
-      }
-  } else {
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (kind == Kind::Surface || glm::normalize(normal[i]).y > 0.3) raw.push_back(p[i]);
-  }
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::normal_distribution<double> noise(0.0, 0.2);
-  std::vector<glm::dvec3> out;
-  for (const glm::dvec3& q : raw) {
-    if (u(rng) < 0.3) continue;
-    glm::dvec3 n(noise(rng), noise(rng), noise(rng));
-    if (kind == Kind::Contour) n.x = 0.0;  // traced in the mid-sagittal plane
-    out.push_back(q + n);
-  }
-  return out;
+  return synthetic_tongue_points(model(), values, kind, {}, rng);
 }
-
-/// A hidden shape: the baseline target of `ph` with every tongue parameter moved by up to a
-/// quarter of its range (inside the range).
-std::vector<double> hidden(Phoneme ph, std::mt19937_64& rng) {
-  std::vector<double> v;
-  for (std::size_t k = 0; k < baseline().parameter_count(); ++k) {
-    const ParameterSpec& s = baseline().parameters()[k];
-    double x = baseline().definition(ph, k).target;
-    if (s.name.rfind("tongue_", 0) == 0)
-      x = std::clamp(x + std::uniform_real_distribution<double>(-0.25, 0.25)(rng) * s.range(), s.min, s.max);
-    v.push_back(x);
-  }
-  return v;
-}
+std::vector<double> hidden(Phoneme ph, std::mt19937_64& rng) { return hidden_tongue_values(baseline(), ph, 0.25, rng); }
 
 std::vector<double> residuals(const std::vector<double>& values, const glm::dvec3& origin, const std::vector<glm::dvec3>& points) {
   return tongue_point_errors_mm(model(), values, origin, points);
@@ -156,21 +111,88 @@ void recovery(Kind kind, const char* label, std::uint64_t seed) {
   }
 }
 
-// Upper-surface data leave the underside free: with the volume term the fitted tongue keeps its
-// volume, without it the volume may drift.
+// The solver's Jacobian against central differences: of the distance along each ray (r / cos a),
+// times the cosine at the point of evaluation, which the solver holds fixed within a step.
+TEST(TongueFit, CycleJacobianMatchesDifferences) {
+  std::mt19937_64 rng(40);
+  const Phoneme k = phoneme_from_arpabet("k").value();
+  const std::vector<double> truth = hidden(k, rng);
+  const std::vector<glm::dvec3> pts = measured(truth, Kind::UpperSurface, rng);
+  std::vector<std::size_t> idx;
+  for (std::size_t c = 0; c < baseline().parameter_count(); ++c)
+    if (baseline().parameters()[c].name.rfind("tongue_", 0) == 0) idx.push_back(c);
+  const glm::dvec3 origin = default_tongue_fit_origin_mm(model(), baseline());
+  std::vector<double> r, jac;
+  tongue_fit_cycle(model(), truth, idx, origin, pts, r, jac);
+  ASSERT_EQ(jac.size(), pts.size() * idx.size());
+  const std::vector<double> plain = residuals(truth, origin, pts);
+  ASSERT_EQ(r.size(), plain.size());
+  for (std::size_t q = 0; q < r.size(); ++q) EXPECT_NEAR(r[q], plain[q], 1e-9);
+  std::vector<double> facing;
+  tongue_point_errors_mm(model(), truth, origin, pts, nullptr, &facing);
+  for (std::size_t m = 0; m < idx.size(); ++m) {
+    const double h = 1e-4 * baseline().parameters()[idx[m]].range();
+    std::vector<double> a = truth, b = truth;
+    a[idx[m]] += h;
+    b[idx[m]] -= h;
+    std::vector<double> fa, fb;
+    const std::vector<double> ra = tongue_point_errors_mm(model(), a, origin, pts, nullptr, &fa),
+                              rb = tongue_point_errors_mm(model(), b, origin, pts, nullptr, &fb);
+    double diff = 0.0, norm = 0.0;
+    for (std::size_t q = 0; q < pts.size(); ++q) {
+      if (facing[q] == 0.0 || fa[q] == 0.0 || fb[q] == 0.0) continue;
+      const double numeric = facing[q] * (ra[q] / fa[q] - rb[q] / fb[q]) / (2 * h);
+      diff += (jac[q * idx.size() + m] - numeric) * (jac[q * idx.size() + m] - numeric);
+      norm += numeric * numeric;
+    }
+    EXPECT_LT(std::sqrt(diff / norm), 0.05) << baseline().parameters()[idx[m]].name;
+  }
+}
+
+double volume_at(const std::vector<double>& values) {
+  std::vector<glm::dvec3> p;
+  model().evaluate(values, p);
+  return head::closed_volume_mm3(p, model().triangles());
+}
+
+// Where the data define the volume (a whole surface), the fit with the volume term keeps the data's
+// volume within 2 %. Where they do not (a mid-sagittal contour says nothing of the tongue's
+// width, tip thinning, groove or sides), the volume is free to drift without the term, and the
+// term holds it at the neutral tongue's (the tongue is muscle: its volume is conserved).
 TEST(TongueFit, VolumeTermHoldsTheVolume) {
   std::mt19937_64 rng(44);
   const Phoneme ph = phoneme_from_arpabet("t").value();
-  std::vector<TongueObservation> obs = {{ph, measured(hidden(ph, rng), Kind::UpperSurface, rng), "volume /t/"}};
+  const std::vector<double> truth = hidden(ph, rng);
   TongueFitOptions with;
   with.volume_weight = 1.0;
-  const TongueFitResult off = fit_tongue(head(), baseline(), obs, {}), on = fit_tongue(head(), baseline(), obs, with);
-  const double v0 = on.neutral_volume_mm3;
+  const std::vector<TongueObservation> surface = {{ph, measured(truth, Kind::Surface, rng), "volume surface /t/"}};
+  const TongueFitResult s_on = fit_tongue(head(), baseline(), surface, with);
+  const double v_truth = volume_at(truth), v0 = s_on.neutral_volume_mm3;
+  const double surface_off_truth = s_on.phonemes[0].volume_after_mm3 / v_truth - 1.0;
+  std::printf("whole surface, term on: volume %+.2f %% from the data's (data %+.2f %% from neutral)\n", 100 * surface_off_truth,
+              100 * (v_truth / v0 - 1.0));
+  EXPECT_LE(std::abs(surface_off_truth), 0.02);
+
+  // The front half of a contour (the tip and blade, as a traced X-ray often shows only) with the
+  // root and the dorsum far from the truth: nothing in the data pulls them back.
+  std::vector<TongueObservation> contour = {{ph, {}, "volume contour /t/"}};
+  for (const glm::dvec3& q : measured(truth, Kind::Contour, rng))
+    if (q.z > -40.0) contour[0].points_mm.push_back(q);
+  ParameterSet start = baseline();
+  for (const char* name : {"tongue_root_advance", "tongue_dorsum_bunch"}) {
+    const std::size_t k = start.index_of(name).value();
+    Definition d = start.definition(ph, k);
+    d.target = start.parameters()[k].max;
+    start.set_definition(ph, k, d);
+  }
+  const TongueFitResult off = fit_tongue(head(), start, contour, {}), on = fit_tongue(head(), start, contour, with);
   const double drift_off = off.phonemes[0].volume_after_mm3 / v0 - 1.0, drift_on = on.phonemes[0].volume_after_mm3 / v0 - 1.0;
-  std::printf("volume vs neutral: %+.2f %% without the term, %+.2f %% with it (RMS %.3f / %.3f mm)\n", 100 * drift_off,
-              100 * drift_on, off.phonemes[0].rms_after_mm, on.phonemes[0].rms_after_mm);
+  std::printf("front half of a contour, root and dorsum started at their maxima: volume %+.2f %% from neutral without the term, %+.2f %% with it (RMS %.3f / %.3f mm)\n",
+              100 * drift_off, 100 * drift_on, off.phonemes[0].rms_after_mm, on.phonemes[0].rms_after_mm);
+  EXPECT_GE(std::abs(drift_off), 0.03) << "the contour pinned the volume: the test shows nothing";
   EXPECT_LE(std::abs(drift_on), 0.02);
-  EXPECT_LE(std::abs(drift_on), std::abs(drift_off));
+  // Not asserted: with the term the solver held the volume by moving the parameters the contour
+  // does define, and fitted it less well (RMS 1.67 against 0.19 mm from this start).
 }
 
 TEST(TongueFit, RefusesBadObservationsNamingTheSource) {

@@ -71,6 +71,7 @@ head::ProximityOptions proximity_options(const SyntheticEpgOptions& o) {
 
 SyntheticEpg::SyntheticEpg(const ParameterSet& set, const ElectrodeLayout& layout, const SyntheticEpgOptions& options)
     : parameter_names_(names_of(set)),
+      options_(options),
       head_(set),
       electrodes_(place_electrodes(head_, layout)),
       sensors_(positions_of(electrodes_), proximity_options(options)) {}

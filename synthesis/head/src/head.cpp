@@ -214,6 +214,15 @@ glm::vec3 Head::eye_centre_mm(bool right) const { return impl_->anatomy.eye_cent
 glm::vec3 Head::chin_mm() const { return impl_->anatomy.chin_mm; }
 glm::vec3 Head::nose_tip_mm() const { return impl_->anatomy.nose_tip_mm; }
 glm::vec3 Head::brow_mm() const { return impl_->anatomy.brow_mm; }
+glm::vec3 Head::upper_incisor_edge_mm() const {
+  const glm::dvec3 central = upper_tooth_edge_mm(0);  // the left central incisor's edge centre
+  return glm::vec3(0.0f, static_cast<float>(central.y), static_cast<float>(central.z));
+}
+glm::vec3 Head::upper_first_molar_mm(bool left) const {
+  glm::dvec3 m = upper_tooth_edge_mm(5);
+  if (!left) m.x = -m.x;
+  return glm::vec3(m);
+}
 const TriangleSet& Head::roof_surface() const { return impl_->roof; }
 std::span<const std::uint32_t> Head::tongue_triangle_indices() const {
   const Range r = impl_->part_triangles[static_cast<std::size_t>(Part::Tongue)];

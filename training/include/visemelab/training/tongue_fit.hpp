@@ -55,7 +55,9 @@ struct TongueFitOptions {
   /// matched to the wrong part of the surface while the shape is far off weighs less.
   double robust_scale_mm = 0.0;
   std::optional<glm::dvec3> origin_mm;  ///< the rays' origin (default: 15 mm below the neutral tongue's centroid)
-  const std::atomic<bool>* stop = nullptr;  ///< stops after the current phoneme (those done kept)
+  /// Set (from a signal handler) to stop: the phoneme being solved keeps its best step so far and
+  /// the rest keep their start; TongueFitResult::interrupted says so.
+  const std::atomic<bool>* stop = nullptr;
   /// Throws vl::OptionError naming the field: volume_weight negative or not finite,
   /// max_iterations below 1, a non-finite origin.
   void validate() const;
@@ -80,6 +82,15 @@ struct TongueFitResult {
   bool interrupted = false;
 };
 
+/// The parameters a fit varies: `names` (empty: every tongue_* parameter of the set), plus
+/// jaw_rotation with `fit_jaw`, in set order. Throws OptionError naming `parameters` (a name the
+/// set does not have, or nothing to fit) or `fit_jaw` (no jaw_rotation).
+struct FittedParameters {
+  std::vector<std::string> names;
+  std::vector<std::size_t> indices;
+};
+FittedParameters fitted_parameters(const ParameterSet& set, const std::vector<std::string>& names, bool fit_jaw);
+
 /// Fits every observation (each phoneme once; the start is the set's target for it). Throws
 /// InputError naming the observation's source for a phoneme given twice or with fewer points
 /// than parameters, OptionError naming `parameters` for a name the set does not have.
@@ -87,15 +98,42 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
                            const TongueFitOptions& options);
 
 /// Each point's error (mm, the fit's measure above) against the model at `values` (set order);
-/// 0 for a point whose ray misses the model, counted in `unmatched`.
+/// 0 for a point whose ray misses the model, counted in `unmatched`. With `facing`, also each
+/// point's cosine weight cos(a) (0 where the ray misses).
 std::vector<double> tongue_point_errors_mm(const head::TongueModel& model, std::span<const double> values, const glm::dvec3& origin,
-                                           std::span<const glm::dvec3> points, std::size_t* unmatched = nullptr);
+                                           std::span<const glm::dvec3> points, std::size_t* unmatched = nullptr,
+                                           std::vector<double>* facing = nullptr);
 
-/// `set` with the fitted targets in place of the old ones (everything else unchanged).
-ParameterSet with_fitted_tongue(const ParameterSet& set, const TongueFitResult& result);
+/// The rays' default origin: 15 mm below the centroid of the set's neutral tongue.
+glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set);
 
-/// FIT.json (docs/formats.md, "visemelab.tongue-fit.v1"): per phoneme the RMS before and after
-/// in mm, iterations, points, volumes and the parameters before and after.
-nlohmann::ordered_json tongue_fit_json(const TongueFitResult& result);
+/// One evaluation of the fit's cost as the solver sees it (its "cycle"): each point's residual
+/// (as tongue_point_errors_mm) and its derivatives with respect to the `fitted` set indices,
+/// jacobian[k * fitted.size() + m] (mm per unit): cos(a) times the exact derivative of the
+/// distance along the ray, the cosine held fixed within a step (iteratively reweighted least
+/// squares). For benchmarks and the derivative test.
+void tongue_fit_cycle(const head::TongueModel& model, std::span<const double> values, std::span<const std::size_t> fitted,
+                      const glm::dvec3& origin, std::span<const glm::dvec3> points, std::vector<double>& residuals,
+                      std::vector<double>& jacobian);
+
+/// The input files of a fit, for provenance: each with its SHA-256.
+struct TongueFitInputs {
+  std::string kind;                       ///< "contours", "surfaces", "epg"
+  std::vector<std::string> files;
+  std::vector<std::string> sha256;        ///< per file
+  nlohmann::ordered_json registration;    ///< DataRegistration::to_json() (tongue_data.hpp)
+};
+
+/// `set` with the fitted targets in place of the old ones (everything else unchanged), renamed
+/// "<name>-tongue" and described with its provenance: the software version, the date (UTC), the
+/// start set's name and SHA-256, and every input file with its SHA-256.
+ParameterSet with_fitted_tongue(const ParameterSet& set, const TongueFitResult& result, const TongueFitInputs& inputs);
+
+/// FIT.json (docs/formats.md, "visemelab.tongue-fit.v1"): the inputs and their registration, per
+/// phoneme the RMS before and after in mm, iterations, points, volumes and the parameters before
+/// and after.
+nlohmann::ordered_json tongue_fit_json(const TongueFitResult& result, const TongueFitInputs& inputs);
+/// The part of FIT.json every kind of tongue fit shares: format, software version, date, inputs.
+nlohmann::ordered_json tongue_fit_header_json(const TongueFitInputs& inputs);
 
 }  // namespace vl::training

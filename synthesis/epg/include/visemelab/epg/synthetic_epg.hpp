@@ -59,6 +59,7 @@ class SyntheticEpg {
   SyntheticEpg(const ParameterSet& set, const ElectrodeLayout& layout, const SyntheticEpgOptions& options);
 
   const head::Head& head() const { return head_; }
+  const SyntheticEpgOptions& options() const { return options_; }
   const std::vector<PlacedElectrode>& electrodes() const { return electrodes_; }
   std::vector<ElectrodeId> ids() const;
 
@@ -73,6 +74,7 @@ class SyntheticEpg {
 
  private:
   std::vector<std::string> parameter_names_;
+  SyntheticEpgOptions options_;
   head::Head head_;
   std::vector<PlacedElectrode> electrodes_;
   head::ProximitySensors sensors_;

@@ -79,6 +79,11 @@ class Head {
   glm::vec3 chin_mm() const;       ///< menton: lowest midline point of the chin's front (z > -20 mm)
   glm::vec3 nose_tip_mm() const;   ///< most forward skin point
   glm::vec3 brow_mm() const;       ///< most forward midline skin point between the eyebrows
+  /// Upper teeth, fixed with the skull (landmarks for registering measured tongues): the midline
+  /// point of the upper central incisors' incisal edges, and the centre of the occlusal surface
+  /// of the upper first molar on the head's left (x > 0) or right.
+  glm::vec3 upper_incisor_edge_mm() const;
+  glm::vec3 upper_first_molar_mm(bool left) const;
   /// The roof of the mouth the tongue may touch, for collision handling and synthetic EPG (seed
   /// section 4.3): the hard palate's oral surface, the lingual side of the upper gums, and the
   /// lingual and occlusal/incisal faces of the upper teeth, all facing into the mouth. Fixed:
