@@ -5,6 +5,7 @@
 
 #include <cairo.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -34,6 +35,12 @@ Phoneme ph(const char* s) { return phoneme_from_arpabet(s).value(); }
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
+}
+
+/// VISEMELAB_KEEP_FIGURES=DIR copies a test's figures there, to look at them.
+void keep_figures(const fs::path& figs, const std::string& name) {
+  if (const char* keep = std::getenv("VISEMELAB_KEEP_FIGURES"))
+    fs::copy(figs, fs::path(keep) / name, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 }
 
 /// Pixels of a PNG close to an RGB colour (0..255).
@@ -89,6 +96,7 @@ TEST(TongueFitCli, ContoursToATrainedSetWithReportAndFigures) {
   EXPECT_GT(pixels_like(figs / "t.png", 26, 77, 217), 200);
   EXPECT_GT(pixels_like(figs / "t.png", 0, 0, 0), 200);
   EXPECT_TRUE(fs::exists(figs / "k.svg"));
+  keep_figures(figs, "contours");
 
   // Bad input: the line is named, exit 2, nothing written.
   const fs::path bad = dir.write("bad.csv", "phoneme,point,x_mm,y_mm\nt,0,-50,5\nq,1,-49,5\n");
@@ -137,6 +145,7 @@ TEST(TongueFitCli, EpgOfAWordFittedFromAPerturbedSet) {
   EXPECT_GE(after, 0.8);
   EXPECT_EQ(j["phonemes"][0]["target"].get<std::string>().size(), 62u);
   EXPECT_GT(pixels_like(figs / "t.png", 0, 0, 0), 100);  // filled contact squares
+  keep_figures(figs, "epg");
   EXPECT_NE(ParameterSet::load(out).description().find(sha256_file(dir / "tea.epg.csv")), std::string::npos);
 }
 
