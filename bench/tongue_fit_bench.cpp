@@ -3,15 +3,16 @@
 //   - Baseline_ModelWithDerivatives: the tongue's vertices and their derivatives with respect
 //     to the 9 tongue parameters (head::TongueModel::evaluate): work every cycle must do.
 //   - Cycle: one evaluation of the fit's cost (errors along the rays and their exact Jacobian)
-//     for an upper-surface cloud of about 1,000 points; counter `x_baseline` = its time over
+//     for a surface of about 1,000 points; counter `x_baseline` = its time over
 //     the baseline's.
-//   - Fit18: fit_tongue over 18 phonemes' upper-surface clouds (~1,000 points each, 0.2 mm noise,
+//   - Fit18: fit_tongue over 18 phonemes' surfaces (~1,000 points each, 0.2 mm noise,
 //     hidden shapes up to a quarter of each range from the targets); counters: mean iterations,
 //     worst RMS after over its noise floor, and the fit's time in baseline evaluations.
 // Run: bash scripts/bench.sh tongue_fit
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "visemelab/common/clock.hpp"
@@ -42,11 +43,11 @@ std::vector<std::size_t> tongue_indices() {
     if (set().parameters()[k].name.rfind("tongue_", 0) == 0) idx.push_back(k);
   return idx;
 }
-/// About 1,000 points: the upper surface with 45 % of its points missing.
+/// About 1,000 points: the whole surface (2,090 vertices) with half of them missing.
 std::vector<glm::dvec3> cloud(const std::vector<double>& values, std::mt19937_64& rng) {
   SyntheticTongueOptions o;
-  o.missing_fraction = 0.45;
-  return synthetic_tongue_points(model(), values, TongueDataKind::UpperSurface, o, rng);
+  o.missing_fraction = 0.52;
+  return synthetic_tongue_points(model(), values, TongueDataKind::Surface, o, rng);
 }
 
 double baseline_s = 0.0;
@@ -117,7 +118,9 @@ void Fit18(benchmark::State& state) {
     const std::vector<double> e = tongue_point_errors_mm(model(), truth[k], r.origin_mm, obs[k].points_mm);
     double s = 0.0;
     for (double x : e) s += x * x;
-    worst = std::max(worst, r.phonemes[k].rms_after_mm / std::sqrt(s / static_cast<double>(e.size())));
+    const double ratio = r.phonemes[k].rms_after_mm / std::sqrt(s / static_cast<double>(e.size()));
+    if (ratio > 1.2) std::fprintf(stderr, "/%s/: RMS %.3f mm, %.2fx its floor\n", names[k], r.phonemes[k].rms_after_mm, ratio);
+    worst = std::max(worst, ratio);
   }
   state.counters["fit_s"] = fit_s;
   state.counters["mean_iterations"] = iterations / static_cast<double>(r.phonemes.size());
