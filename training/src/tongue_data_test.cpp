@@ -2,6 +2,7 @@
 // as PLY and OBJ (written by OpenMesh itself, and by hand in ASCII), the registration's figures,
 // and misregistered input (landmarks swapped, a cloud in centimetres) refused with a message that
 // names the implausible transform.
+#include "tongue_test_fixtures.hpp"
 #include "visemelab/training/tongue_data.hpp"
 
 #include <fstream>
@@ -20,18 +21,9 @@ namespace vl::training {
 namespace {
 namespace fs = std::filesystem;
 
-const ParameterSet& baseline() {
-  static const ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/baseline.json");
-  return set;
-}
-const head::Head& head() {
-  static const head::Head h(baseline());
-  return h;
-}
-const head::TongueModel& model() {
-  static const head::TongueModel m(head());
-  return m;
-}
+using testing::baseline;
+using testing::head;
+using testing::model;
 Phoneme ph(const char* s) { return phoneme_from_arpabet(s).value(); }
 
 std::vector<glm::dvec3> points_of(const char* phoneme, TongueDataKind kind, std::uint64_t seed) {

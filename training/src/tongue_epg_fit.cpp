@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 #include <glm/geometric.hpp>
 
+#include "bounded_solve.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/head/triangle_set.hpp"
 
@@ -97,22 +98,6 @@ class EpgCost : public ceres::CostFunction {
   mutable std::vector<glm::dvec3> positions_;
 };
 
-class StopOnFlag : public ceres::IterationCallback {
- public:
-  explicit StopOnFlag(const std::atomic<bool>* stop) : stop_(stop) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    if (stop_ && stop_->load()) {
-      stopped = true;
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-  bool stopped = false;
-
- private:
-  const std::atomic<bool>* stop_;
-};
-
 std::vector<bool> synthetic_contacts(const epg::SyntheticEpg& epg, const std::vector<double>& values, head::HeadMesh& mesh) {
   epg.head().deform(values, mesh);  // with the collision pass
   return epg.contacts(mesh);
@@ -189,7 +174,6 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
                                      std::to_string(result.electrodes.size()));
   const head::TongueModel model(epg.head());
   head::HeadMesh mesh = epg.head().neutral();
-  const std::vector<ParameterSpec>& specs = set.parameters();
   for (const EpgTarget& t : targets) {
     if (options.stop && options.stop->load()) {
       result.interrupted = true;
@@ -221,22 +205,10 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
       for (const double scale : scales) {
         EpgFitOptions stage = options;
         stage.softness_mm = options.softness_mm * scale;
-        ceres::Problem problem;
-        problem.AddResidualBlock(new EpgCost(epg, model, set, start, result.indices, t.contact, stage), nullptr, x.data());
-        for (std::size_t m = 0; m < result.indices.size(); ++m) {
-          problem.SetParameterLowerBound(x.data(), static_cast<int>(m), specs[result.indices[m]].min);
-          problem.SetParameterUpperBound(x.data(), static_cast<int>(m), specs[result.indices[m]].max);
-        }
-        ceres::Solver::Options so;
-        so.max_num_iterations = options.max_iterations;
-        so.linear_solver_type = ceres::DENSE_QR;
-        so.num_threads = 1;
-        StopOnFlag stop(options.stop);
-        so.callbacks.push_back(&stop);
-        ceres::Solver::Summary summary;
-        ceres::Solve(so, &problem, &summary);
-        fit.iterations += static_cast<int>(summary.iterations.size());
-        if (stop.stopped) result.interrupted = true;
+        const BoundedSolve solved = solve_bounded(new EpgCost(epg, model, set, start, result.indices, t.contact, stage), nullptr, x, set,
+                                                  result.indices, options.max_iterations, options.stop);
+        fit.iterations += solved.iterations;
+        if (solved.stopped) result.interrupted = true;
         if (result.interrupted) break;
       }
       std::vector<double> v = start;

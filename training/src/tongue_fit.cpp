@@ -10,6 +10,7 @@
 #include <ceres/ceres.h>
 #include <glm/geometric.hpp>
 
+#include "bounded_solve.hpp"
 #include "tongue_rays.hpp"
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
@@ -105,25 +106,6 @@ class TongueCost : public ceres::CostFunction {
   double volume_weight_, neutral_volume_;
   mutable std::vector<glm::dvec3> positions_, jacobian_;
   mutable std::vector<RayMatch> matches_;
-};
-
-/// Ends the solve at the next iteration when the stop flag is set (Ctrl-C): Ceres keeps the
-/// best step so far.
-class StopCallback : public ceres::IterationCallback {
- public:
-  explicit StopCallback(const std::atomic<bool>* stop) : stop_(stop) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    if (stop_ && stop_->load()) {
-      stopped_ = true;
-      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-  bool stopped() const { return stopped_; }
-
- private:
-  const std::atomic<bool>* stop_;
-  bool stopped_ = false;
 };
 
 struct Errors {
@@ -283,25 +265,12 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
     std::vector<double> x;
     for (std::size_t k : result.indices) x.push_back(start[k]);
     fit.before = x;
-    ceres::Problem problem;
-    problem.AddResidualBlock(new TongueCost(model, start, result.indices, rays, options.volume_weight, result.neutral_volume_mm3),
-                             options.robust_scale_mm > 0.0 ? new ceres::CauchyLoss(options.robust_scale_mm) : nullptr, x.data());
-    for (std::size_t m = 0; m < result.indices.size(); ++m) {
-      problem.SetParameterLowerBound(x.data(), static_cast<int>(m), specs[result.indices[m]].min);
-      problem.SetParameterUpperBound(x.data(), static_cast<int>(m), specs[result.indices[m]].max);
-    }
-    ceres::Solver::Options so;
-    so.max_num_iterations = options.max_iterations;
-    so.linear_solver_type = ceres::DENSE_QR;
-    so.function_tolerance = 1e-10;
-    so.parameter_tolerance = 1e-10;
-    so.num_threads = 1;
-    StopCallback stop(options.stop);
-    so.callbacks.push_back(&stop);
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    if (stop.stopped()) result.interrupted = true;
-    fit.iterations = static_cast<int>(summary.iterations.size());
+    const BoundedSolve solved =
+        solve_bounded(new TongueCost(model, start, result.indices, rays, options.volume_weight, result.neutral_volume_mm3),
+                      options.robust_scale_mm > 0.0 ? new ceres::CauchyLoss(options.robust_scale_mm) : nullptr, x, set, result.indices,
+                      options.max_iterations, options.stop, 1e-10);
+    if (solved.stopped) result.interrupted = true;
+    fit.iterations = solved.iterations;
     fit.after = x;
     std::vector<double> end = start;
     for (std::size_t m = 0; m < result.indices.size(); ++m) end[result.indices[m]] = x[m];

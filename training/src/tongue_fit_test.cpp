@@ -2,6 +2,7 @@
 // the model itself at hidden parameter vectors, with 0.2 mm noise and 30 % of the points
 // missing, as full surfaces, as upper surfaces only (ultrasound) and as mid-sagittal contours
 // (MRI); and the volume term keeps the volume where the data leave it free.
+#include "tongue_test_fixtures.hpp"
 #include "visemelab/training/tongue_fit.hpp"
 
 #include <cmath>
@@ -20,18 +21,9 @@
 namespace vl::training {
 namespace {
 
-const ParameterSet& baseline() {
-  static const ParameterSet set = ParameterSet::load(std::string(VISEMELAB_SOURCE_DIR) + "/data/parameter_sets/baseline.json");
-  return set;
-}
-const head::Head& head() {
-  static const head::Head h(baseline());
-  return h;
-}
-const head::TongueModel& model() {
-  static const head::TongueModel m(head());
-  return m;
-}
+using testing::baseline;
+using testing::head;
+using testing::model;
 
 using Kind = TongueDataKind;
 
