@@ -179,8 +179,7 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
       result.interrupted = true;
       break;
     }
-    std::vector<double> start;
-    for (std::size_t k = 0; k < set.parameter_count(); ++k) start.push_back(set.definition(t.phoneme, k).target);
+    const std::vector<double> start = phoneme_target_values(set, t.phoneme);
     PhonemeEpgFit fit;
     fit.phoneme = t.phoneme;
     fit.source = t.source;

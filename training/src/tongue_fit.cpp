@@ -188,6 +188,12 @@ nlohmann::ordered_json tongue_fit_header_json(const TongueFitInputs& inputs) {
   return doc;
 }
 
+std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phoneme) {
+  std::vector<double> v;
+  for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(phoneme, k).target);
+  return v;
+}
+
 glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set) {
   std::vector<double> values;
   for (const ParameterSpec& p : set.parameters()) values.push_back(p.neutral);
@@ -252,8 +258,7 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
       result.interrupted = true;
       break;
     }
-    std::vector<double> start;
-    for (std::size_t k = 0; k < set.parameter_count(); ++k) start.push_back(set.definition(o.phoneme, k).target);
+    const std::vector<double> start = phoneme_target_values(set, o.phoneme);
     PhonemeTongueFit fit;
     fit.phoneme = o.phoneme;
     fit.source = o.source;

@@ -188,9 +188,8 @@ void write_tongue_fit_figures(const fs::path& dir, const head::Head& head, const
   for (const PhonemeTongueFit& f : result.phonemes) {
     const auto obs = std::find_if(observations.begin(), observations.end(), [&](const TongueObservation& o) { return o.phoneme == f.phoneme; });
     if (obs == observations.end()) continue;
-    std::vector<double> before, after;
-    for (std::size_t k = 0; k < set.parameter_count(); ++k) before.push_back(set.definition(f.phoneme, k).target);
-    after = before;
+    const std::vector<double> before = phoneme_target_values(set, f.phoneme);
+    std::vector<double> after = before;
     for (std::size_t m = 0; m < result.indices.size(); ++m) after[result.indices[m]] = f.after[m];
 
     PhonemeDrawing d;

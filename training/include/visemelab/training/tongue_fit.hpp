@@ -104,6 +104,9 @@ std::vector<double> tongue_point_errors_mm(const head::TongueModel& model, std::
                                            std::span<const glm::dvec3> points, std::size_t* unmatched = nullptr,
                                            std::vector<double>* facing = nullptr);
 
+/// Every parameter's target for `phoneme` in `set`, set order: where each fit starts.
+std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phoneme);
+
 /// The rays' default origin: 15 mm below the centroid of the set's neutral tongue.
 glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set);
 
