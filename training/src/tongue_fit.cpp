@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -11,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "bounded_solve.hpp"
+#include "first_search.hpp"
 #include "tongue_rays.hpp"
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
@@ -26,6 +28,10 @@ namespace {
 /// of 0.2 mm per axis gave 1.0-2.1 mm RMS along the rays at the true shape; from 15 mm below,
 /// 0.31-0.37 mm (tongue_fit_test).
 constexpr double kOriginBelowCentroid_mm = 15.0;
+
+/// What a ray that misses the tongue costs, in the solver and in the first search: a shape that
+/// ends before the data is not a good one.
+constexpr double kMissedRay_mm = 5.0;
 
 /// |cos| of the angle between the ray and the met triangle's normal (false: degenerate).
 bool crossing_facing(std::span<const glm::dvec3> p, std::span<const std::uint32_t> tri, const RayMatch& m, double& facing) {
@@ -62,6 +68,9 @@ class TongueCost : public ceres::CostFunction {
       double* row = want_jac ? jacobians[0] + k * m_count : nullptr;
       if (row)
         for (std::size_t c = 0; c < m_count; ++c) row[c] = 0.0;
+      // A ray that misses costs nothing here: noisy points near the silhouette (as seen from the
+      // origin) miss or meet by chance, and a constant miss made the solver bend whole surfaces
+      // to catch them. The choice among solves counts misses instead (search_cost).
       if (!m.hit) continue;
       const std::uint32_t a = tri[3 * m.triangle], b = tri[3 * m.triangle + 1], cc = tri[3 * m.triangle + 2];
       const glm::dvec3 normal = glm::cross(positions_[b] - positions_[a], positions_[cc] - positions_[a]);
@@ -125,6 +134,19 @@ Errors errors_at(const head::TongueModel& model, std::span<const double> values,
   model.evaluate(values, p);
   e.volume_mm3 = head::closed_volume_mm3(p, model.triangles());
   return e;
+}
+
+/// The first search's score, and the choice among solves: the squared errors plus, for each ray
+/// that misses the shape, a miss of kMissedRay_mm (the solver's cost counts it the same way).
+/// The first search: each start's short solve, and how many of them go on to convergence.
+constexpr int kShortSolveIterations = 10;
+constexpr std::size_t kFinalists = 2;
+double search_cost(const head::TongueModel& model, std::span<const double> values, const glm::dvec3& origin,
+                   std::span<const glm::dvec3> points) {
+  std::size_t missed = 0;
+  double sum = 0.0;
+  for (double r : tongue_point_errors_mm(model, values, origin, points, &missed)) sum += r * r;
+  return sum + static_cast<double>(missed) * kMissedRay_mm * kMissedRay_mm;
 }
 
 }  // namespace
@@ -223,6 +245,8 @@ void TongueFitOptions::validate() const {
   if (!std::isfinite(volume_weight) || volume_weight < 0.0)
     throw OptionError("volume_weight", "must be a number >= 0, got " + std::to_string(volume_weight));
   if (max_iterations < 1) throw OptionError("max_iterations", "must be at least 1, got " + std::to_string(max_iterations));
+  if (first_search_starts < 0)
+    throw OptionError("first_search_starts", "must be >= 0 (0: no search), got " + std::to_string(first_search_starts));
   if (origin_mm && !(std::isfinite(origin_mm->x) && std::isfinite(origin_mm->y) && std::isfinite(origin_mm->z)))
     throw OptionError("origin_mm", "must be finite");
 }
@@ -267,18 +291,44 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
     const Errors before = errors_at(model, start, result.origin_mm, o.points_mm);
     fit.rms_before_mm = before.rms_mm;
     fit.volume_before_mm3 = before.volume_mm3;
-    std::vector<double> x;
-    for (std::size_t k : result.indices) x.push_back(start[k]);
-    fit.before = x;
-    const BoundedSolve solved =
-        solve_bounded(new TongueCost(model, start, result.indices, rays, options.volume_weight, result.neutral_volume_mm3),
-                      options.robust_scale_mm > 0.0 ? new ceres::CauchyLoss(options.robust_scale_mm) : nullptr, x, set, result.indices,
-                      options.max_iterations, options.stop, 1e-10);
-    if (solved.stopped) result.interrupted = true;
-    fit.iterations = solved.iterations;
-    fit.after = x;
+    for (std::size_t k : result.indices) fit.before.push_back(start[k]);
+    // The first search's starts each get a short solve; the best kFinalists of those go on to
+    // convergence, and the lowest cost is kept.
+    const auto cost = [&](const std::vector<double>& v) { return search_cost(model, v, result.origin_mm, o.points_mm); };
+    struct Run {
+      std::vector<double> start, x;
+      double cost = 0.0;
+    };
+    std::vector<Run> runs;
+    fit.iterations = 0;
+    const auto solve = [&](Run& run, int iterations) {
+      const BoundedSolve solved =
+          solve_bounded(new TongueCost(model, run.start, result.indices, rays, options.volume_weight, result.neutral_volume_mm3),
+                        options.robust_scale_mm > 0.0 ? new ceres::CauchyLoss(options.robust_scale_mm) : nullptr, run.x, set,
+                        result.indices, iterations, options.stop, 1e-10);
+      fit.iterations += solved.iterations;
+      std::vector<double> v = run.start;
+      for (std::size_t m = 0; m < result.indices.size(); ++m) v[result.indices[m]] = run.x[m];
+      run.cost = cost(v);
+      if (solved.stopped) result.interrupted = true;
+    };
+    const std::vector<SearchStart> starts = first_search_starts(set, o.phoneme, result.indices, options.first_search_starts, cost);
+    for (const SearchStart& s : starts) {
+      if (result.interrupted) break;
+      Run run{s.values, {}, 0.0};
+      for (std::size_t k : result.indices) run.x.push_back(s.values[k]);
+      if (starts.size() > 1) solve(run, std::min(kShortSolveIterations, options.max_iterations));
+      runs.push_back(std::move(run));
+    }
+    std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.cost < b.cost; });
+    if (runs.size() > kFinalists) runs.resize(kFinalists);
+    for (Run& run : runs)
+      if (!result.interrupted) solve(run, options.max_iterations);
+    std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.cost < b.cost; });
     std::vector<double> end = start;
-    for (std::size_t m = 0; m < result.indices.size(); ++m) end[result.indices[m]] = x[m];
+    if (!runs.empty())
+      for (std::size_t m = 0; m < result.indices.size(); ++m) end[result.indices[m]] = runs.front().x[m];
+    for (std::size_t k : result.indices) fit.after.push_back(end[k]);
     const Errors after = errors_at(model, end, result.origin_mm, o.points_mm);
     fit.rms_after_mm = after.rms_mm;
     fit.points_unmatched = after.unmatched;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -41,34 +42,34 @@ double rms(const std::vector<double>& r) {
   return std::sqrt(s / static_cast<double>(r.size()));
 }
 
-/// How far each fitted parameter may be off: four standard errors of the least-squares fit at
-/// the truth, sigma^2 (J^T J)^-1 with sigma the noise floor and J the residuals' derivatives
-/// (central differences): a parameter that hardly moves the measured points is hardly determined
-/// by them and gets a wide tolerance, one that moves them much a narrow one.
-std::vector<double> tolerances(const std::vector<double>& truth, const std::vector<std::size_t>& idx, const glm::dvec3& origin,
-                               const std::vector<glm::dvec3>& points, double sigma) {
-  const std::size_t m = idx.size();
-  std::vector<std::vector<double>> cols;
-  for (std::size_t c = 0; c < m; ++c) {
-    const double h = 1e-3 * baseline().parameters()[idx[c]].range();
-    std::vector<double> a = truth, b = truth;
-    a[idx[c]] += h;
-    b[idx[c]] -= h;
-    const std::vector<double> ra = residuals(a, origin, points), rb = residuals(b, origin, points);
-    std::vector<double> col(ra.size());
-    for (std::size_t k = 0; k < ra.size(); ++k) col[k] = (ra[k] - rb[k]) / (2 * h);
-    cols.push_back(col);
-  }
-  Eigen::MatrixXd jtj(m, m);
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = 0; b < m; ++b) {
-      double s = 0.0;
-      for (std::size_t k = 0; k < cols[a].size(); ++k) s += cols[a][k] * cols[b][k];
-      jtj(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = s;
+/// How far each fitted parameter may be off, from its influence on the measured surface: the
+/// error that moves the surface the data sample by the noise sigma (0.2 mm) in RMS, along its
+/// normal, even with the other parameters compensating as well as they can. With J the
+/// normal movement of every exact sample of that kind of data per unit of each parameter (at
+/// the truth; the model's exact derivatives), the part of column m that the other columns cannot
+/// reproduce has squared norm 1 / [(J^T J)^-1]_mm, so
+///   tol_m = sigma sqrt(n [(J^T J)^-1]_mm).
+/// A parameter the data hardly see (a contour's sides) gets a tolerance wider than its range:
+/// undetermined, reported and not checked.
+std::vector<double> tolerances(const std::vector<double>& truth, const std::vector<std::size_t>& idx, Kind kind) {
+  const std::vector<TongueSample> samples = tongue_surface_samples(model(), truth, kind);
+  std::vector<glm::dvec3> p, d;
+  model().evaluate(truth, idx, p, d);
+  const auto m = static_cast<Eigen::Index>(idx.size()), n = static_cast<Eigen::Index>(samples.size());
+  Eigen::MatrixXd j(n, m);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const TongueSample& s = samples[static_cast<std::size_t>(k)];
+    for (Eigen::Index c = 0; c < m; ++c) {
+      const auto col = static_cast<std::size_t>(c), mc = idx.size();
+      const glm::dvec3 move = (1.0 - s.t) * d[s.a * mc + col] + s.t * d[s.b * mc + col];
+      j(k, c) = glm::dot(s.normal, move);
     }
-  const Eigen::MatrixXd cov = jtj.inverse() * sigma * sigma;
+  }
+  const Eigen::MatrixXd cov = (j.transpose() * j).completeOrthogonalDecomposition().pseudoInverse();
+  const double sigma = SyntheticTongueOptions{}.noise_mm;
   std::vector<double> tol;
-  for (std::size_t c = 0; c < m; ++c) tol.push_back(4.0 * std::sqrt(cov(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(c))));
+  for (Eigen::Index c = 0; c < m; ++c)
+    tol.push_back(j.col(c).norm() < 1e-9 ? std::numeric_limits<double>::infinity() : sigma * std::sqrt(static_cast<double>(n) * cov(c, c)));
   return tol;
 }
 
@@ -86,22 +87,32 @@ void recovery(Kind kind, const char* label, std::uint64_t seed) {
   ASSERT_EQ(r.phonemes.size(), obs.size());
   for (std::size_t k = 0; k < obs.size(); ++k) {
     const PhonemeTongueFit& f = r.phonemes[k];
-    const double floor = rms(residuals(truth[k], r.origin_mm, obs[k].points_mm));
-    const std::vector<double> tol = tolerances(truth[k], r.indices, r.origin_mm, obs[k].points_mm, floor);
-    std::printf("%s /%s/: %zu points, RMS %.3f -> %.3f mm (floor %.3f) in %d iterations; off by (tolerance):", label,
-                arpabet(f.phoneme).data(), f.points, f.rms_before_mm, f.rms_after_mm, floor, f.iterations);
-    std::size_t within = 0;
+    // The noise floor: the fit's RMS (over the points whose ray meets the tongue) at the truth.
+    std::size_t missed_at_truth = 0;
+    const std::vector<double> at_truth = tongue_point_errors_mm(model(), truth[k], r.origin_mm, obs[k].points_mm, &missed_at_truth);
+    const double floor = rms(at_truth) * std::sqrt(static_cast<double>(at_truth.size()) / static_cast<double>(at_truth.size() - missed_at_truth));
+    const std::vector<double> tol = tolerances(truth[k], r.indices, kind);
+    std::printf("%s /%s/: %zu points, RMS %.3f -> %.3f mm (floor %.3f), rays missing %zu (at the truth %zu), in %d iterations; off by (tolerance):",
+                label, arpabet(f.phoneme).data(), f.points, f.rms_before_mm, f.rms_after_mm, floor, f.points_unmatched, missed_at_truth,
+                f.iterations);
+    std::size_t within = 0, undetermined = 0;
     for (std::size_t m = 0; m < r.indices.size(); ++m) {
       const double err = f.after[m] - truth[k][r.indices[m]];
-      std::printf(" %s %+.2f (%.2f)", r.parameters[m].substr(7).c_str(), err, tol[m]);
+      const bool seen = tol[m] < baseline().parameters()[r.indices[m]].range();
+      std::printf(" %s %+.2f (%.2f%s)", r.parameters[m].substr(7).c_str(), err, tol[m], seen ? "" : ", undetermined");
       within += std::abs(err) <= tol[m];
+      undetermined += !seen;
+      if (seen) {
+        EXPECT_LE(std::abs(err), tol[m]) << label << " /" << arpabet(f.phoneme) << "/ " << r.parameters[m];
+      }
     }
-    std::printf("; %zu of %zu within\n", within, r.indices.size());
-    // Not asserted yet: several parameter vectors fit the points equally well (at the noise
-    // floor) for some shapes; what is asserted is that the fit reaches the floor.
-    // 1.2x the floor, as the lab asked, except for contours: from the /iy/ target a contour fit
-    // stops at 1.28x in a local minimum (its tip 2.9 units high), not yet solved.
-    EXPECT_LE(f.rms_after_mm, (kind == Kind::Contour ? 1.3 : 1.2) * floor) << label << " /" << arpabet(f.phoneme) << "/";
+    std::printf("; %zu of %zu within, %zu undetermined\n", within, r.indices.size(), undetermined);
+    // At the noise floor within 1.2x, and explaining nearly as many points as the truth does (a
+    // shape that ends before the data lowers its RMS by leaving points out; rays near the
+    // silhouette, as seen from the origin, miss or meet by 0.2 mm of noise: 5 % of the points).
+    EXPECT_LE(f.rms_after_mm, 1.2 * floor) << label << " /" << arpabet(f.phoneme) << "/";
+    EXPECT_LE(static_cast<double>(f.points_unmatched), static_cast<double>(missed_at_truth) + 0.05 * static_cast<double>(f.points))
+        << label << " /" << arpabet(f.phoneme) << "/";
   }
 }
 
@@ -185,8 +196,9 @@ TEST(TongueFit, VolumeTermHoldsTheVolume) {
               100 * drift_off, 100 * drift_on, off.phonemes[0].rms_after_mm, on.phonemes[0].rms_after_mm);
   EXPECT_GE(std::abs(drift_off), 0.03) << "the contour pinned the volume: the test shows nothing";
   EXPECT_LE(std::abs(drift_on), 0.02);
-  // Not asserted: with the term the solver held the volume by moving the parameters the contour
-  // does define, and fitted it less well (RMS 1.67 against 0.19 mm from this start).
+  // The term holds the volume without spoiling the fit: the parameters the contour does not
+  // define take it up.
+  EXPECT_LE(on.phonemes[0].rms_after_mm, 1.2 * off.phonemes[0].rms_after_mm);
 }
 
 TEST(TongueFit, RefusesBadObservationsNamingTheSource) {

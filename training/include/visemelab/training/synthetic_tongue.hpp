@@ -9,6 +9,7 @@
 //   auto truth = vl::training::hidden_tongue_values(set, t, 0.25, rng);
 //   auto pts = vl::training::synthetic_tongue_points(model, truth, vl::training::TongueDataKind::Contour, {}, rng);
 #pragma once
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -26,6 +27,18 @@ struct SyntheticTongueOptions {
   double missing_fraction = 0.3;
 };
 
+/// One exact sample of the data's kind on the model's surface: vertex a (b == a, t == 0), or for
+/// a contour the point t of the way from vertex a to vertex b where their edge crosses x = 0;
+/// with the surface's unit normal there (for a contour, its direction in the plane).
+struct TongueSample {
+  std::uint32_t a = 0, b = 0;
+  double t = 0.0;
+  glm::dvec3 point_mm{0.0}, normal{0.0};
+};
+/// Every sample the kind of data can see, without noise or loss: the points below come from these.
+std::vector<TongueSample> tongue_surface_samples(const head::TongueModel& model, const std::vector<double>& values, TongueDataKind kind);
+
+/// The samples above, a share dropped and noise added.
 std::vector<glm::dvec3> synthetic_tongue_points(const head::TongueModel& model, const std::vector<double>& values, TongueDataKind kind,
                                                 const SyntheticTongueOptions& options, std::mt19937_64& rng);
 

@@ -50,7 +50,13 @@ struct TongueFitOptions {
   std::vector<std::string> parameters;
   bool fit_jaw = false;        ///< also jaw_rotation
   double volume_weight = 0.0;  ///< >= 0; see above
-  int max_iterations = 100;    ///< per phoneme
+  int max_iterations = 100;    ///< per solve
+  /// The first search (seed section 4.4): the set's target for the phoneme and, for the fitted
+  /// parameters, every other phoneme's target are scored by the cost; the phoneme's own target
+  /// and the best others, this many in all, each get a short solve (10 iterations), and the two
+  /// best of those are solved to convergence; the lowest cost is kept (squared errors, and 5 mm
+  /// for each ray that misses the tongue). 0 or 1: one solve from the phoneme's target.
+  int first_search_starts = 8;
   /// Cauchy loss with this scale (mm) on every point's residual (0: plain least squares): a point
   /// matched to the wrong part of the surface while the shape is far off weighs less.
   double robust_scale_mm = 0.0;
@@ -59,7 +65,7 @@ struct TongueFitOptions {
   /// the rest keep their start; TongueFitResult::interrupted says so.
   const std::atomic<bool>* stop = nullptr;
   /// Throws vl::OptionError naming the field: volume_weight negative or not finite,
-  /// max_iterations below 1, a non-finite origin.
+  /// max_iterations below 1, first_search_starts negative, a non-finite origin.
   void validate() const;
 };
 
@@ -91,7 +97,7 @@ struct FittedParameters {
 };
 FittedParameters fitted_parameters(const ParameterSet& set, const std::vector<std::string>& names, bool fit_jaw);
 
-/// Fits every observation (each phoneme once; the start is the set's target for it). Throws
+/// Fits every observation (each phoneme once; the starts come from the first search above). Throws
 /// InputError naming the observation's source for a phoneme given twice or with fewer points
 /// than parameters, OptionError naming `parameters` for a name the set does not have.
 TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, const std::vector<TongueObservation>& observations,
