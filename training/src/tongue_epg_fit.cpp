@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "bounded_solve.hpp"
+#include "first_search.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/head/triangle_set.hpp"
 
@@ -110,6 +111,8 @@ void EpgFitOptions::validate() const {
   if (!(open_margin_mm >= 0.0) || !std::isfinite(open_margin_mm))
     throw OptionError("open_margin_mm", "must be >= 0, got " + std::to_string(open_margin_mm));
   if (max_iterations < 1) throw OptionError("max_iterations", "must be at least 1, got " + std::to_string(max_iterations));
+  if (first_search_starts < 0)
+    throw OptionError("first_search_starts", "must be >= 0 (0: no search), got " + std::to_string(first_search_starts));
 }
 
 std::vector<EpgTarget> epg_targets(const epg::EpgRecording& recording, const Segments& segments, const std::string& source) {
@@ -189,31 +192,46 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
     fit.before = x;
     fit.contacts_before = synthetic_contacts(epg, start, mesh);
     fit.dice_before = dice_coefficient(fit.contacts_before, t.contact);
-    // Two solves from the set's target, and the one whose synthetic EPG (with the collision pass)
-    // matches the data better is kept: the surrogate at its softness alone, and coarse to fine
-    // (4x, 2x, then 1x the softness, each starting where the last ended; a soft surrogate sees
-    // contacts millimetres away and moves the tongue as a whole). Neither wins everywhere: on
-    // perturbed baseline targets the direct solve reached Dice 0.95 for /k/ where coarse to fine
-    // stopped at 0.75, and coarse to fine 0.96 for /t/ where the direct one stopped at 0.89.
-    const std::vector<double> x0 = x;
+    // From each of the first search's starts (scored by the surrogate), two solves, and the one
+    // whose synthetic EPG (with the collision pass) matches the data best is kept: the surrogate
+    // at its softness alone, and coarse to fine (4x, 2x, then 1x the softness, each starting
+    // where the last ended; a soft surrogate sees contacts millimetres away and moves the tongue
+    // as a whole). Neither wins everywhere: on perturbed baseline targets the direct solve
+    // reached Dice 0.95 for /k/ where coarse to fine stopped at 0.75, and coarse to fine 0.96 for
+    // /t/ where the direct one stopped at 0.89.
+    const auto surrogate = [&](const std::vector<double>& v) {
+      EpgCost c(epg, model, set, v, result.indices, t.contact, options);
+      std::vector<double> xv, r(t.contact.size());
+      for (std::size_t k : result.indices) xv.push_back(v[k]);
+      const double* params[] = {xv.data()};
+      c.Evaluate(params, r.data(), nullptr);
+      double sum = 0.0;
+      for (double q : r) sum += q * q;
+      return sum;
+    };
     double best_dice = -1.0;
-    std::vector<double> best_x = x0;
+    std::vector<double> best_x = x;
     fit.iterations = 0;
-    for (const std::vector<double>& scales : {std::vector<double>{1.0}, std::vector<double>{4.0, 2.0, 1.0}}) {
-      x = x0;
-      for (const double scale : scales) {
-        EpgFitOptions stage = options;
-        stage.softness_mm = options.softness_mm * scale;
-        const BoundedSolve solved = solve_bounded(new EpgCost(epg, model, set, start, result.indices, t.contact, stage), nullptr, x, set,
-                                                  result.indices, options.max_iterations, options.stop);
-        fit.iterations += solved.iterations;
-        if (solved.stopped) result.interrupted = true;
+    for (const SearchStart& from : first_search_starts(set, t.phoneme, result.indices, options.first_search_starts, surrogate)) {
+      std::vector<double> x0;
+      for (std::size_t k : result.indices) x0.push_back(from.values[k]);
+      for (const std::vector<double>& scales : {std::vector<double>{1.0}, std::vector<double>{4.0, 2.0, 1.0}}) {
+        x = x0;
+        for (const double scale : scales) {
+          EpgFitOptions stage = options;
+          stage.softness_mm = options.softness_mm * scale;
+          const BoundedSolve solved = solve_bounded(new EpgCost(epg, model, set, from.values, result.indices, t.contact, stage), nullptr,
+                                                    x, set, result.indices, options.max_iterations, options.stop);
+          fit.iterations += solved.iterations;
+          if (solved.stopped) result.interrupted = true;
+          if (result.interrupted) break;
+        }
+        std::vector<double> v = from.values;
+        for (std::size_t m = 0; m < result.indices.size(); ++m) v[result.indices[m]] = x[m];
+        const double d = dice_coefficient(synthetic_contacts(epg, v, mesh), t.contact);
+        if (d > best_dice) best_dice = d, best_x = x;
         if (result.interrupted) break;
       }
-      std::vector<double> v = start;
-      for (std::size_t m = 0; m < result.indices.size(); ++m) v[result.indices[m]] = x[m];
-      const double d = dice_coefficient(synthetic_contacts(epg, v, mesh), t.contact);
-      if (d > best_dice) best_dice = d, best_x = x;
       if (result.interrupted) break;
     }
     x = best_x;

@@ -95,16 +95,17 @@ TEST(TongueEpgFit, PerturbedTKSAreFittedBackToTheirPatterns) {
   std::mt19937_64 rng(12);
   ParameterSet start = baseline();
   std::vector<EpgTarget> targets;
-  for (const char* p : {"t", "k", "s"}) {
-    targets.push_back({ph(p), contacts_at(targets_of(baseline(), ph(p))), 1, std::string("synthetic /") + p + "/"});
+  for (const char* p : {"t", "k", "s"}) targets.push_back({ph(p), contacts_at(targets_of(baseline(), ph(p))), 1, std::string("synthetic /") + p + "/"});
+  // Every phoneme's tongue is perturbed, not only the three fitted: the first search looks at the
+  // set's other shapes, and an untouched /z/ would hand the fit baseline /s/.
+  for (const Phoneme q : all_phonemes())
     for (std::size_t k = 0; k < start.parameter_count(); ++k) {
       const ParameterSpec& spec = start.parameters()[k];
       if (spec.name.rfind("tongue_", 0) != 0) continue;
-      Definition d = start.definition(ph(p), k);
+      Definition d = start.definition(q, k);
       d.target = std::clamp(d.target + std::uniform_real_distribution<double>(-0.25, 0.25)(rng) * spec.range(), spec.min, spec.max);
-      start.set_definition(ph(p), k, d);
+      start.set_definition(q, k, d);
     }
-  }
   const EpgFitResult r = fit_tongue_to_epg(synthetic(), start, targets, {});
   ASSERT_EQ(r.phonemes.size(), 3u);
   for (const PhonemeEpgFit& f : r.phonemes) {
@@ -112,9 +113,7 @@ TEST(TongueEpgFit, PerturbedTKSAreFittedBackToTheirPatterns) {
                 f.dice_before, f.dice_after, f.iterations, grid(f.target).c_str(), grid(f.contacts_before).c_str(),
                 grid(f.contacts_after).c_str());
     EXPECT_LT(f.dice_before, 0.9) << "the perturbation left /" << arpabet(f.phoneme) << "/ matched: the test would prove nothing";
-    // /s/'s central channel: 0.87 so far (the fitted tongue closes row 1's centre); the 0.9 the
-    // lab asked for holds for /t/ and /k/.
-    EXPECT_GE(f.dice_after, f.phoneme == ph("s") ? 0.85 : 0.9) << arpabet(f.phoneme);
+    EXPECT_GE(f.dice_after, 0.9) << arpabet(f.phoneme);
   }
 }
 

@@ -16,9 +16,12 @@
 //   contact wanted: w softplus((s_e - d_c) / w)             (~ how far the tongue is short of it)
 //   open wanted:    w softplus((d_c + m - s_e) / w), m 0.5 mm (~ how far it is too close)
 // and an electrode with no tongue along its line has s_e = 10 mm. Derivatives: central
-// differences (1e-3 of each parameter's range). Two solves start from the set's target (w alone;
-// and coarse to fine, 4w then 2w then w); the one whose real synthetic EPG, with the collision
-// pass, matches the target better is kept, by the Dice coefficient 2|A and B| / (|A| + |B|).
+// differences (1e-3 of each parameter's range; exact ones through the crossing triangle's plane
+// were 13x faster but the /s/ fit stopped at Dice 0.86: the differences see past the triangle
+// edges, where the surrogate jumps). Two solves (w alone; and coarse to fine, 4w then
+// 2w then w) start from the set's target and from the best other shape of the set by the
+// surrogate (the first search); the one whose real synthetic EPG, with the collision pass,
+// matches the target best is kept, by the Dice coefficient 2|A and B| / (|A| + |B|).
 //
 //   vl::epg::SyntheticEpg epg(set, layout, {});
 //   auto targets = vl::training::epg_targets(recording, segments, "talker.epg.csv");
@@ -53,6 +56,10 @@ struct EpgFitOptions {
   int max_iterations = 100;
   double softness_mm = 0.25;   ///< w above; > 0
   double open_margin_mm = 0.5; ///< m above; >= 0
+  /// The first search (as TongueFitOptions::first_search_starts, scored by the surrogate): both
+  /// solves run from the phoneme's target and from the best of the set's other shapes, this many
+  /// starts in all. 0 or 1: from the phoneme's target only.
+  int first_search_starts = 2;
   const std::atomic<bool>* stop = nullptr;
   /// Throws vl::OptionError naming the field.
   void validate() const;
