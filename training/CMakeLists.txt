@@ -13,7 +13,7 @@ target_link_libraries(vl_training PUBLIC vl_synthesis vl_common Ceres::ceres nlo
 
 # Stage 1 (marker positions -> control parameters) needs the canonical head.
 if(TARGET vl_head)
-  target_sources(vl_training PRIVATE src/marker_fit.cpp src/synthetic_markers.cpp src/tongue_fit.cpp src/tongue_rays.cpp src/tongue_data.cpp src/tongue_fit_figures.cpp src/synthetic_tongue.cpp)
+  target_sources(vl_training PRIVATE src/marker_fit.cpp src/synthetic_markers.cpp src/tongue_fit.cpp src/tongue_rays.cpp src/tongue_data.cpp src/tongue_fit_figures.cpp src/tongue_surface_figure.cpp src/synthetic_tongue.cpp)
   if(TARGET vl_epg_synthetic)
     target_sources(vl_training PRIVATE src/tongue_epg_fit.cpp src/tongue_epg_figures.cpp)
     target_link_libraries(vl_training PUBLIC vl_epg_synthetic)

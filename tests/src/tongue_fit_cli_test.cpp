@@ -111,6 +111,34 @@ TEST(TongueFitCli, ContoursToATrainedSetWithReportAndFigures) {
   EXPECT_FALSE(fs::exists(out2));
 }
 
+// An ultrasound cloud of /k/ (the upper surface, as a PLY point cloud in head mm): fitted, and
+// drawn as the seed's Figure 10 (the tongue before and after, with error vectors on one half).
+TEST(TongueFitCli, SurfaceCloudFittedAndDrawn) {
+  const test::TempDir dir("fit_tongue_surface_cli");
+  const head::Head head(baseline());
+  const head::TongueModel model(head);
+  std::mt19937_64 rng(7);
+  const std::vector<glm::dvec3> pts =
+      synthetic_tongue_points(model, hidden_tongue_values(baseline(), ph("k"), 0.25, rng), TongueDataKind::UpperSurface, {}, rng);
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(pts.size()) + "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const glm::dvec3& q : pts) ply += std::to_string(q.x) + " " + std::to_string(q.y) + " " + std::to_string(q.z) + "\n";
+  fs::create_directories(dir / "clouds");
+  dir.write("clouds/K.ply", ply);
+  const fs::path out = dir / "tongue.json", report = dir / "fit.json", figs = dir / "figs";
+  const test::CommandResult r = test::run_command(kCli + " fit-tongue --surfaces " + (dir / "clouds").string() + " -o " + out.string() +
+                                                  " --report " + report.string() + " --report-dir " + figs.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = read_json(report);
+  ASSERT_EQ(j["phonemes"].size(), 1u);
+  EXPECT_LT(j["phonemes"][0]["rms_after_mm"].get<double>(), 0.3);
+  // Both pictures; the surface one shows the shaded tongue and yellow error vectors.
+  EXPECT_TRUE(fs::exists(figs / "k.png"));
+  EXPECT_TRUE(fs::exists(figs / "k_surface.svg"));
+  EXPECT_GT(pixels_like(figs / "k_surface.png", 242, 242, 51), 300);
+  EXPECT_GT(pixels_like(figs / "k_surface.png", 170, 89, 93), 5000);
+  keep_figures(figs, "surface");
+}
+
 // A natural talker's EPG of "tea" (made by the synthetic EPG from known segments), fitted from a
 // set whose /t/ tongue is perturbed: the fitted /t/ shows the talker's pattern better.
 TEST(TongueFitCli, EpgOfAWordFittedFromAPerturbedSet) {
@@ -120,14 +148,16 @@ TEST(TongueFitCli, EpgOfAWordFittedFromAPerturbedSet) {
   const Tracks tracks = make_coarticulation_model("cohen-massaro")->evaluate(baseline(), segs, frame_times(0.56, 100));
   epg::write_epg_csv(dir / "tea.epg.csv", synthetic.record(tracks));
   write_segments_csv(dir / "tea.csv", segs);
+  // Every phoneme's tongue lowered, so the first search finds no untouched /t/ (/d/, /n/).
   ParameterSet start = baseline();
-  for (const char* name : {"tongue_tip_height", "tongue_body_height"}) {
-    const std::size_t k = start.index_of(name).value();
-    Definition d = start.definition(ph("t"), k);
-    d.target -= 0.3 * start.parameters()[k].range();
-    d.target = std::max(d.target, start.parameters()[k].min);
-    start.set_definition(ph("t"), k, d);
-  }
+  for (const Phoneme q : all_phonemes())
+    for (const char* name : {"tongue_tip_height", "tongue_body_height"}) {
+      const std::size_t k = start.index_of(name).value();
+      Definition d = start.definition(q, k);
+      d.target -= 0.3 * start.parameters()[k].range();
+      d.target = std::max(d.target, start.parameters()[k].min);
+      start.set_definition(q, k, d);
+    }
   start.save(dir / "start.json");
   const fs::path out = dir / "tongue.json", report = dir / "fit.json", figs = dir / "figs";
   const test::CommandResult r =

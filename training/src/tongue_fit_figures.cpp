@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "tongue_rays.hpp"
+#include "tongue_surface_figure.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/head/tongue_model.hpp"
 
@@ -222,6 +223,14 @@ void write_tongue_fit_figures(const fs::path& dir, const head::Head& head, const
                   f.rms_before_mm, f.rms_after_mm, f.points, kFigureMidlineStrip_mm, f.iterations);
     d.legend = legend;
     write_both(dir / std::string(arpabet(f.phoneme)), d);
+    // 3-D data (points off the midline): the surface picture too.
+    if (std::any_of(obs->points_mm.begin(), obs->points_mm.end(), [](const glm::dvec3& q) { return std::abs(q.x) > kFigureMidlineStrip_mm; }))
+    {
+      std::snprintf(legend, sizeof legend, "RMS %.2f mm before, %.2f mm after; %zu points (those of the left half drawn); %d iterations",
+                    f.rms_before_mm, f.rms_after_mm, f.points, f.iterations);
+      write_tongue_surface_figure(dir / (std::string(arpabet(f.phoneme)) + "_surface"), model, before, after, result.origin_mm, obs->points_mm,
+                                  d.title, legend);
+    }
   }
 }
 
