@@ -5,7 +5,8 @@
 //   - Cycle: one evaluation of the fit's cost (errors along the rays and their exact Jacobian)
 //     for a surface of about 1,000 points; counter `x_baseline` = its time over
 //     the baseline's.
-//   - Fit18: fit_tongue over 18 phonemes' surfaces (~1,000 points each, 0.2 mm noise,
+//   - Fit18/0, Fit18/1: fit_tongue (with its first search) over 18 phonemes' whole surfaces
+//     (~1,000 points each) and upper surfaces (~500 points each; 0.2 mm noise,
 //     hidden shapes up to a quarter of each range from the targets); counters: mean iterations,
 //     worst RMS after over its noise floor, and the fit's time in baseline evaluations.
 // Run: bash scripts/bench.sh tongue_fit
@@ -43,11 +44,12 @@ std::vector<std::size_t> tongue_indices() {
     if (set().parameters()[k].name.rfind("tongue_", 0) == 0) idx.push_back(k);
   return idx;
 }
-/// About 1,000 points: the whole surface (2,090 vertices) with half of them missing.
-std::vector<glm::dvec3> cloud(const std::vector<double>& values, std::mt19937_64& rng) {
+/// About 1,000 points: the whole surface (2,090 vertices) with half of them missing; or the
+/// upper surface (ultrasound) with 30 % missing.
+std::vector<glm::dvec3> cloud(const std::vector<double>& values, std::mt19937_64& rng, TongueDataKind kind = TongueDataKind::Surface) {
   SyntheticTongueOptions o;
-  o.missing_fraction = 0.52;
-  return synthetic_tongue_points(model(), values, TongueDataKind::Surface, o, rng);
+  o.missing_fraction = kind == TongueDataKind::Surface ? 0.52 : 0.3;
+  return synthetic_tongue_points(model(), values, kind, o, rng);
 }
 
 double baseline_s = 0.0;
@@ -101,7 +103,7 @@ void Fit18(benchmark::State& state) {
   for (const char* n : names) {
     const Phoneme ph = phoneme_from_arpabet(n).value();
     truth.push_back(hidden_tongue_values(set(), ph, 0.25, rng));
-    obs.push_back({ph, cloud(truth.back(), rng), n});
+    obs.push_back({ph, cloud(truth.back(), rng, state.range(0) == 0 ? TongueDataKind::Surface : TongueDataKind::UpperSurface), n});
   }
   TongueFitResult r;
   const Stopwatch watch;
@@ -111,22 +113,27 @@ void Fit18(benchmark::State& state) {
     ++runs;
   }
   const double fit_s = watch.elapsed_s() / static_cast<double>(runs);
-  double iterations = 0.0, worst = 0.0;
+  double iterations = 0.0, worst = 0.0, points = 0.0;
   for (std::size_t k = 0; k < r.phonemes.size(); ++k) {
     iterations += r.phonemes[k].iterations;
-    const std::vector<double> e = tongue_point_errors_mm(model(), truth[k], r.origin_mm, obs[k].points_mm);
+    points += static_cast<double>(obs[k].points_mm.size());
+    // The floor: the RMS at the truth over the rays that meet the tongue (as the fit's RMS is).
+    std::size_t missed = 0;
+    const std::vector<double> e = tongue_point_errors_mm(model(), truth[k], r.origin_mm, obs[k].points_mm, &missed);
     double s = 0.0;
     for (double x : e) s += x * x;
-    const double ratio = r.phonemes[k].rms_after_mm / std::sqrt(s / static_cast<double>(e.size()));
+    const double ratio = r.phonemes[k].rms_after_mm / std::sqrt(s / static_cast<double>(e.size() - missed));
     if (ratio > 1.2) std::fprintf(stderr, "/%s/: RMS %.3f mm, %.2fx its floor\n", names[k], r.phonemes[k].rms_after_mm, ratio);
     worst = std::max(worst, ratio);
   }
   state.counters["fit_s"] = fit_s;
   state.counters["mean_iterations"] = iterations / static_cast<double>(r.phonemes.size());
+  state.counters["mean_points"] = points / static_cast<double>(r.phonemes.size());
   state.counters["worst_rms_over_floor"] = worst;
   state.counters["x_baseline"] = baseline_s > 0 ? fit_s / baseline_s : 0.0;
 }
-BENCHMARK(Fit18)->Unit(benchmark::kSecond)->Iterations(1);
+// Arg 0: whole-surface clouds; 1: upper-surface (ultrasound) clouds.
+BENCHMARK(Fit18)->Unit(benchmark::kSecond)->Iterations(1)->Arg(0)->Arg(1);
 
 }  // namespace
 
