@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "figure_files.hpp"
 #include "tongue_rays.hpp"
 #include "tongue_surface_figure.hpp"
 #include "visemelab/common/error.hpp"
@@ -158,23 +158,7 @@ void draw(cairo_t* cr, const PhonemeDrawing& d) {
 
 void write_both(const fs::path& base, const PhonemeDrawing& d) {
   const int w = static_cast<int>((kZMax - kZMin) * kPxPerMm), h = static_cast<int>((kYMax - kYMin) * kPxPerMm);
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  cairo_t* cr = cairo_create(img);
-  draw(cr, d);
-  cairo_destroy(cr);
-  const fs::path png = base.string() + ".png";
-  const cairo_status_t st = cairo_surface_write_to_png(img, png.c_str());
-  cairo_surface_destroy(img);
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(png.string(), std::string("cannot be written: ") + cairo_status_to_string(st));
-  const fs::path svg = base.string() + ".svg";
-  cairo_surface_t* vec = cairo_svg_surface_create(svg.c_str(), w, h);
-  cr = cairo_create(vec);
-  draw(cr, d);
-  cairo_destroy(cr);
-  cairo_surface_finish(vec);
-  const cairo_status_t sv = cairo_surface_status(vec);
-  cairo_surface_destroy(vec);
-  if (sv != CAIRO_STATUS_SUCCESS) throw InputError(svg.string(), std::string("cannot be written: ") + cairo_status_to_string(sv));
+  write_png_and_svg(base, w, h, [&](cairo_t* cr) { draw(cr, d); });
 }
 
 }  // namespace

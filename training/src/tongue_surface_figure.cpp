@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <numeric>
 
-#include <cairo-svg.h>
 #include <cairo.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "figure_files.hpp"
 #include "tongue_rays.hpp"
 #include "visemelab/common/error.hpp"
 
@@ -159,23 +159,7 @@ void write_tongue_surface_figure(const fs::path& base, const head::TongueModel& 
     cairo_move_to(cr, 12, 62);
     cairo_show_text(cr, "seen from above, in front and to the left; black: measured points of the left half; yellow: error along the ray to the model");
   };
-  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  cairo_t* cr = cairo_create(img);
-  draw(cr);
-  cairo_destroy(cr);
-  const fs::path png = base.string() + ".png";
-  const cairo_status_t st = cairo_surface_write_to_png(img, png.c_str());
-  cairo_surface_destroy(img);
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(png.string(), std::string("cannot be written: ") + cairo_status_to_string(st));
-  const fs::path svg = base.string() + ".svg";
-  cairo_surface_t* vec = cairo_svg_surface_create(svg.c_str(), w, h);
-  cr = cairo_create(vec);
-  draw(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(vec);
-  const cairo_status_t sv = cairo_surface_status(vec);
-  cairo_surface_destroy(vec);
-  if (sv != CAIRO_STATUS_SUCCESS) throw InputError(svg.string(), std::string("cannot be written: ") + cairo_status_to_string(sv));
+  write_png_and_svg(base, w, h, draw);
 }
 
 }  // namespace vl::training
