@@ -12,6 +12,7 @@ add_library(vl_alignment
   src/natural_recordings.cpp
   src/mfcc.cpp
   src/dtw.cpp
+  src/boundary_refinement.cpp
   src/aligner.cpp
   src/alignment_output.cpp)
 target_include_directories(vl_alignment PUBLIC include)

@@ -88,7 +88,7 @@ PARAMETERS = [  # name, min, max, neutral, unit
 # passing through each other), so that the coarticulated value in running speech (about 90 %
 # of the target at the /b/ of "bin") still closes the mouth (synthesis/head head_lips tests).
 JAW = {  # degrees of jaw rotation per phoneme
-    "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 3.5, "dh": 3.5,
+    "sil": 1.0, "p": 2.0, "b": 2.0, "m": 2.0, "f": 2.0, "v": 2.0, "th": 6.0, "dh": 6.0,
     "s": 1.5, "z": 1.5, "sh": 2.5, "zh": 2.5, "ch": 2.5, "jh": 2.5, "t": 3.0, "d": 3.0,
     "n": 3.0, "l": 4.0, "r": 3.5, "k": 4.0, "g": 4.0, "ng": 4.0, "hh": 6.0, "w": 2.5, "y": 2.5,
     "aa": 14.0, "ae": 12.0, "ah": 9.0, "ao": 11.5, "aw": 12.0, "ay": 12.0, "eh": 8.0,
@@ -110,15 +110,15 @@ TARGETS = {
     "lip_retraction": {"iy": 0.7, "ih": 0.4, "ey": 0.5, "eh": 0.3, "ae": 0.3, "s": 0.4,
                        "z": 0.4, "y": 0.6},
     "upper_lip_raise": {"uw": -1.5, "w": -1.5, "f": 4.0, "v": 4.0, "aa": 3.0, "ae": 2.0, "ao": 1.5, "sh": 2.0, "zh": 2.0, "ch": 2.0, "jh": 2.0,
-                        "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5},
+                        "r": 1.0, "p": -0.5, "b": -0.5, "m": -0.5, "th": 2.0, "dh": 2.0},
     "lower_lip_raise": {"uw": 5.0, "w": 3.5, "p": 4.0, "b": 4.0, "m": 4.0, "f": 4.0, "v": 4.0, "aa": 1.5, "ae": 1.5,
-                        "ao": 1.5},
+                        "ao": 1.5, "th": -1.0, "dh": -1.0},
     "lower_lip_tuck": {"f": 0.9, "v": 0.9},
     "lower_lip_roll": {"f": 0.5, "v": 0.5, "p": 0.2, "b": 0.2, "m": 0.2},
     "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
     "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
     "tongue_tip_height": {"t": 15.0, "d": 15.0, "n": 15.0, "l": 18.0, "s": 12.0, "z": 12.0,
-                          "sh": 12.0, "zh": 12.0, "ch": 15.0, "jh": 15.0, "th": 4.0, "dh": 4.0,
+                          "sh": 12.0, "zh": 12.0, "ch": 15.0, "jh": 15.0, "th": 7.0, "dh": 7.0,
                           "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
     "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 2.5, "d": 2.5, "n": 2.5, "l": 3.0,
                            "s": 3.5, "z": 3.5, "iy": 2.0, "aa": -1.0, "ao": -2.0, "k": -3.0,
@@ -214,6 +214,8 @@ DOMINANCE = [
     # An open jaw is the visible goal of the open vowels (a lipreader sees it first).
     (["aa", "ae", "ao", "aw", "ay"], ["jaw_rotation"], 2.5),
     (["th", "dh"], ["tongue_tip_advance", "tongue_tip_height"], 4.0),
+    # The tip can only pass between the incisors when the jaw holds them apart: as dominant as the tip.
+    (["th", "dh"], ["jaw_rotation"], 4.0),
     (["t", "d", "n", "l", "s", "z"], ["tongue_tip_height"], 3.0),
     (["k", "g", "ng"], ["tongue_body_height"], 3.0),
     # Velum: obstruents need a sealed port to build up oral pressure (strongly oral); vowels,

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "boundary_refinement.hpp"
 #include "visemelab/alignment/dtw.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/worker_pool.hpp"
@@ -214,38 +215,6 @@ Segments stops_with_their_closures(Segments segs, const Speech& speech) {
   return segs;
 }
 
-// Between a liquid, glide or nasal and the vowel after it the formants glide from one to the
-// other, and phonetic labelling puts the boundary where the spectrum changes fastest (a
-// nasal's release, the middle of a liquid's glide). espeak-ng's events put it later, at the
-// glide's end ("let": l ends at 0.260 s, the spectrum changes fastest at 0.235 s; "moon": m ends
-// at 0.277 s, the release is at 0.24 s). So such a reference boundary moves to the frame of
-// fastest spectral change (|static features of frame k+1 - of frame k-1|) in the kGlideSearch_s
-// before it, keeping the consonant at least kMinKept_s. (Found by examining the errors against
-// Festival, alignment_festival_test: l/m before a vowel came out 35-80 ms late.)
-Segments sonorants_end_mid_glide(Segments segs, const Features& f) {
-  constexpr double kGlideSearch_s = 0.08;
-  constexpr double kMinKept_s = 0.02;
-  const std::size_t dims = f.dims / 2;  // the static half (c1..c12, energy); the rest are deltas
-  auto change = [&](std::size_t k) {
-    if (k == 0 || k + 1 >= f.frames()) return 0.0;
-    double sum = 0.0;
-    for (std::size_t c = 0; c < dims; ++c) sum += std::pow(f.frame(k + 1)[c] - f.frame(k - 1)[c], 2);
-    return sum;
-  };
-  for (std::size_t s = 1; s + 1 < segs.size(); ++s) {
-    if (!is_one_of(segs[s].phoneme, {"l", "r", "w", "y", "m", "n"}) || !is_vowel(segs[s + 1].phoneme)) continue;
-    const double from_s = std::max(segs[s].end_s - kGlideSearch_s, segs[s].start_s + kMinKept_s);
-    std::size_t best = 0;
-    double best_change = -1.0;
-    for (std::size_t k = static_cast<std::size_t>(std::ceil(from_s / f.hop_s));
-         static_cast<double>(k) * f.hop_s <= segs[s].end_s && k < f.frames(); ++k)
-      if (change(k) > best_change) best_change = change(k), best = k;
-    if (best_change < 0) continue;
-    segs[s].end_s = segs[s + 1].start_s = static_cast<double>(best) * f.hop_s;
-  }
-  return segs;
-}
-
 }  // namespace
 
 Aligner::Aligner(const Lexicon& lexicon, AlignOptions options) : lexicon_(lexicon), options_(std::move(options)) {
@@ -265,6 +234,9 @@ Aligner::Reference Aligner::reference(const Speech& speech) const {
   ref.phonemes = speech.phoneme_string();
   ref.features = extractor(speech.sample_rate_hz).compute(to_float(speech.samples));
   ref.segments = stops_with_their_closures(to_segments(speech), speech);
+  // espeak-ng's events put a sonorant-vowel boundary at the glide's end ("let": l ends at
+  // 0.260 s, the spectrum changes fastest at 0.235 s; "moon": m ends at 0.277 s, the release is
+  // at 0.24 s); carried as it was, l/m before a vowel came out 35-80 ms late against Festival.
   ref.segments = sonorants_end_mid_glide(ref.segments, ref.features);
   return ref;
 }
@@ -313,6 +285,10 @@ WordAlignment Aligner::align_one(const Reference& ref, const std::string& word, 
   if (warp.path.empty()) warp = dtw(ref.features, part, 1);
   place(warp, lo, f.frames());
   a.segments = carry_boundaries(ref.segments, warp, ref.features.hop_s, f.hop_s, rec.duration_s());
+  // The path carries a sonorant-vowel boundary only roughly (the two voices' glides differ: an
+  // /l/ before a vowel came out 70-130 ms late against Festival), so the recording's own
+  // fastest spectral change within the consonant as aligned places it, as on the reference.
+  a.segments = sonorants_end_mid_glide(a.segments, f);
   // A word-initial stop's closure is silent, so nothing marks its start: it is put
   // initial_closure_s before the first sound, as phonetic labelling counts the closure in the
   // stop (see stops_with_their_closures).

@@ -7,7 +7,7 @@
 //   - weakening the /f v/ lower-lip tuck lowers the predicted /f v/ accuracy, the other classes
 //     staying within the 95 % interval of a 12-participant experiment;
 //   - with the mouth region frozen (a still of each clip's first frame) prediction falls to chance;
-//   - /p b m/ and /f v/ come out among the most visible classes.
+//   - /p b m/, /f v/ and /th dh/ come out among the most visible classes.
 // The rendered sets live in the build tree (observe_cli_sets/) and are reused by the next case
 // and the next run (`stimuli` re-renders only what changed); the cases share a resource lock so
 // that one renders while the others wait.
@@ -237,7 +237,7 @@ TEST(ObserveCli, AFrozenMouthRegionFallsToChance) {
   EXPECT_GT(rec_json["talkers"]["baseline"]["expected_accuracy"].get<double>(), 5 * chance);
 }
 
-TEST(ObserveCli, BilabialsAndLabiodentalsAreAmongTheMostVisibleClasses) {
+TEST(ObserveCli, BilabialsLabiodentalsAndInterdentalsAreAmongTheMostVisibleClasses) {
   const fs::path a = stimulus_set("baseline", baseline_params());
   const fs::path b = stimulus_set("twin", baseline_params());
   const nlohmann::json rec = simulate_visible(plan_of("baseline", "twin"),
@@ -254,10 +254,11 @@ TEST(ObserveCli, BilabialsAndLabiodentalsAreAmongTheMostVisibleClasses) {
   };
   EXPECT_LT(rank_of("p b m"), 3) << order;
   EXPECT_LT(rank_of("f v"), 3) << order;
-  // /th dh/ is not among them on this head: its tongue tip between the teeth is a small, lip-
-  // coloured patch in the front view (docs/head-thin-th.png), and the observer sees what the
-  // clip shows. It is still well above chance.
-  EXPECT_GT(acc.at("th dh"), 3.0 / 9) << order;
+  // /th dh/ next (with /w/, whose protrusion is the other strong cue, among the top four): the
+  // jaw holds the incisors apart and the lips part, so the tongue tip shows between the upper
+  // incisal edges and the lower lip (docs/head-thin-th.png). Measured 4th, .68, the fifth class
+  // (/sh zh ch jh/) .60; before the set's /th dh/ opened the jaw it was 8th, .54.
+  EXPECT_LT(rank_of("th dh"), 4) << order;
 }
 
 TEST(ObserveCli, BadInputIsRefusedNamingTheFileOrFlagAndWritesNothing) {

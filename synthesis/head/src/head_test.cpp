@@ -582,6 +582,7 @@ TEST(head_lips, f_and_v_in_words_meet_the_upper_incisors) {
   }
 }
 
+// /th/ at its targets: the tongue tip between the incisal edges, just past the upper incisors.
 TEST(head_tongue, th_puts_tip_between_the_incisors) {
   const HeadMesh m = deformed(targets(Phoneme::TH));
   glm::vec3 tip(0, 0, -1e9f);
@@ -598,11 +599,28 @@ TEST(head_tongue, th_puts_tip_between_the_incisors) {
       lower_edge = std::max(lower_edge, m.positions_mm[v].y);
       lower_front = std::max(lower_front, m.positions_mm[v].z);
     }
+  // The tongue's top and bottom at the upper incisors' front face, on the midline.
+  float top = -1e9f, bottom = 1e9f;
+  for (std::uint32_t v = part(Part::Tongue).begin; v < part(Part::Tongue).end; ++v) {
+    const glm::vec3 q = m.positions_mm[v];
+    if (std::abs(q.x) < 3.0f && std::abs(q.z - upper_front) < 1.5f) top = std::max(top, q.y), bottom = std::min(bottom, q.y);
+  }
+  std::printf("/th/: incisal edges %.2f mm apart (upper %.2f, lower %.2f), tip at y %.2f z %.2f (upper front %.2f); "
+              "tongue at the upper front face y %.2f..%.2f\n", upper_edge - lower_edge, upper_edge, lower_edge, tip.y, tip.z,
+              upper_front, bottom, top);
   EXPECT_GT(tip.z, lower_front);        // past the lower incisors
   EXPECT_GT(tip.z, upper_front - 2.0f); // out to the upper incisors' front face
   EXPECT_LT(tip.y, upper_edge + 1.0f);  // at the height of the gap between the edges
   EXPECT_GT(tip.y, lower_edge - 1.0f);
   EXPECT_LT(std::abs(tip.x), 1.0f);
+  // The jaw holds the incisors apart by about the tip's thickness, and the tongue fills the gap
+  // at their front face: its top within 1.5 mm of the upper incisal edge (the fricative's slit),
+  // its underside on the lower incisors. Measured: 5.45 mm apart, the tongue from 0.76 mm below
+  // the upper edge to 0.04 mm above the lower one.
+  EXPECT_GT(upper_edge - lower_edge, 4.0f);
+  EXPECT_LT(upper_edge - top, 1.5f);
+  EXPECT_GT(upper_edge - top, 0.0f);
+  EXPECT_LT(bottom, lower_edge + 1.0f);
 }
 
 TEST(head_api, unknown_parameter_is_input_error) {
