@@ -9,7 +9,9 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   lips (lower lip raised against the upper, jaw nearly closed), /f v/ tuck the lower lip under
   the upper incisors, /uw ow w/ round and protrude, /iy/ spreads, /aa/ opens the jaw (~14 deg,
   about 15 mm between the incisal edges, dominant alpha 2.5; the upper lip rises 3 mm), /th dh/ put
-  the tongue tip between the teeth, /m n ng/ lower the velum (velum_opening 1, every oral
+  the tongue tip between the teeth (jaw 6 deg, dominant alpha 4 like the tip: the incisal edges
+  5.5 mm apart, the tip filling the gap under the upper edge; upper lip +2 mm, lower lip -1 mm,
+  so the tip shows between the upper incisors and the lower lip), /m n ng/ lower the velum (velum_opening 1, every oral
   sound 0, rest 0.3), /l/ raises
   the tip, /k g ng/ raise the tongue body. Tongue body height follows vowel height (iy 8 > ih ey
   6 > eh 3 > ah 1 > ae -1 > aa -4 mm: /aa/ low enough that the open mouth shows the dark cavity

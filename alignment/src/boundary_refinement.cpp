@@ -16,7 +16,12 @@ bool is_sonorant_consonant(Phoneme p) {
 }  // namespace
 
 Segments sonorants_end_mid_glide(Segments segs, const Features& f) {
-  constexpr double kMinKept_s = 0.02;
+  // Frame k's change compares frames k-1 and k+1, whose 25 ms windows reach 22.5 ms either side
+  // of it: near the consonant's start it measures the consonant's own onset (from silence or the
+  // sound before), which is often the fastest change of all. The search starts 40 ms in (against
+  // Festival, alignment_festival_test: 20 ms put the boundaries 14-20 ms early on average,
+  // 40 ms within 9 ms; docs/formats.md §3).
+  constexpr double kOnsetSkipped_s = 0.04;
   const std::size_t dims = f.dims / 2;  // the static half (c1..c12, energy); the rest are deltas
   auto change = [&](std::size_t k) {
     if (k == 0 || k + 1 >= f.frames()) return 0.0;
@@ -26,7 +31,7 @@ Segments sonorants_end_mid_glide(Segments segs, const Features& f) {
   };
   for (std::size_t s = 1; s + 1 < segs.size(); ++s) {
     if (!is_sonorant_consonant(segs[s].phoneme) || !is_vowel(segs[s + 1].phoneme)) continue;
-    const double from_s = segs[s].start_s + kMinKept_s, to_s = segs[s].end_s;
+    const double from_s = segs[s].start_s + kOnsetSkipped_s, to_s = segs[s].end_s;
     std::size_t best = 0;
     double best_change = -1.0;
     for (std::size_t k = static_cast<std::size_t>(std::ceil(from_s / f.hop_s));

@@ -15,7 +15,7 @@ namespace vl::align {
 /// other, and phonetic labelling puts the boundary where the spectrum changes fastest (a
 /// nasal's release, the middle of a liquid's glide). So each such consonant ends (and the vowel
 /// starts) at the frame k of largest |static(k+1) - static(k-1)| (c1..c12 and energy of f)
-/// from 20 ms after the consonant's start to its end as given.
+/// from 40 ms after the consonant's start to its end as given (so it keeps at least 40 ms).
 Segments sonorants_end_mid_glide(Segments segs, const Features& f);
 
 }  // namespace vl::align

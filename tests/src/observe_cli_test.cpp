@@ -256,7 +256,7 @@ TEST(ObserveCli, BilabialsLabiodentalsAndInterdentalsAreAmongTheMostVisibleClass
   EXPECT_LT(rank_of("f v"), 3) << order;
   // /th dh/ next (with /w/, whose protrusion is the other strong cue, among the top four): the
   // jaw holds the incisors apart and the lips part, so the tongue tip shows between the upper
-  // incisal edges and the lower lip (docs/head-thin-th.png). Measured 4th, .68, the fifth class
+  // incisal edges and the lower lip (docs/head-thin-th.png). Measured 4th, .66, the fifth class
   // (/sh zh ch jh/) .60; before the set's /th dh/ opened the jaw it was 8th, .54.
   EXPECT_LT(rank_of("th dh"), 4) << order;
 }

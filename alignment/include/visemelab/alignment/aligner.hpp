@@ -7,8 +7,9 @@
 // inside the word starts at its silent closure, and a liquid, glide or nasal before a vowel ends
 // where the reference's spectrum changes fastest; docs/formats.md §3). MFCCs of the reference and of the recording (mfcc.hpp) are
 // matched frame to frame by dynamic time warping (dtw.hpp), and each reference boundary is
-// carried along the warping path into the recording's time; a word-initial stop is given
-// initial_closure_s of silent closure before its burst. The result has exactly the
+// carried along the warping path into the recording's time (a sonorant-vowel boundary is then
+// placed again at the recording's own fastest spectral change within the consonant); a
+// word-initial stop is given initial_closure_s of silent closure before its burst. The result has exactly the
 // lexicon's phonemes, with a leading and a trailing sil over the rest of the recording.
 //
 // Confidence (cohort normalisation, as in utterance verification): the recording is also
