@@ -21,6 +21,7 @@ struct Options {
   std::string size = "640x480";
   std::string view = "front";
   std::vector<std::string> stills;
+  double midline_blend_mm = vl::head::HeadOptions{}.midline_blend_mm;
   bool no_frames = false;
   std::string output;
 };
@@ -38,6 +39,10 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--view", o->view, "Camera: front, three-quarter, side or cutaway (mid-sagittal section of the mouth and pharynx, cut faces filled in section colours)")->capture_default_str();
   cmd.add_option("--still", o->stills,
                  "Also write DIR/still-PH.png at the peak of phoneme PH's first segment (or 'neutral'); repeatable");
+  cmd.add_option("--midline-blend", o->midline_blend_mm,
+                 "For a set that gives lip parameters per side (<name>_left, <name>_right): blend the two sides' "
+                 "movements within this many mm of the midline (0: none; the face tears there)")
+      ->capture_default_str();
   cmd.add_flag("--no-frames", o->no_frames, "Skip DIR/frames/*.png (the MP4 is still written)");
   cmd.add_option("-o,--output", o->output, "Clip folder (created; its clip files are replaced)")->required();
   cmd.footer(
@@ -58,6 +63,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     settings.view = vl::cli::with_flags({{"view", "--view"}}, [&] { return vl::render::view_from_name(o->view); });
     settings.model = o->model;
     settings.write_frames = !o->no_frames;
+    settings.head.midline_blend_mm = o->midline_blend_mm;
+    vl::cli::with_flags({{"midline_blend_mm", "--midline-blend"}}, [&] { settings.head.validate(); });
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
 
     vl::render::ClipRequest request;

@@ -9,6 +9,8 @@
 #   head-cutaway-velum.png           the mid-sagittal cutaway (`--view cutaway`, 800x600, cropped
 #                                    to the mouth) at velum_opening 0, 0.5 and 1, side by side
 #                                    (ImageMagick)
+#   head-asymmetric-aa.png           /aa/ of the asymmetric example set (lips per side) with and
+#                                    without the midline compromise, mouth crops side by side
 #   articulation-PH.png              for /t k s sh l iy aa/ held 0.4 s: the mid-sagittal cutaway
 #                                    (tongue against the palate) beside the synthetic EPG
 #                                    palatogram at the segment's midpoint (`visemelab epg`)
@@ -67,4 +69,14 @@ for ph in t k s sh l iy aa; do
   convert "$tmp/cut-$ph.png" "$tmp/pal-$ph.png" -background white -gravity center +append +repage \
     "$here/docs/articulation-$ph.png"
 done
+# Sides (Figure 13): the asymmetric example set's /aa/ in "father", a crop of the mouth, with
+# the midline compromise (8 mm) and without it (0: the halves part at the midline), side by side.
+asym="$here/data/parameter_sets/asymmetric-example.json"
+for blend in 8 0; do
+  "$vl" render --text father --params "$asym" --midline-blend "$blend" --size 800x600 --still aa --no-frames \
+    -o "$tmp/asym-$blend" >/dev/null 2>&1
+  convert "$tmp/asym-$blend/still-aa.png" -crop 360x240+220+300 +repage -gravity north -splice 0x34 \
+    -font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf -pointsize 20 -annotate +0+6 "midline blend $blend mm" "$tmp/asym-$blend.png"
+done
+convert "$tmp/asym-8.png" "$tmp/asym-0.png" -background white +append +repage "$here/docs/head-asymmetric-aa.png"
 echo "stills written to $here/docs/head-*.png and docs/articulation-*.png"

@@ -57,7 +57,7 @@ struct ClipRenderer::Impl {
   Impl(const ParameterSet& s, const ClipSettings& cs)
       : settings(cs),
         set(s),
-        head(set),
+        head(set, cs.head),
         mesh(head.neutral()),
         renderer(mesh),
         target(cs.width_px, cs.height_px, cs.msaa_samples),

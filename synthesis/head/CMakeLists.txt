@@ -25,12 +25,16 @@ target_link_libraries(vl_head_dump PRIVATE vl_head)
 vl_add_test(NAME head_test
   SOURCES src/head_test.cpp
   LIBS vl_head OpenMeshCore)
+vl_add_test(NAME head_sides_test
+  SOURCES src/head_sides_test.cpp
+  LIBS vl_head)
 vl_add_test(NAME head_proximity_test
   SOURCES src/proximity_test.cpp
   LIBS vl_head)
 
 if(TARGET head_test)
   target_include_directories(head_test PRIVATE src)
+  target_include_directories(head_sides_test PRIVATE src)
 endif()
 
 # Tongue collision with the palate and upper teeth by a liner (seed section 4.3; liner.hpp).

@@ -95,7 +95,7 @@ void check_target(const Validator& v, const ParameterSpec& spec, double target, 
 // another (rad where the head reads deg) would be drawn wrong by a constant factor, so it is
 // refused. Parameters the head does not know (tracks-only sets) keep `unit` as documentation.
 void check_unit(const Validator& v, const json& p, const ParameterSpec& spec, const std::string& path) {
-  const HeadParameter* head = find_head_parameter(spec.name);
+  const HeadParameter* head = match_head_parameter(spec.name).parameter;  // <name>_left/_right too
   if (head == nullptr) return;
   const std::string expected = "\"" + std::string(head->unit) + "\"";
   if (!p.contains("unit")) v.fail(path + ".unit", "missing (the head expects " + expected + ")");

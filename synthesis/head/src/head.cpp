@@ -11,6 +11,7 @@
 
 #include "builder.hpp"
 #include "palate.hpp"
+#include "shaping.hpp"
 #include <glm/common.hpp>
 
 #include "visemelab/common/error.hpp"
@@ -36,23 +37,30 @@ void compute_normals(HeadMesh& mesh) {
   for (auto& n : mesh.normals) n = unit_normal(n);
 }
 
-std::array<double, kParamCount> Head::Impl::to_params(std::span<const double> set_values) const {
-  std::array<double, kParamCount> v{};
+Head::Impl::ParamValues Head::Impl::to_params(std::span<const double> set_values) const {
+  ParamValues v;
   const std::size_t n = std::min(set_values.size(), set_to_param.size());
-  for (std::size_t k = 0; k < n; ++k) v[static_cast<std::size_t>(set_to_param[k])] = set_values[k];
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto p = static_cast<std::size_t>(set_to_param[k]);
+    if (set_side[k] != Side::Right) v.v[p] = set_values[k];
+    if (set_side[k] != Side::Left) v.right[p] = set_values[k];
+  }
   return v;
 }
 
-Head::Impl::FrameValues Head::Impl::frame_values(const std::array<double, kParamCount>& v) const {
+Head::Impl::FrameValues Head::Impl::frame_values(const ParamValues& v) const {
   FrameValues f;
-  for (std::size_t k = 0; k < kParamCount; ++k) f.value[k] = static_cast<float>(v[k]);
-  const float angle = static_cast<float>(v[static_cast<std::size_t>(Param::JawRotation)] * std::numbers::pi / 180.0);
+  for (std::size_t k = 0; k < kParamCount; ++k) {
+    f.value[k] = static_cast<float>(v.v[k]);
+    f.value_right[k] = static_cast<float>(v.right[k]);
+  }
+  const float angle = static_cast<float>(v.v[static_cast<std::size_t>(Param::JawRotation)] * std::numbers::pi / 180.0);
   f.jaw_cos = std::cos(angle);
   f.jaw_sin = std::sin(angle);
   return f;
 }
 
-void Head::Impl::deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const {
+void Head::Impl::deform_params(const ParamValues& v, HeadMesh& out) const {
   const std::size_t n = base.positions_mm.size();
   if (out.positions_mm.size() != n || out.indices.size() != base.indices.size()) out = base;
   const FrameValues f = frame_values(v);
@@ -157,20 +165,42 @@ void measure_landmarks(Head::Impl& im) {
 
 }  // namespace
 
-Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
+void HeadOptions::validate() const {
+  if (!(midline_blend_mm >= 0.0) || !std::isfinite(midline_blend_mm))
+    throw OptionError("midline_blend_mm", "must be a number >= 0, got " + std::to_string(midline_blend_mm));
+}
+
+Head::Head(const ParameterSet& set, const HeadOptions& options) : impl_(std::make_unique<Impl>()) {
+  options.validate();
   Impl& im = *impl_;
+  const std::string src = set.source_path().empty() ? set.name() : set.source_path().string();
+  // Which sides each Param is given for: a sided parameter is given as <name> or as both
+  // <name>_left and <name>_right, never a mixture.
+  std::array<int, kParamCount> given{};  // bit 0: both, 1: left, 2: right
   for (const ParameterSpec& spec : set.parameters()) {
-    int found = -1;
-    for (std::size_t k = 0; k < kParamCount; ++k)
-      if (spec.name == param_name(static_cast<Param>(k))) found = static_cast<int>(k);
-    if (found < 0) {
-      const std::string src = set.source_path().empty() ? set.name() : set.source_path().string();
+    const HeadParameterMatch m = match_head_parameter(spec.name);
+    if (m.parameter == nullptr) {
       std::string known;
-      for (const HeadParameter& hp : kHeadParameters) known += (known.empty() ? "" : ", ") + std::string(hp.name);
+      for (const HeadParameter& hp : kHeadParameters) known += (known.empty() ? "" : ", ") + std::string(hp.name) + (hp.sided ? "[_left|_right]" : "");
       throw InputError(src, "parameters." + spec.name + ": the head has no such parameter (known: " + known + ")");
     }
-    im.set_to_param.push_back(found);
+    const auto found = static_cast<std::size_t>(m.parameter - kHeadParameters.data());
+    const int bit = m.side == Side::Both ? 1 : m.side == Side::Left ? 2 : 4;
+    if (given[found] & bit) throw InputError(src, "parameters." + spec.name + ": given twice");
+    given[found] |= bit;
+    im.set_to_param.push_back(static_cast<int>(found));
+    im.set_side.push_back(m.side);
     im.neutral_values.push_back(spec.neutral);
+  }
+  for (std::size_t k = 0; k < kParamCount; ++k) {
+    const std::string name(kHeadParameters[k].name);
+    if ((given[k] & 1) && (given[k] & 6))
+      throw InputError(src, "parameters." + name + ": given both for the two sides together and as " + name + "_left / " + name + "_right");
+    if ((given[k] & 6) == 2 || (given[k] & 6) == 4)
+      throw InputError(src, "parameters." + name + ((given[k] & 2) ? "_left" : "_right") + ": its other side, " + name +
+                                ((given[k] & 2) ? "_right" : "_left") + ", is missing");
+    im.sided[k] = (given[k] & 6) == 6;
+    im.any_sided = im.any_sided || im.sided[k];
   }
   Builder b;
   build_skin(b, im);
@@ -192,6 +222,17 @@ Head::Head(const ParameterSet& set) : impl_(std::make_unique<Impl>()) {
     im.part_triangles[part] = Range{first, tri};
   }
   build_fields(im);
+  if (im.any_sided) {
+    // The midline compromise (seed section 5): near the midline a vertex takes a weighted
+    // average of the two sides' displacements, the weight of the far side falling to 0 at
+    // midline_blend_mm; 0 blends nothing (the halves part at the midline).
+    const double t = options.midline_blend_mm;
+    im.left_share.resize(im.base.positions_mm.size());
+    for (std::size_t i = 0; i < im.left_share.size(); ++i) {
+      const double x = im.base.positions_mm[i].x;
+      im.left_share[i] = static_cast<float>(t > 0.0 ? shaping::smoothstep(-t, t, x) : (x > 0.0 ? 1.0 : x < 0.0 ? 0.0 : 0.5));
+    }
+  }
   im.build_roof();
   im.build_liner();
   im.build_lip_contact();

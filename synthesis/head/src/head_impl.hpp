@@ -19,6 +19,7 @@
 
 #include "visemelab/head/head.hpp"
 #include "visemelab/head/liner.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 
 namespace vl::head {
 
@@ -116,15 +117,29 @@ struct Head::Impl {
   std::optional<Liner> liner;
 
   std::vector<int> set_to_param;          ///< set parameter index -> Param (as int)
+  std::vector<vl::Side> set_side;             ///< set parameter index -> the side it moves (Both, or Left / Right)
   std::vector<double> neutral_values;     ///< set order
+  /// Params the set gives per side (<name>_left and <name>_right); none for a symmetric set,
+  /// whose per-vertex code is then exactly the symmetric one.
+  std::array<bool, kParamCount> sided{};
+  bool any_sided = false;
+  /// Per vertex: the left value's share in a sided parameter's value there (the midline
+  /// compromise, seed section 5): 1 on the head's left (x >= midline_blend_mm), 0 on its right,
+  /// a smoothstep in x between (0.5 on the midline). Empty when no parameter is sided.
+  std::vector<float> left_share;
 
+  /// Values by Param: `v` (for a sided parameter its left value) and `right` (a sided
+  /// parameter's right value; equal to v for the others).
+  struct ParamValues {
+    std::array<double, kParamCount> v{}, right{};
+  };
   /// One frame's values as the per-vertex code uses them: single precision, and the jaw
   /// rotation's cosine and sine.
   struct FrameValues {
-    std::array<float, kParamCount> value{};
+    std::array<float, kParamCount> value{}, value_right{};
     float jaw_cos = 1.0f, jaw_sin = 0.0f;
   };
-  FrameValues frame_values(const std::array<double, kParamCount>& v) const;
+  FrameValues frame_values(const ParamValues& v) const;
   /// Vertex i after its linear terms and the jaw rotation blend (before the lip contact): the
   /// per-vertex code of deform() and of VertexSubset.
   glm::vec3 deformed_vertex(std::size_t i, const FrameValues& f) const;
@@ -133,8 +148,8 @@ struct Head::Impl {
   glm::vec3 lip_contact_clamped(glm::vec3 p, const glm::vec3* upper, std::size_t col) const;
 
   /// Deforms with values indexed by Param (not set order).
-  void deform_params(const std::array<double, kParamCount>& v, HeadMesh& out) const;
-  std::array<double, kParamCount> to_params(std::span<const double> set_values) const;
+  void deform_params(const ParamValues& v, HeadMesh& out) const;
+  ParamValues to_params(std::span<const double> set_values) const;
   /// Collects roof (Head::roof_surface) from the sculpt (palate.cpp).
   void build_roof();
   /// The liner over `roof`, its origin inside the mouth (tongue_collision.cpp).
@@ -172,7 +187,18 @@ inline glm::vec3 unit_normal(const glm::vec3& sum) {
 
 inline glm::vec3 Head::Impl::deformed_vertex(std::size_t i, const FrameValues& f) const {
   glm::vec3 p = base.positions_mm[i];
-  for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) p += f.value[entries[k].param] * entries[k].vector;
+  if (!any_sided) {
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) p += f.value[entries[k].param] * entries[k].vector;
+  } else {
+    // A sided parameter's value here: the two sides' values blended by the vertex's left share
+    // (the mechanisms are linear in the value, so this blends the two sides' displacements).
+    const float s = left_share[i];
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      const std::uint8_t prm = entries[k].param;
+      const float value = sided[prm] ? s * f.value[prm] + (1.0f - s) * f.value_right[prm] : f.value[prm];
+      p += value * entries[k].vector;
+    }
+  }
   if (jaw_weight[i] > 0.0f) {
     // Jaw opening is a rotation about the x-parallel axis through the pivot; positive angles
     // move the chin down and back (rotation from +z towards -y).

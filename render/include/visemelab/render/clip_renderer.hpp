@@ -49,6 +49,7 @@ struct ClipSettings {
   bool write_video = true;    ///< DIR/clip.mp4
   std::string x264_preset = "veryfast";
   int crf = 18;
+  head::HeadOptions head;     ///< how the head is built (the midline compromise of a set given per side)
 };
 
 struct ClipRequest {

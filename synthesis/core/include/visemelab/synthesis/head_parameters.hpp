@@ -11,29 +11,38 @@
 // jaw_rotation: the head would turn it by the wrong factor); the head takes its names from here.
 //
 //   if (const vl::HeadParameter* p = vl::find_head_parameter("jaw_rotation")) use(p->unit);  // "deg"
+//
+// Sides (seed section 5, Figure 13): a parameter marked `sided` may be given to the head as two
+// parameters, `<name>_left` and `<name>_right` (the head's own left, x > 0, and right), instead
+// of `<name>`; the head then moves each side by its own value and blends the two near the midline
+// (synthesis/head: HeadOptions::midline_blend_mm). The jaw (one rigid mandible), the philtrum
+// (on the midline), the tongue and the velum have one value.
+//   vl::HeadParameterMatch m = vl::match_head_parameter("upper_lip_raise_left");  // m.side == Side::Left
 #pragma once
 #include <array>
 #include <string_view>
+#include <utility>
 
 namespace vl {
 
 struct HeadParameter {
   std::string_view name;
   std::string_view unit;  ///< "deg", "mm" or "fraction"
+  bool sided = false;     ///< may be given per side, as <name>_left and <name>_right
 };
 
 inline constexpr std::array<HeadParameter, 22> kHeadParameters{{
     {"jaw_rotation", "deg"},
     {"jaw_thrust", "mm"},
-    {"mouth_width", "mm"},
-    {"lip_protrusion", "mm"},
-    {"lip_rounding", "fraction"},
-    {"lip_retraction", "fraction"},
-    {"upper_lip_raise", "mm"},
-    {"lower_lip_raise", "mm"},
-    {"lower_lip_tuck", "fraction"},
-    {"lower_lip_roll", "fraction"},
-    {"cheek_hollow", "fraction"},
+    {"mouth_width", "mm", true},
+    {"lip_protrusion", "mm", true},
+    {"lip_rounding", "fraction", true},
+    {"lip_retraction", "fraction", true},
+    {"upper_lip_raise", "mm", true},
+    {"lower_lip_raise", "mm", true},
+    {"lower_lip_tuck", "fraction", true},
+    {"lower_lip_roll", "fraction", true},
+    {"cheek_hollow", "fraction", true},
     {"philtrum_indent", "fraction"},
     {"tongue_tip_height", "mm"},
     {"tongue_tip_advance", "mm"},
@@ -55,6 +64,22 @@ constexpr const HeadParameter* find_head_parameter(std::string_view name) {
   for (const HeadParameter& p : kHeadParameters)
     if (p.name == name) return &p;
   return nullptr;
+}
+
+enum class Side : unsigned char { Both, Left, Right };
+
+/// A set parameter's name read as the head's: `<name>` (Side::Both), or `<name>_left` /
+/// `<name>_right` of a sided parameter. parameter is nullptr for a name the head does not know.
+struct HeadParameterMatch {
+  const HeadParameter* parameter = nullptr;
+  Side side = Side::Both;
+};
+constexpr HeadParameterMatch match_head_parameter(std::string_view name) {
+  if (const HeadParameter* p = find_head_parameter(name)) return {p, Side::Both};
+  for (const auto& [suffix, side] : {std::pair<std::string_view, Side>{"_left", Side::Left}, {"_right", Side::Right}})
+    if (name.size() > suffix.size() && name.substr(name.size() - suffix.size()) == suffix)
+      if (const HeadParameter* p = find_head_parameter(name.substr(0, name.size() - suffix.size())); p && p->sided) return {p, side};
+  return {};
 }
 
 }  // namespace vl

@@ -22,6 +22,10 @@
 //   std::vector<double> values = ...;              // one per set parameter, set order, set units
 //   head.deform(values, mesh);                     // positions and normals updated
 //
+// Sides: a set may give the lip and cheek parameters per side, as upper_lip_raise_left and
+// upper_lip_raise_right (head_parameters.hpp says which may be); each half of the face then
+// moves by its own value, blended across the midline (HeadOptions::midline_blend_mm).
+//
 // The roof of the mouth (hard palate, upper gums and teeth) never moves; collision handling and
 // synthetic EPG read it once:
 //   const vl::head::TriangleSet& roof = head.roof_surface();
@@ -57,11 +61,25 @@ struct HeadMesh {
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
+/// How the head is built from a set.
+struct HeadOptions {
+  /// The midline compromise for parameters a set gives per side (<name>_left, <name>_right; seed
+  /// section 5, Figure 13): within this distance of the midline (x = 0) a vertex moves by a
+  /// blend of the two sides' displacements, the left's share a smoothstep in x from 0 at
+  /// -midline_blend_mm through 0.5 on the midline to 1 at +midline_blend_mm. 0: no compromise
+  /// (each half moves by its own side's value, and the face tears at the midline). Ignored by a
+  /// symmetric set, which deforms exactly as without sides.
+  double midline_blend_mm = 8.0;
+  /// Throws vl::OptionError naming the field (negative or not a number).
+  void validate() const;
+};
+
 class Head {
  public:
   /// Builds the neutral mesh and the per-parameter weights for `set`'s parameters. A parameter
-  /// the head does not know is an InputError naming it.
-  explicit Head(const ParameterSet& set);
+  /// the head does not know, a sided parameter given for one side only, or given both per side
+  /// and for both sides, is an InputError naming it.
+  explicit Head(const ParameterSet& set, const HeadOptions& options = {});
   ~Head();
   Head(Head&&) noexcept;
   Head& operator=(Head&&) noexcept;
