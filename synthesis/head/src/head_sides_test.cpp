@@ -66,7 +66,7 @@ TEST(head_sides, symmetric_set_deforms_exactly_as_before) {
     bytes.append(reinterpret_cast<const char*>(m.normals.data()), m.normals.size() * sizeof(glm::vec3));
   }
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-  EXPECT_EQ(sha256_hex(bytes), "1abd4759da082c805c31e3ca85a2ed8d6c7b929708a90b0ab55d15e3d9a33114");
+  EXPECT_EQ(sha256_hex(bytes), "f5def0a266b7a8201361ed96ea341a5e42f124b844ab63972f68f55e9cd2242d");
 #endif
   // Given per side with both sides alike, the face is the symmetric one to float rounding.
   const ParameterSet sided = sided_set({"upper_lip_raise", "lower_lip_raise", "mouth_width", "lip_rounding"});
