@@ -11,6 +11,7 @@
 #include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/synthesis/sides.hpp"
 #include "visemelab/training/marker_fit.hpp"
 
 namespace {
@@ -21,6 +22,7 @@ void on_sigint(int) { g_stop = true; }  // only sets a lock-free flag: signal-sa
 struct Options {
   std::string markers, points, params, output, reference, parameters;
   int max_iterations = 50;
+  bool sides = false;
   bool quiet = false;
 };
 
@@ -33,14 +35,19 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--parameters", o->parameters, "Parameters to fit (default: every parameter that moves a fitted marker)");
   cmd.add_option("--max-iterations", o->max_iterations, "Ceres iterations per frame");
   cmd.add_option("-o,--output", o->output, "Tracks CSV to write; per-frame residuals go to <name>.residuals.csv")->required();
+  cmd.add_flag("--sides", o->sides,
+               "Fit the two sides apart (seed section 7): the set's lip and cheek parameters become <name>_left and "
+               "<name>_right (one jaw), so the tracks have a column per side; train such tracks with `train --sides`");
   cmd.add_flag("--quiet", o->quiet, "No progress on stderr");
   cmd.footer(
       "The first frame is taken as rest (aligned to the neutral head). Ctrl-C keeps the frames done.\n"
       "Example:\n"
-      "  visemelab fit-markers --markers take1.csv --points points.json --reference-markers h1,h2,h3,h4 -o take1.tracks.csv");
+      "  visemelab fit-markers --markers take1.csv --points points.json --reference-markers h1,h2,h3,h4 -o take1.tracks.csv\n"
+      "  visemelab fit-markers --sides --markers take1.csv --points points.json -o take1.sides.tracks.csv");
   return [o] {
     namespace tr = vl::training;
-    const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params);
+    const vl::ParameterSet loaded = vl::cli::load_parameter_set_option(o->params);
+    const vl::ParameterSet set = o->sides ? vl::cli::with_flags({{"sides", "--sides"}}, [&] { return vl::with_sides(loaded); }) : loaded;
     const tr::MarkerRecording rec = tr::read_markers_csv(o->markers);
     const tr::MarkerPoints points = tr::read_marker_points(o->points);
     const vl::head::Head head(set);

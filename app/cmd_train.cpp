@@ -11,6 +11,7 @@
 #include "command_registry.hpp"
 #include "option_flags.hpp"
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/synthesis/sides.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/training/fit_report.hpp"
 #include "visemelab/training/trainer.hpp"
@@ -32,6 +33,7 @@ struct Options {
   double robust_scale = 0.05;
   int max_iterations = 100;
   int threads = 2;
+  bool sides = false;
   bool quiet = false;
 };
 
@@ -89,6 +91,9 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--max-iterations", o->max_iterations, "Ceres iterations per parameter (and stage)");
   cmd.add_option("--threads", o->threads, "Parameters fitted at once");
   cmd.add_option("--report", o->report, "Fit report JSON to write (normalised RMS before/after, training/held-out)");
+  cmd.add_flag("--sides", o->sides,
+               "Give the initial set's lip and cheek parameters per side (<name>_left/_right, both as in --init) before "
+               "fitting: for tracks from `fit-markers --sides`");
   cmd.add_flag("--quiet", o->quiet, "No per-iteration progress on stderr");
   cmd.footer(
       "Ctrl-C stops the solvers after their current iteration, writes the best set so far and exits 130.\n"
@@ -112,7 +117,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     vl::StderrProgress progress("train", 0, o->quiet);  // iteration notes only: "train: jaw_rotation ..."
     opts.progress = &progress;
     vl::cli::validated(opts, kFlags);  // before reading any file
-    const vl::ParameterSet init = vl::ParameterSet::load(o->init);
+    const vl::ParameterSet loaded = vl::ParameterSet::load(o->init);
+    const vl::ParameterSet init = o->sides ? vl::cli::with_flags({{"sides", "--sides"}}, [&] { return vl::with_sides(loaded); }) : loaded;
     const tr::Corpus corpus = tr::read_corpus(o->corpus, init);
 
     g_stop = false;

@@ -23,6 +23,7 @@
 #include "visemelab/training/synthetic_corpus.hpp"
 #include "visemelab/training/trainer.hpp"
 #ifdef VISEMELAB_TRAINING_HAS_HEAD
+#include "visemelab/synthesis/sides.hpp"
 #include "visemelab/training/marker_fit.hpp"
 #include "visemelab/training/synthetic_markers.hpp"
 #endif
@@ -119,7 +120,7 @@ void Baseline_HeadDeformPerFrame(benchmark::State& state) {
 
 // Stage 1 over the same take: the whole-mesh path (baseline: Head::deform per cost evaluation,
 // the fit before head::VertexSubset), then the fit's path; their tracks must agree.
-double whole_mesh_frames_per_s = 0.0;
+double whole_mesh_frames_per_s = 0.0, symmetric_frames_per_s = 0.0;
 MarkerFitResult whole_mesh_result;
 
 void fit_take(benchmark::State& state, bool whole_mesh) {
@@ -139,6 +140,7 @@ void fit_take(benchmark::State& state, bool whole_mesh) {
   state.counters["frames_per_s"] = frames / wall_s;
   state.counters["frames_per_cpu_s"] = frames / cpu_s;
   state.counters["ceres_iterations"] = r.iterations;
+  if (!whole_mesh) symmetric_frames_per_s = frames / wall_s;
   if (whole_mesh) {
     whole_mesh_frames_per_s = frames / wall_s;
     whole_mesh_result = r;
@@ -153,6 +155,27 @@ void fit_take(benchmark::State& state, bool whole_mesh) {
 
 void Stage1_FitMarkers_WholeMesh(benchmark::State& state) { fit_take(state, true); }
 void Stage1_FitMarkers(benchmark::State& state) { fit_take(state, false); }
+
+// The two-sided fit (fit-markers --sides): the same layout and frames, the set given per side
+// (one jaw, the lips and cheeks per side: 21 parameters), a take of an asymmetric talker (each
+// side walks on its own); frames/s beside Stage1_FitMarkers' in the same run.
+void Stage1_FitMarkers_Sides(benchmark::State& state) {
+  static const ParameterSet sided = with_sides(truth());
+  static const head::Head head(sided);
+  static const SyntheticMarkerTake take = synthetic_marker_take(head, sided, kMarkerFrames, 0.02, 5, MarkerLayout::BothSides);
+  MarkerFitResult r;
+  std::size_t fits = 0;
+  const vl::Stopwatch wall;
+  for (auto _ : state) {
+    r = fit_markers(head, sided, take.recording, take.points, {});
+    ++fits;
+  }
+  const double fps = static_cast<double>(kMarkerFrames * fits) / wall.elapsed_s();
+  state.counters["frames_per_s"] = fps;
+  state.counters["parameters"] = static_cast<double>(r.tracks.columns());
+  state.counters["ceres_iterations"] = r.iterations;
+  if (symmetric_frames_per_s > 0) state.counters["x_symmetric"] = fps / symmetric_frames_per_s;
+}
 
 // A corpus the size of the seed's 100 sentences: 100 takes of 120 frames (~2 s at 60 fps),
 // 12,000 frames, each take fitted on its own (its own alignment), the fit's path only (the
@@ -184,6 +207,7 @@ void Stage1_FitCorpus_100Takes(benchmark::State& state) {
 BENCHMARK(Baseline_HeadDeformPerFrame)->UseRealTime();
 BENCHMARK(Stage1_FitMarkers_WholeMesh)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(Stage1_FitMarkers)->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(Stage1_FitMarkers_Sides)->MinTime(2.0)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(Stage1_FitCorpus_100Takes)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 #endif
 

@@ -7,13 +7,14 @@ add_library(vl_synthesis
   src/textgrid.cpp
   src/textgrid_writer.cpp
   src/tracks.cpp
-  src/coarticulation.cpp)
+  src/coarticulation.cpp
+  src/sides.cpp)
 target_include_directories(vl_synthesis PUBLIC include)
 target_link_libraries(vl_synthesis PUBLIC vl_common nlohmann_json::nlohmann_json)
 
 vl_add_test(NAME synthesis_test
   SOURCES src/parameter_set_test.cpp src/segments_test.cpp src/textgrid_test.cpp src/tracks_test.cpp
-          src/coarticulation_test.cpp
+          src/coarticulation_test.cpp src/sides_test.cpp
   LIBS vl_synthesis vl_test_support)
 # Runs Praat (Debian package praat) to write the TextGrids it reads; skips if praat is absent.
 vl_add_test(NAME textgrid_praat_test

@@ -3,6 +3,7 @@
 // named by its flag (the library names the TrainOptions / MarkerFitOptions field).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -84,6 +85,51 @@ TEST(TrainingCli, TrainRefusalsNameTheFlag) {
   EXPECT_EQ(refused("--parameters mouth_width"),
             "exit 2: visemelab train: --parameters: no training utterance has a track for 'mouth_width'\n");
   EXPECT_FALSE(fs::exists(dir / "t.json"));
+}
+
+// The two-sided route (seed section 7): fit-markers --sides writes a track per side, and train
+// --sides fits per-side definitions from such tracks, starting from a symmetric set. The corpus
+// is spoken by the asymmetric example talker (its right side opens 2 mm more at each lip).
+TEST(TrainingCli, TwoSidedTracksAndPerSideTraining) {
+  const test::TempDir dir("train_sides_cli");
+  const ParameterSet set = baseline();
+  const head::Head head(set);
+  const SyntheticMarkerTake take = synthetic_marker_take(head, set, 3, 0.0, 17);
+  write_markers_csv(dir / "markers.csv", take.recording);
+  write_marker_points(dir / "points.json", take.points);
+  ASSERT_EQ(exit_code("fit-markers --sides --quiet --markers " + (dir / "markers.csv").string() + " --points " +
+                      (dir / "points.json").string() + " -o " + (dir / "t.csv").string()),
+            0);
+  std::ifstream tracks(dir / "t.csv");
+  std::string header;
+  std::getline(tracks, header);
+  EXPECT_NE(header.find("upper_lip_raise_left,upper_lip_raise_right"), std::string::npos) << header;
+  EXPECT_NE(header.find("jaw_rotation,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("jaw_rotation_left"), std::string::npos) << header;
+
+  const ParameterSet talker = ParameterSet::load(ParameterSet::bundled_path("asymmetric-example"));
+  SyntheticCorpusOptions so;
+  so.utterances = 12;
+  so.parameters = {"lower_lip_raise_left", "lower_lip_raise_right"};
+  const auto corpus = write_corpus(dir / "corpus", synthetic_utterances(talker, so));
+  set.save(dir / "init.json");
+  const std::string out = (dir / "trained.json").string();
+  EXPECT_EQ(exit_code("train --corpus " + corpus.string() + " --init " + (dir / "init.json").string() + " -o " + out +
+                      " --fit target --quiet"),
+            2);  // the symmetric set has no tracks' columns
+  ASSERT_EQ(exit_code("train --sides --corpus " + corpus.string() + " --init " + (dir / "init.json").string() + " -o " + out +
+                      " --fit target --max-iterations 30 --quiet"),
+            0);
+  const ParameterSet trained = ParameterSet::load(out);
+  const Phoneme aa = phoneme_from_arpabet("aa").value();
+  const double left = trained.definition(aa, trained.index_of("lower_lip_raise_left").value()).target,
+               right = trained.definition(aa, trained.index_of("lower_lip_raise_right").value()).target;
+  const double want_l = talker.definition(aa, talker.index_of("lower_lip_raise_left").value()).target,
+               want_r = talker.definition(aa, talker.index_of("lower_lip_raise_right").value()).target;
+  std::printf("/aa/ lower_lip_raise: left %.2f (talker %.2f), right %.2f (talker %.2f), baseline %.2f\n", left, want_l, right, want_r,
+              set.definition(aa, set.index_of("lower_lip_raise").value()).target);
+  EXPECT_NEAR(left, want_l, 0.3);
+  EXPECT_NEAR(right, want_r, 0.3);
 }
 
 TEST(TrainingCli, FitMarkersRefusalsNameTheFlag) {

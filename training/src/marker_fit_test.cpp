@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <set>
 #include <unistd.h>
@@ -13,6 +14,8 @@
 
 #include "visemelab/common/error.hpp"
 #include "visemelab/test/error_of.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
+#include "visemelab/synthesis/sides.hpp"
 #include "visemelab/training/synthetic_markers.hpp"
 
 namespace vl::training {
@@ -33,40 +36,72 @@ struct Scenario {
 
 constexpr double kNoiseMm = 0.02;  // per coordinate (Optotrak-class accuracy is ~0.1 mm)
 
-TEST(TrainingMarkerFit, RecoversParametersThroughHeadMotionAndAlignment) {
-  Scenario sc(30, kNoiseMm);
-  MarkerFitResult r = fit_markers(sc.head, sc.set, sc.rec, sc.points, {});
-  ASSERT_EQ(r.tracks.frames(), 30u);
-  EXPECT_FALSE(r.tracks.column_of("tongue_tip_height").has_value());  // moves no skin marker
-  EXPECT_NEAR(r.alignment.scale, 1.0 / 1.07, 1e-3);
-  // Tolerance: RMS over frames of the error within 3% of the parameter's range. (The error is
-  // noise amplified by the conditioning: parameters whose marker effects nearly coincide, e.g.
-  // cheek hollow and lip retraction on a 17-marker layout, spread the noise most.)
+/// Every fitted track against the truth. Tolerance: RMS over frames of the error within 1.5 %
+/// of the parameter's range for the parameters that move the markers a lot, 6 % for the rest
+/// (lip rounding/retraction/roll, tuck, cheek hollow, philtrum indent: sub-millimetre marker
+/// effects; the error is noise amplified by the conditioning: parameters whose marker effects
+/// nearly coincide, e.g. cheek hollow and lip retraction on a 17-marker layout, spread the noise
+/// most). A side (<name>_left, <name>_right) is held to its parameter's tolerance. Returns the
+/// worst RMS.
+double expect_tracks_recovered(const MarkerFitResult& r, const ParameterSet& set, const std::vector<std::vector<double>>& truth) {
   double worst = 0.0;
   for (std::size_t c = 0; c < r.tracks.columns(); ++c) {
-    const std::size_t k = *sc.set.index_of(r.tracks.names[c]);
-    const double range = sc.set.parameters()[k].range();
+    const std::size_t k = *set.index_of(r.tracks.names[c]);
+    const double range = set.parameters()[k].range();
     double sq = 0.0, most = 0.0;
     for (std::size_t f = 0; f < r.tracks.frames(); ++f) {
-      const double e = std::abs(r.tracks.value(f, c) - sc.truth[f][k]) / range;
+      const double e = std::abs(r.tracks.value(f, c) - truth[f][k]) / range;
       sq += e * e;
       most = std::max(most, e);
     }
     const double rms = std::sqrt(sq / static_cast<double>(r.tracks.frames()));
     std::cout << r.tracks.names[c] << " error RMS " << 100 * rms << "%, max " << 100 * most << "% of range\n";
     worst = std::max(worst, rms);
-    // Parameters that move the markers a lot are tight; the rest (lip rounding/retraction/roll,
-    // tuck, cheek hollow, philtrum indent: sub-millimetre marker effects) within 6%.
+    const std::string base = match_head_parameter(r.tracks.names[c]).parameter ? std::string(match_head_parameter(r.tracks.names[c]).parameter->name)
+                                                                                 : r.tracks.names[c];
     const bool strong = std::set<std::string>{"jaw_rotation", "jaw_thrust", "mouth_width", "lip_protrusion", "upper_lip_raise",
-                                              "lower_lip_raise"}.count(r.tracks.names[c]) > 0;
+                                              "lower_lip_raise"}.count(base) > 0;
     EXPECT_LT(rms, strong ? 0.015 : 0.06) << r.tracks.names[c];
   }
+  return worst;
+}
+
+TEST(TrainingMarkerFit, RecoversParametersThroughHeadMotionAndAlignment) {
+  Scenario sc(30, kNoiseMm);
+  MarkerFitResult r = fit_markers(sc.head, sc.set, sc.rec, sc.points, {});
+  ASSERT_EQ(r.tracks.frames(), 30u);
+  EXPECT_FALSE(r.tracks.column_of("tongue_tip_height").has_value());  // moves no skin marker
+  EXPECT_NEAR(r.alignment.scale, 1.0 / 1.07, 1e-3);
+  const double worst = expect_tracks_recovered(r, sc.set, sc.truth);
   EXPECT_GE(r.tracks.columns(), 10u);
   // The residual floor is above the marker noise alone (~0.035 mm): reference-marker noise
   // enters through every frame's rigid fit and the first frame's through the alignment. Bound:
   // 15x the per-coordinate noise (measured: up to 0.21 mm); a wrong fit is millimetres off.
   for (double res : r.residual_rms_mm) EXPECT_LT(res, 15.0 * kNoiseMm);
   std::cout << "worst " << 100 * worst << "%, iterations " << r.iterations << "\n";
+}
+
+// The two-sided stage-1 fit (seed section 7; fit-markers --sides): one jaw, the lips and cheeks
+// per side. A generated asymmetric talker (each side's parameters walk on their own), seen by
+// the 29-marker layout (each lip's halves apart; with the 17 markers the lower lip's roll per
+// side was 26 % of its range off), is recovered within the tolerances of the symmetric fit.
+TEST(TrainingMarkerFit, RecoversAnAsymmetricTalkerSideBySide) {
+  const ParameterSet set = with_sides(baseline());
+  const head::Head head(set);
+  const SyntheticMarkerTake take = synthetic_marker_take(head, set, 30, kNoiseMm, 23, MarkerLayout::BothSides);
+  // The talker is asymmetric: its upper lip's two sides differ by millimetres.
+  const std::size_t l = set.index_of("upper_lip_raise_left").value(), rt = set.index_of("upper_lip_raise_right").value();
+  double apart = 0.0;
+  for (const auto& frame : take.truth) apart = std::max(apart, std::abs(frame[l] - frame[rt]));
+  EXPECT_GT(apart, 1.0);
+  const MarkerFitResult r = fit_markers(head, set, take.recording, take.points, {});
+  ASSERT_EQ(r.tracks.frames(), 30u);
+  EXPECT_EQ(r.tracks.columns(), 21u);  // the seed's 10 + 10 + 1: jaw rotation and thrust, philtrum, 9 x 2 sides
+  EXPECT_TRUE(r.tracks.column_of("upper_lip_raise_right").has_value());
+  EXPECT_FALSE(r.tracks.column_of("jaw_rotation_left").has_value());
+  const double worst = expect_tracks_recovered(r, set, take.truth);
+  for (double res : r.residual_rms_mm) EXPECT_LT(res, 15.0 * kNoiseMm);
+  std::cout << "two-sided: worst " << 100 * worst << "%, iterations " << r.iterations << "\n";
 }
 
 TEST(TrainingMarkerFit, ExactWithoutNoise) {

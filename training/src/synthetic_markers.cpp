@@ -32,18 +32,26 @@ std::uint32_t nearest_front_vertex(const head::HeadMesh& mesh, const Eigen::Vect
 }  // namespace
 
 SyntheticMarkerTake synthetic_marker_take(const head::Head& head, const ParameterSet& set, std::size_t frames, double noise_mm,
-                                          std::uint64_t seed) {
+                                          std::uint64_t seed, MarkerLayout layout) {
   SyntheticMarkerTake take;
   MarkerPoints& points = take.points;
   MarkerRecording& rec = take.recording;
   const std::vector<Eigen::Vector3d> reference_model{{0, 130, 0}, {45, 110, -60}, {-45, 110, -60}, {0, 100, -110}};
   const head::HeadMesh& n = head.neutral();
-  const std::vector<std::pair<std::string, Eigen::Vector3d>> face{
+  std::vector<std::pair<std::string, Eigen::Vector3d>> face{
       {"lip_upper", {0, 9, 6}},      {"lip_lower", {0, -9, 6}},     {"corner_r", {26, 0, 0}},     {"corner_l", {-26, 0, 0}},
       {"lip_upper_r", {12, 8, 4}},   {"lip_upper_l", {-12, 8, 4}},  {"lip_lower_r", {12, -8, 4}}, {"lip_lower_l", {-12, -8, 4}},
       {"chin", {0, -42, 2}},         {"chin_r", {20, -38, -5}},     {"chin_l", {-20, -38, -5}},   {"cheek_r", {38, 8, -5}},
       {"cheek_l", {-38, 8, -5}},     {"philtrum", {0, 17, 10}},     {"jaw_r", {42, -25, -20}},    {"jaw_l", {-42, -25, -20}},
       {"nose_r", {12, 25, 8}}};
+  if (layout == MarkerLayout::BothSides)
+    for (const double side : {1.0, -1.0}) {
+      const std::string tag = side > 0 ? "_r" : "_l";
+      for (const auto& [name, p] : std::vector<std::pair<std::string, Eigen::Vector3d>>{
+               {"lip_upper_in", {6, 9, 5.5}}, {"lip_upper_out", {19, 6, 2}}, {"lip_lower_in", {6, -9, 5.5}},
+               {"lip_lower_out", {19, -6, 2}}, {"cheek_low", {30, -12, -3}}, {"chin_in", {9, -30, 2}}})
+        face.push_back({name + tag, Eigen::Vector3d(side * p.x(), p.y(), p.z())});
+    }
   for (const auto& [name, p] : face) {
     MarkerPoint mp;
     mp.marker = name;
@@ -82,13 +90,19 @@ SyntheticMarkerTake synthetic_marker_take(const head::Head& head, const Paramete
   const double s0 = take.recording_scale;
   std::vector<double> values;
   for (const auto& p : set.parameters()) values.push_back(p.neutral);
-  const std::size_t face_params = std::min<std::size_t>(12, set.parameter_count());
+  // The face's parameters walk: every one but the tongue's and the velum's (for the baseline
+  // set its first 12; for a set given per side each side on its own: an asymmetric talker).
+  std::vector<std::size_t> walking;
+  for (std::size_t k = 0; k < set.parameter_count(); ++k) {
+    const std::string& name = set.parameters()[k].name;
+    if (name.rfind("tongue_", 0) != 0 && name != "velum_opening") walking.push_back(k);
+  }
   rec.source = "markers.csv";
   for (const auto& mp : points.points) rec.markers.push_back(mp.marker);
   head::HeadMesh mesh = n;
   for (std::size_t f = 0; f < frames; ++f) {
     if (f > 0)
-      for (std::size_t k = 0; k < face_params; ++k) {
+      for (std::size_t k : walking) {
         const auto& s = set.parameters()[k];
         values[k] = std::clamp(values[k] + 0.08 * s.range() * u(), s.min, s.max);
       }

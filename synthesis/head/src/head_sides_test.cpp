@@ -13,6 +13,7 @@
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
+#include "visemelab/synthesis/sides.hpp"
 
 namespace vl::head {
 namespace {
@@ -22,24 +23,7 @@ const ParameterSet& baseline() {
   return set;
 }
 
-/// `doc` with every key in `names` (in parameters, segments, offglides, contexts) replaced by
-/// <key>_left and <key>_right carrying the same value: the set given per side, both sides alike.
-nlohmann::ordered_json split_sides(const nlohmann::ordered_json& doc, const std::vector<std::string>& names) {
-  if (!doc.is_object()) return doc;
-  nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (std::find(names.begin(), names.end(), it.key()) != names.end()) {
-      out[it.key() + "_left"] = split_sides(it.value(), names);
-      out[it.key() + "_right"] = split_sides(it.value(), names);
-    } else {
-      out[it.key()] = split_sides(it.value(), names);
-    }
-  }
-  return out;
-}
-ParameterSet sided_set(const std::vector<std::string>& names) {
-  return ParameterSet::from_json(split_sides(baseline().to_json(), names), "sided baseline");
-}
+ParameterSet sided_set(const std::vector<std::string>& names) { return with_sides(baseline(), names); }
 std::vector<double> targets(const ParameterSet& set, const char* phoneme) {
   std::vector<double> v;
   for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(phoneme_from_arpabet(phoneme).value(), k).target);
@@ -140,7 +124,7 @@ TEST(head_sides, midline_compromise_mends_the_rip) {
 }
 
 TEST(head_sides, one_side_only_or_both_forms_is_refused_naming_the_parameter) {
-  nlohmann::ordered_json doc = split_sides(baseline().to_json(), {"upper_lip_raise"});
+  nlohmann::ordered_json doc = sided_set({"upper_lip_raise"}).to_json();
   doc["parameters"].erase("upper_lip_raise_right");
   for (auto& [ph, defs] : doc["segments"].items()) defs.erase("upper_lip_raise_right");
   try {
@@ -160,12 +144,20 @@ TEST(head_sides, one_side_only_or_both_forms_is_refused_naming_the_parameter) {
     EXPECT_NE(std::string(e.what()).find("parameters.upper_lip_raise: given both for the two sides together and as"), std::string::npos)
         << e.what();
   }
-  nlohmann::ordered_json jaw = split_sides(baseline().to_json(), {"jaw_rotation"});
+  // A side of a parameter that has none (with_sides refuses it; a hand-written file might try):
+  // the philtrum, on the midline, renamed.
+  nlohmann::ordered_json jaw = baseline().to_json();
+  jaw["parameters"]["philtrum_indent_left"] = jaw["parameters"]["philtrum_indent"];
+  jaw["parameters"].erase("philtrum_indent");
+  for (auto& [ph, defs] : jaw["segments"].items()) {
+    if (defs.contains("philtrum_indent")) defs["philtrum_indent_left"] = defs["philtrum_indent"];
+    defs.erase("philtrum_indent");
+  }
   try {
-    const Head h(ParameterSet::from_json(jaw, "jaw.json"));
-    ADD_FAILURE() << "accepted a jaw per side";
+    const Head h(ParameterSet::from_json(jaw, "philtrum.json"));
+    ADD_FAILURE() << "accepted a philtrum per side";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("parameters.jaw_rotation_left: the head has no such parameter"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("parameters.philtrum_indent_left: the head has no such parameter"), std::string::npos) << e.what();
   }
   HeadOptions bad;
   bad.midline_blend_mm = -1.0;
@@ -196,7 +188,7 @@ double opening_at(const Head& head, const HeadMesh& m, float x_mm) {
 // more dominant (the seed's larger dominance for the more dominant side), so in "bob" it reaches
 // its opening earlier than the left and holds it against the /b/s longer.
 TEST(head_sides, more_dominant_side_opens_earlier_and_wider) {
-  nlohmann::ordered_json doc = split_sides(baseline().to_json(), {"lower_lip_raise", "upper_lip_raise"});
+  nlohmann::ordered_json doc = sided_set({"lower_lip_raise", "upper_lip_raise"}).to_json();
   for (const char* side : {"lower_lip_raise_right", "upper_lip_raise_right"}) {
     nlohmann::ordered_json& d = doc["segments"]["aa"][side];
     d["alpha"] = 6.0 * d["alpha"].get<double>();
