@@ -45,6 +45,8 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
                      {"alignment", t.alignment},               {"alignment_sha256", t.alignment_sha256},
                      {"confidence", t.confidence}};
   }
+  // Likewise only a set given per side carries the midline compromise its clip was drawn with.
+  if (m.midline_blend_mm) doc["midline_blend_mm"] = *m.midline_blend_mm;
   return doc;
 }
 
@@ -98,6 +100,7 @@ ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
                             t.at("alignment").get<std::string>(),     t.at("alignment_sha256").get<std::string>(),
                             t.at("confidence").get<double>()};
     }
+    if (doc.contains("midline_blend_mm")) m.midline_blend_mm = doc.at("midline_blend_mm").get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("mistyped field: ") + e.what());
   }

@@ -16,6 +16,7 @@
 #include "visemelab/common/version.hpp"
 #include "visemelab/common/worker_pool.hpp"
 #include "visemelab/render/clip_metadata.hpp"
+#include "visemelab/synthesis/head_parameters.hpp"
 #include "visemelab/render/frame_target.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/render/head_renderer.hpp"
@@ -204,6 +205,9 @@ ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& reque
   meta.width_px = m.settings.width_px;
   meta.height_px = m.settings.height_px;
   meta.view = view_name(m.settings.view);
+  const auto& specs = m.set.parameters();
+  if (std::any_of(specs.begin(), specs.end(), [](const ParameterSpec& p) { return match_head_parameter(p.name).side != Side::Both; }))
+    meta.midline_blend_mm = m.settings.head.midline_blend_mm;
   meta.audio_source = request.audio_source;
   meta.audio_sample_rate_hz = request.speech.sample_rate_hz;
   meta.speech_sha256 = sha256_file(folder / "speech.wav");

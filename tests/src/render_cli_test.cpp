@@ -93,6 +93,28 @@ TEST(RenderCli, SegmentsFileGivesSilentSoundTrack) {
   std::filesystem::remove_all(dir);
 }
 
+// A set given per side: clip.json records the midline compromise it was drawn with, and the
+// compromise changes the picture; a symmetric set's clip.json has no such key.
+TEST(RenderCli, SidedSetRecordsItsMidlineBlend) {
+  const auto dir = fresh("sides");
+  std::filesystem::create_directories(dir);
+  vl::write_file_atomically(dir / "ma.csv", "phoneme,start_s,end_s\nsil,0,0.15\nm,0.15,0.25\naa,0.25,0.5\nsil,0.5,0.65\n");
+  const std::string segs = "--segments " + (dir / "ma.csv").string() + " --size 320x240 --still aa --no-frames ";
+  ASSERT_EQ(run(segs + "--params asymmetric-example -o " + (dir / "blend").string()), 0);
+  ASSERT_EQ(run(segs + "--params asymmetric-example --midline-blend 0 -o " + (dir / "torn").string()), 0);
+  ASSERT_EQ(run(segs + "-o " + (dir / "symmetric").string()), 0);
+  EXPECT_EQ(nlohmann::json::parse(vl::read_file(dir / "blend/clip.json"))["midline_blend_mm"], 8.0);
+  EXPECT_EQ(nlohmann::json::parse(vl::read_file(dir / "torn/clip.json"))["midline_blend_mm"], 0.0);
+  EXPECT_FALSE(nlohmann::json::parse(vl::read_file(dir / "symmetric/clip.json")).contains("midline_blend_mm"));
+  const Image a = read_png(dir / "blend/still-aa.png"), b = read_png(dir / "torn/still-aa.png");
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.rgb.size(); ++k) differ += a.rgb[k] != b.rgb[k];
+  EXPECT_GT(differ, 100u);
+  EXPECT_EQ(run(segs + "--params asymmetric-example --midline-blend -1 -o " + (dir / "bad").string()), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad/clip.json"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RenderCli, BadInputExitsTwoAndWritesNothing) {
   const auto dir = fresh("bad");
   EXPECT_EQ(run("--text bin --size 641x480 -o " + dir.string()), 2);

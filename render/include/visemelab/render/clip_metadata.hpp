@@ -53,6 +53,8 @@ struct ClipMetadata {
   std::string renderer;              ///< GL_RENDERER; GL_VERSION
   std::string software_version;
   std::optional<ClipTiming> timing;  ///< only for a clip timed to a natural recording
+  /// Only for a set that gives parameters per side: the head's midline compromise (HeadOptions).
+  std::optional<double> midline_blend_mm;
 };
 
 nlohmann::ordered_json to_json(const ClipMetadata& m);
