@@ -37,7 +37,7 @@ endif()
 # VISEMELAB_PARTS limits the build to some folders (e.g. "common;wordlists;synthesis") while
 # others are being written; the default builds everything. media (FFmpeg decode and encode)
 # comes with any part that reads or writes clips.
-set(VISEMELAB_ALL_PARTS common wordlists synthesis media render stimuli features alignment experiment analysis training app tests)
+set(VISEMELAB_ALL_PARTS common wordlists synthesis media render tutor stimuli features alignment experiment analysis training app tests)
 set(VISEMELAB_PARTS "${VISEMELAB_ALL_PARTS}" CACHE STRING "Folders to build")
 set(vl_parts ${VISEMELAB_PARTS})
 foreach(part render stimuli experiment)
@@ -49,6 +49,11 @@ endforeach()
 # before that part existed has it missing from its cached VISEMELAB_PARTS.
 if("experiment" IN_LIST vl_parts AND NOT "features" IN_LIST vl_parts)
   list(APPEND vl_parts features)
+endif()
+# The tutor's data (tutor/) came after render; a build folder configured before it existed has it
+# missing from its cached VISEMELAB_PARTS.
+if("render" IN_LIST vl_parts AND NOT "tutor" IN_LIST vl_parts)
+  list(APPEND vl_parts tutor)
 endif()
 # Test support (temporary folders, running programs, test clips) for every part's tests.
 if(VISEMELAB_BUILD_TESTS)

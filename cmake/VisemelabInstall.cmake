@@ -9,7 +9,7 @@ install(FILES
     wordlists/lexicon.tsv wordlists/test_words.txt wordlists/practice_words.txt wordlists/README.md
   DESTINATION ${vl_share}/wordlists)
 install(DIRECTORY wordlists/visemes/ DESTINATION ${vl_share}/wordlists/visemes FILES_MATCHING PATTERN "*.json")
-install(DIRECTORY data/parameter_sets data/observers data/epg_layouts DESTINATION ${vl_share}/data
+install(DIRECTORY data/parameter_sets data/observers data/epg_layouts data/tutor DESTINATION ${vl_share}/data
   FILES_MATCHING PATTERN "*.json" PATTERN "README.md")
 install(FILES docs/formats.md README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
