@@ -65,7 +65,11 @@ void Head::Impl::deform_params(const ParamValues& v, HeadMesh& out) const {
   if (out.positions_mm.size() != n || out.indices.size() != base.indices.size()) out = base;
   const FrameValues f = frame_values(v);
   glm::vec3* dst = out.positions_mm.data();
-  for (std::size_t i = 0; i < n; ++i) dst[i] = deformed_vertex(i, f);
+  if (any_sided) {
+    for (std::size_t i = 0; i < n; ++i) dst[i] = deformed_vertex_as<true>(i, f);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) dst[i] = deformed_vertex_as<false>(i, f);
+  }
   apply_lip_contact(out);
   const Range tongue = part_vertices[static_cast<std::size_t>(Part::Tongue)];
   apply_tongue_collision(std::span<glm::vec3>(out.positions_mm).subspan(tongue.begin, tongue.size()));

@@ -141,8 +141,13 @@ struct Head::Impl {
   };
   FrameValues frame_values(const ParamValues& v) const;
   /// Vertex i after its linear terms and the jaw rotation blend (before the lip contact): the
-  /// per-vertex code of deform() and of VertexSubset.
-  glm::vec3 deformed_vertex(std::size_t i, const FrameValues& f) const;
+  /// per-vertex code of deform() and of VertexSubset. `Sided` is any_sided, chosen once per
+  /// frame by the loops over vertices (as a branch inside, it cost a symmetric deform 25 %).
+  template <bool Sided>
+  glm::vec3 deformed_vertex_as(std::size_t i, const FrameValues& f) const;
+  glm::vec3 deformed_vertex(std::size_t i, const FrameValues& f) const {
+    return any_sided ? deformed_vertex_as<true>(i, f) : deformed_vertex_as<false>(i, f);
+  }
   /// Lower-lip point p of contact column `col` after the contact clamp, given that column's
   /// lip_contact_stride upper-lip points (already deformed; the clamp never moves them).
   glm::vec3 lip_contact_clamped(glm::vec3 p, const glm::vec3* upper, std::size_t col) const;
@@ -185,9 +190,10 @@ inline glm::vec3 unit_normal(const glm::vec3& sum) {
   return len2 > 0.0f ? sum / std::sqrt(len2) : glm::vec3(0, 0, 1);
 }
 
-inline glm::vec3 Head::Impl::deformed_vertex(std::size_t i, const FrameValues& f) const {
+template <bool Sided>
+inline glm::vec3 Head::Impl::deformed_vertex_as(std::size_t i, const FrameValues& f) const {
   glm::vec3 p = base.positions_mm[i];
-  if (!any_sided) {
+  if constexpr (!Sided) {
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) p += f.value[entries[k].param] * entries[k].vector;
   } else {
     // A sided parameter's value here: the two sides' values blended by the vertex's left share

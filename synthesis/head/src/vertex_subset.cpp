@@ -66,7 +66,11 @@ void VertexSubset::deform(std::span<const double> values, SubsetMesh& out) const
   const Head::Impl::FrameValues f = im.frame_values(im.to_params(values));
   auto& pos = out.support_mm;
   pos.resize(support_.size());
-  for (std::size_t s = 0; s < support_.size(); ++s) pos[s] = im.deformed_vertex(support_[s], f);
+  if (im.any_sided) {
+    for (std::size_t s = 0; s < support_.size(); ++s) pos[s] = im.deformed_vertex_as<true>(support_[s], f);
+  } else {
+    for (std::size_t s = 0; s < support_.size(); ++s) pos[s] = im.deformed_vertex_as<false>(support_[s], f);
+  }
   std::vector<glm::vec3>& upper = out.normals;  // scratch until the normals are written
   for (const ContactColumn& col : contact_) {
     upper.resize(col.upper.size());
