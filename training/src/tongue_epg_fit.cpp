@@ -226,9 +226,7 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
           if (solved.stopped) result.interrupted = true;
           if (result.interrupted) break;
         }
-        std::vector<double> v = from.values;
-        for (std::size_t m = 0; m < result.indices.size(); ++m) v[result.indices[m]] = x[m];
-        const double d = dice_coefficient(synthetic_contacts(epg, v, mesh), t.contact);
+        const double d = dice_coefficient(synthetic_contacts(epg, with_fitted_values(from.values, result.indices, x), mesh), t.contact);
         if (d > best_dice) best_dice = d, best_x = x;
         if (result.interrupted) break;
       }
@@ -236,9 +234,7 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
     }
     x = best_x;
     fit.after = x;
-    std::vector<double> end = start;
-    for (std::size_t m = 0; m < result.indices.size(); ++m) end[result.indices[m]] = x[m];
-    fit.contacts_after = synthetic_contacts(epg, end, mesh);
+    fit.contacts_after = synthetic_contacts(epg, with_fitted_values(start, result.indices, x), mesh);
     fit.dice_after = dice_coefficient(fit.contacts_after, t.contact);
     result.phonemes.push_back(std::move(fit));
   }

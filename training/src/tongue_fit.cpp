@@ -29,8 +29,8 @@ namespace {
 /// 0.31-0.37 mm (tongue_fit_test).
 constexpr double kOriginBelowCentroid_mm = 15.0;
 
-/// What a ray that misses the tongue costs, in the solver and in the first search: a shape that
-/// ends before the data is not a good one.
+/// What a ray that misses the tongue costs in the first search and in the choice among solves (a
+/// shape that ends before the data is not a good one); the solver itself gives a miss no residual.
 constexpr double kMissedRay_mm = 5.0;
 
 /// |cos| of the angle between the ray and the met triangle's normal (false: degenerate).
@@ -136,11 +136,12 @@ Errors errors_at(const head::TongueModel& model, std::span<const double> values,
   return e;
 }
 
-/// The first search's score, and the choice among solves: the squared errors plus, for each ray
-/// that misses the shape, a miss of kMissedRay_mm (the solver's cost counts it the same way).
 /// The first search: each start's short solve, and how many of them go on to convergence.
 constexpr int kShortSolveIterations = 10;
 constexpr std::size_t kFinalists = 2;
+
+/// The first search's score, and the choice among solves: the squared errors plus, for each ray
+/// that misses the shape, a miss of kMissedRay_mm.
 double search_cost(const head::TongueModel& model, std::span<const double> values, const glm::dvec3& origin,
                    std::span<const glm::dvec3> points) {
   std::size_t missed = 0;
@@ -214,6 +215,11 @@ std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phone
   std::vector<double> v;
   for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(phoneme, k).target);
   return v;
+}
+
+std::vector<double> with_fitted_values(std::vector<double> values, std::span<const std::size_t> indices, std::span<const double> fitted) {
+  for (std::size_t m = 0; m < indices.size(); ++m) values[indices[m]] = fitted[m];
+  return values;
 }
 
 glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set) {
@@ -307,9 +313,7 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
                         options.robust_scale_mm > 0.0 ? new ceres::CauchyLoss(options.robust_scale_mm) : nullptr, run.x, set,
                         result.indices, iterations, options.stop, 1e-10);
       fit.iterations += solved.iterations;
-      std::vector<double> v = run.start;
-      for (std::size_t m = 0; m < result.indices.size(); ++m) v[result.indices[m]] = run.x[m];
-      run.cost = cost(v);
+      run.cost = cost(with_fitted_values(run.start, result.indices, run.x));
       if (solved.stopped) result.interrupted = true;
     };
     const std::vector<SearchStart> starts = first_search_starts(set, o.phoneme, result.indices, options.first_search_starts, cost);
@@ -325,9 +329,7 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
     for (Run& run : runs)
       if (!result.interrupted) solve(run, options.max_iterations);
     std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) { return a.cost < b.cost; });
-    std::vector<double> end = start;
-    if (!runs.empty())
-      for (std::size_t m = 0; m < result.indices.size(); ++m) end[result.indices[m]] = runs.front().x[m];
+    const std::vector<double> end = runs.empty() ? start : with_fitted_values(start, result.indices, runs.front().x);
     for (std::size_t k : result.indices) fit.after.push_back(end[k]);
     const Errors after = errors_at(model, end, result.origin_mm, o.points_mm);
     fit.rms_after_mm = after.rms_mm;

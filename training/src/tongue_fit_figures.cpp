@@ -174,8 +174,7 @@ void write_tongue_fit_figures(const fs::path& dir, const head::Head& head, const
     const auto obs = std::find_if(observations.begin(), observations.end(), [&](const TongueObservation& o) { return o.phoneme == f.phoneme; });
     if (obs == observations.end()) continue;
     const std::vector<double> before = phoneme_target_values(set, f.phoneme);
-    std::vector<double> after = before;
-    for (std::size_t m = 0; m < result.indices.size(); ++m) after[result.indices[m]] = f.after[m];
+    const std::vector<double> after = with_fitted_values(before, result.indices, f.after);
 
     PhonemeDrawing d;
     head.deform(after, mesh);

@@ -112,6 +112,8 @@ std::vector<double> tongue_point_errors_mm(const head::TongueModel& model, std::
 
 /// Every parameter's target for `phoneme` in `set`, set order: where each fit starts.
 std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phoneme);
+/// `values` (set order) with the fitted parameters `indices` set to `fitted` (their order).
+std::vector<double> with_fitted_values(std::vector<double> values, std::span<const std::size_t> indices, std::span<const double> fitted);
 
 /// The rays' default origin: 15 mm below the centroid of the set's neutral tongue.
 glm::dvec3 default_tongue_fit_origin_mm(const head::TongueModel& model, const ParameterSet& set);
