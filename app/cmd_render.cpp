@@ -1,4 +1,4 @@
-// visemelab-requires: vl_render vl_head vl_speech vl_synthesis
+// visemelab-requires: vl_render vl_head vl_speech vl_synthesis vl_epg_synthetic
 // `visemelab render`: one word (or a segments file) rendered as PNG frames, speech WAV, H.264+AAC
 // MP4 and clip.json (docs/formats.md §5). Thin glue over vl::render::ClipRenderer.
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "utterance_options.hpp"
+#include "visemelab/epg/synthetic_epg.hpp"
 #include "visemelab/render/clip_renderer.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
@@ -20,6 +21,8 @@ struct Options {
   double fps = 30.0;
   std::string size = "640x480";
   std::string view = "front";
+  bool no_lips = false;
+  std::string epg_layout = vl::epg::kDefaultLayout;
   std::vector<std::string> stills;
   double midline_blend_mm = vl::head::HeadOptions{}.midline_blend_mm;
   bool no_frames = false;
@@ -36,7 +39,14 @@ vl::cli::Action setup(CLI::App& cmd) {
       ->check(CLI::IsMember(vl::coarticulation_model_names()));
   cmd.add_option("--fps", o->fps, "Frames per second")->capture_default_str()->check(CLI::Range(1.0, 120.0));
   cmd.add_option("--size", o->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
-  cmd.add_option("--view", o->view, "Camera: front, three-quarter, side or cutaway (mid-sagittal section of the mouth and pharynx, cut faces filled in section colours)")->capture_default_str();
+  cmd.add_option("--view", o->view,
+                 "Camera: front, three-quarter, side or cutaway (mid-sagittal section of the mouth and pharynx, cut "
+                 "faces filled in section colours); or a view inside the mouth, skin and eyes removed, tongue-palate "
+                 "contact in yellow: inside-front and inside-side (teeth, gums and palate half transparent), side-cut "
+                 "(the mid-sagittal section), top (down through the palate, with the EPG electrodes)")
+      ->capture_default_str();
+  cmd.add_flag("--no-lips", o->no_lips, "Views inside the mouth: leave the lips out");
+  cmd.add_option("--epg-layout", o->epg_layout, "The top view: the EPG layout whose electrodes it shows")->capture_default_str();
   cmd.add_option("--still", o->stills,
                  "Also write DIR/still-PH.png at the peak of phoneme PH's first segment (or 'neutral'); repeatable");
   cmd.add_option("--midline-blend", o->midline_blend_mm,
@@ -61,11 +71,15 @@ vl::cli::Action setup(CLI::App& cmd) {
     settings.height_px = size.height_px;
     settings.fps = o->fps;
     settings.view = vl::cli::with_flags({{"view", "--view"}}, [&] { return vl::render::view_from_name(o->view); });
+    settings.lips = !o->no_lips;
     settings.model = o->model;
     settings.write_frames = !o->no_frames;
     settings.head.midline_blend_mm = o->midline_blend_mm;
     vl::cli::with_flags({{"midline_blend_mm", "--midline-blend"}}, [&] { settings.head.validate(); });
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
+    if (settings.view == vl::render::View::Top)
+      settings.electrodes_mm = vl::epg::electrode_positions_mm(
+          vl::head::Head(set, settings.head), vl::epg::ElectrodeLayout::load(vl::epg::ElectrodeLayout::bundled_path(o->epg_layout)));
 
     vl::render::ClipRequest request;
     request.word = utterance.word;

@@ -22,6 +22,8 @@ struct Options {
   double fps = 30.0;
   std::string size = "640x480";
   std::string view = "front";
+  bool no_lips = false;
+  std::string epg_layout = vl::SyntheticSetOptions{}.epg_layout;
   int workers = 2;
   bool frames = false;
   bool allow_missing = false;
@@ -38,7 +40,13 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--talker", o->talker, "NAME=synthetic:PARAMS.json or NAME=video:FOLDER")->required();
   cmd.add_option("--fps", o->fps, "Synthetic: frames per second")->capture_default_str();
   cmd.add_option("--size", o->size, "Synthetic: frame size WxH")->capture_default_str();
-  cmd.add_option("--view", o->view, "Synthetic: camera view (front, three-quarter, side, cutaway)")->capture_default_str();
+  cmd.add_option("--view", o->view,
+                 "Synthetic: camera view (front, three-quarter, side, cutaway; inside the mouth, as the speech tutor "
+                 "shows it: inside-front, inside-side, side-cut, top)")
+      ->capture_default_str();
+  cmd.add_flag("--no-lips", o->no_lips, "Synthetic, views inside the mouth: leave the lips out");
+  cmd.add_option("--epg-layout", o->epg_layout, "Synthetic, top view: the EPG layout whose electrodes it shows")
+      ->capture_default_str();
   cmd.add_option("--workers", o->workers, "Synthetic: render threads, one GL context each")->capture_default_str();
   cmd.add_flag("--frames", o->frames, "Synthetic: keep every frame as PNG too");
   cmd.add_flag("--allow-missing", o->allow_missing, "Video: build the set without words that have no recording");
@@ -83,6 +91,8 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.height_px = size.height_px;
     so.fps = o->fps;
     so.view = o->view;
+    so.lips = !o->no_lips;
+    so.epg_layout = o->epg_layout;
     so.workers = o->workers;
     so.write_frames = o->frames;
     so.timing_from = o->timing_from;

@@ -76,7 +76,7 @@ void Cycle(benchmark::State& state) {
   const Phoneme t = phoneme_from_arpabet("t").value();
   const std::vector<double> truth = hidden_tongue_values(set(), t, 0.25, rng);
   const std::vector<glm::dvec3> pts = cloud(truth, rng);
-  const std::vector<double> start = phoneme_target_values(set(), t);
+  const std::vector<double> start = set().targets(t);
   const std::vector<std::size_t> idx = tongue_indices();
   std::vector<double> r, j;
   const glm::dvec3 origin = default_tongue_fit_origin_mm(model(), set());

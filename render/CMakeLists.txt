@@ -9,6 +9,7 @@ set(VL_RENDER_SOURCES
   src/camera.cpp
   src/appearance.cpp
   src/head_renderer.cpp
+  src/draw_style.cpp
   src/frame_target.cpp
   src/image.cpp)
 set(VL_RENDER_LINK
@@ -18,7 +19,7 @@ set(VL_RENDER_LINK
 # The clip pipeline needs the head (vl_head) and the speech audio (vl_speech); both are built by
 # other parts of synthesis/, so it joins the library only when they exist.
 if(TARGET vl_head AND TARGET vl_speech)
-  list(APPEND VL_RENDER_SOURCES src/clip_renderer.cpp src/clip_metadata.cpp)
+  list(APPEND VL_RENDER_SOURCES src/clip_renderer.cpp src/clip_metadata.cpp src/inside_view.cpp)
   list(APPEND VL_RENDER_LINK PUBLIC vl_head vl_speech)
 endif()
 
@@ -46,6 +47,9 @@ if(TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render)
   vl_add_test(NAME render_palate_test
     SOURCES src/render_palate_test.cpp
+    LIBS vl_render)
+  vl_add_test(NAME render_inside_test
+    SOURCES src/render_inside_test.cpp
     LIBS vl_render)
   vl_add_test(NAME render_section_test
     SOURCES src/render_section_test.cpp

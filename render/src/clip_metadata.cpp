@@ -47,6 +47,8 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
   }
   // Likewise only a set given per side carries the midline compromise its clip was drawn with.
   if (m.midline_blend_mm) doc["midline_blend_mm"] = *m.midline_blend_mm;
+  if (m.lips) doc["lips"] = *m.lips;
+  if (m.electrodes) doc["electrodes"] = *m.electrodes;
   return doc;
 }
 
@@ -101,6 +103,8 @@ ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
                             t.at("confidence").get<double>()};
     }
     if (doc.contains("midline_blend_mm")) m.midline_blend_mm = doc.at("midline_blend_mm").get<double>();
+    if (doc.contains("lips")) m.lips = doc.at("lips").get<bool>();
+    if (doc.contains("electrodes")) m.electrodes = doc.at("electrodes").get<std::size_t>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("mistyped field: ") + e.what());
   }

@@ -20,6 +20,8 @@
 #include "visemelab/render/frame_target.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/render/head_renderer.hpp"
+#include "visemelab/render/inside_view.hpp"
+#include "visemelab/head/proximity.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
 namespace vl::render {
@@ -28,13 +30,6 @@ namespace {
 constexpr int kSilenceRate_hz = 22050;
 constexpr std::size_t kQueueFrames = 6;  // ~3.5 MB at 640x480 per queue
 
-FaceLandmarks landmarks_of(const head::Head& head) {
-  FaceLandmarks marks;
-  marks.mouth_centre_mm = head.mouth_centre_mm();
-  marks.left_eye_mm = head.eye_centre_mm(false);
-  marks.right_eye_mm = head.eye_centre_mm(true);
-  return marks;
-}
 
 std::string frame_name(std::size_t k) {
   char name[32];
@@ -54,6 +49,10 @@ struct ClipRenderer::Impl {
   FrameTarget target;
   Camera camera;
   std::unique_ptr<CoarticulationModel> model;
+  std::optional<InsideViewOptions> inside;  ///< set for the views inside the mouth
+  DrawStyle style;
+  std::optional<head::ProximitySensors> electrodes;
+  std::vector<bool> touched;
 
   Impl(const ParameterSet& s, const ClipSettings& cs)
       : settings(cs),
@@ -65,13 +64,28 @@ struct ClipRenderer::Impl {
         camera(make_camera(cs.view, landmarks_of(head), double(cs.width_px) / cs.height_px)),
         model(make_coarticulation_model(cs.model)) {
     renderer.set_mouth_centre(head.mouth_centre_mm());
+    if (const std::optional<InsideView> v = inside_view_of(cs.view)) {
+      inside = InsideViewOptions{*v, cs.lips};
+      style = inside_style(*inside);
+      // The same contact test as synthetic EPG's (synthesis/epg): the tongue within 0.5 mm.
+      if (*v == InsideView::Top && !cs.electrodes_mm.empty())
+        electrodes.emplace(cs.electrodes_mm, head::ProximityOptions{inside->contact_distance_mm});
+    }
   }
 
   void draw_into(std::span<const double> values, Image& out) {
     head.deform(values, mesh);
     renderer.update(mesh);
+    if (inside) {
+      renderer.set_highlight(tongue_contact(head, mesh, inside->contact_distance_mm));
+      if (electrodes) {
+        electrodes->sense(mesh.positions_mm, head.tongue_triangle_indices(), touched);
+        style.marks = electrode_marks(electrodes->sensors_mm(), touched);
+      }
+    }
     target.bind();
-    renderer.draw(camera, target.width_px(), target.height_px());
+    if (inside) renderer.draw(camera, target.width_px(), target.height_px(), style);
+    else renderer.draw(camera, target.width_px(), target.height_px());
     target.read(out);
   }
 };
@@ -205,6 +219,10 @@ ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& reque
   meta.width_px = m.settings.width_px;
   meta.height_px = m.settings.height_px;
   meta.view = view_name(m.settings.view);
+  if (m.inside) {
+    meta.lips = m.settings.lips;
+    if (m.inside->view == InsideView::Top) meta.electrodes = m.settings.electrodes_mm.size();
+  }
   const auto& specs = m.set.parameters();
   if (std::any_of(specs.begin(), specs.end(), [](const ParameterSpec& p) { return match_head_parameter(p.name).side != Side::Both; }))
     meta.midline_blend_mm = m.settings.head.midline_blend_mm;

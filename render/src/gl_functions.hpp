@@ -33,6 +33,10 @@ namespace vl::render::gl {
   X(PFNGLVERTEXATTRIBIPOINTERPROC, VertexAttribIPointer)                           \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                     \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                           \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                               \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                                 \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                                 \
+  X(PFNGLCULLFACEPROC, CullFace)                                                   \
   X(PFNGLCREATESHADERPROC, CreateShader)                                           \
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                                           \
   X(PFNGLCOMPILESHADERPROC, CompileShader)                                         \

@@ -1,6 +1,7 @@
 #include "visemelab/render/head_renderer.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -74,6 +75,9 @@ const int kMaterials = VL_MATERIALS;     // head::Material::Count, defined by co
 layout(location = 0) in vec3 a_position_mm;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in uint a_material;
+layout(location = 3) in float a_highlight;  // 0..1: mix of the highlight colour (tongue contact)
+uniform vec3 u_highlight;               // linear
+uniform float u_highlight_on;           // 1 in styled draws; the plain draw ignores the weights
 uniform mat4 u_view_projection;
 uniform vec4 u_clip_plane;              // keeps dot(plane, (p, 1)) >= 0 while GL_CLIP_DISTANCE0 is on
 uniform vec3 u_albedo[kMaterials];      // linear
@@ -87,6 +91,7 @@ uniform float u_cap_at_plane[kMaterials];  // 1: this material's cap is drawn at
 out vec3 v_world_mm;
 out float v_cap_at_plane;
 #endif
+out float v_highlight;
 #ifdef VL_PER_VERTEX
 out vec3 v_front;                       // lit colour seen from the outward side
 out vec3 v_back;                        // ... and from the inward side (cavity, lip insides), or the cap
@@ -100,14 +105,16 @@ out vec3 v_section;
 void main() {
   int m = min(int(a_material), kMaterials - 1);
   vec3 surface = vec3(u_specular[m], u_shininess[m], u_interior[m]);
+  v_highlight = a_highlight * u_highlight_on;
+  vec3 albedo = mix(u_albedo[m], u_highlight, v_highlight);
 #ifdef VL_PER_VERTEX
   vec3 n = normalize(a_normal);
-  v_front = lit(a_position_mm, n, u_albedo[m], surface, true);
-  v_back = u_section > 0.5 ? u_section_srgb[m] : lit(a_position_mm, n, u_albedo[m], surface, false);
+  v_front = lit(a_position_mm, n, albedo, surface, true);
+  v_back = u_section > 0.5 ? u_section_srgb[m] : lit(a_position_mm, n, albedo, surface, false);
 #else
   v_position_mm = a_position_mm;
   v_normal = a_normal;
-  v_albedo = u_albedo[m];
+  v_albedo = albedo;
   v_surface = surface;
   v_section = u_section_srgb[m];
 #endif
@@ -141,15 +148,28 @@ uniform mat4 u_view_projection;
 uniform vec3 u_eye_mm;
 #endif
 #endif
+uniform float u_alpha;                  // < 1: a see-through part (DrawStyle), blended
+in float v_highlight;
+uniform float u_highlight_pass;         // 1: only the highlighted surface, flat, over everything drawn
+uniform vec3 u_highlight_srgb;
 out vec4 o_colour;
 void main() {
+  if (u_highlight_pass > 0.5 && v_highlight < 0.5) discard;
 #ifdef VL_PER_VERTEX
-  o_colour = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
+  o_colour = vec4(gl_FrontFacing ? v_front : v_back, u_alpha);
 #else
-  if (!gl_FrontFacing && u_section > 0.5) o_colour = vec4(v_section, 1.0);
-  else o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), 1.0);
+  if (!gl_FrontFacing && u_section > 0.5) o_colour = vec4(v_section, u_alpha);
+  else o_colour = vec4(lit(v_position_mm, normalize(v_normal), v_albedo, v_surface, gl_FrontFacing), u_alpha);
 #endif
+  if (u_highlight_pass > 0.5) o_colour = vec4(u_highlight_srgb, 1.0);
 #ifdef VL_SECTION
+  // In the section, the highlight that belongs to the cut: a cap is the inside of the part's far
+  // half (see the top of this file), so a cap pixel's highlight comes from wherever that surface
+  // is. Only a cap point within 8 mm of the plane shows it: near the top of the tongue's dome
+  // that is the contact on the plane itself, a band under the roof's section about 1 mm deep,
+  // while the lateral contact of /t d n/ (12 mm and more from the midline) would otherwise paint
+  // the whole section.
+  if (u_highlight_pass > 0.5 && abs(dot(u_clip_plane, vec4(v_world_mm, 1.0))) > 8.0) discard;
   // The tongue's cap at the depth of the cut plane, where the eye's ray through this back face
   // crosses it, plus a thousandth of the way to the back face (nested caps keep their order):
   // so a surface inside the tongue (the mouth pocket's wall where the raised tongue passes
@@ -169,12 +189,37 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* body, bool per_vertex, bool section) {
+// Marks (DrawStyle::marks): round dots of a fixed size in pixels, drawn as points over the
+// picture without the depth test, a fill and a rim.
+constexpr const char* kMarkVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 a_position_mm;
+layout(location = 1) in vec3 a_fill;
+layout(location = 2) in vec3 a_outline;
+layout(location = 3) in float a_diameter_px;
+uniform mat4 u_view_projection;
+out vec3 v_fill;
+out vec3 v_outline;
+void main() {
+  v_fill = a_fill;
+  v_outline = a_outline;
+  gl_PointSize = a_diameter_px;
+  gl_Position = u_view_projection * vec4(a_position_mm, 1.0);
+}
+)";
+constexpr const char* kMarkFragmentShader = R"(#version 330 core
+in vec3 v_fill;
+in vec3 v_outline;
+out vec4 o_colour;
+void main() {
+  float r = 2.0 * length(gl_PointCoord - vec2(0.5));
+  if (r > 1.0) discard;
+  o_colour = vec4(r > 0.6 ? v_outline : v_fill, 1.0);
+}
+)";
+
+GLuint compile_source(GLenum type, GLsizei count, const char* const* sources) {
   const GLuint shader = gl::CreateShader(type);
-  const std::string materials = "#define VL_MATERIALS " + std::to_string(kMaterialCount) + "\n";
-  const char* sources[] = {"#version 330 core\n", materials.c_str(), per_vertex ? "#define VL_PER_VERTEX\n" : "",
-                           section ? "#define VL_SECTION\n" : "", type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
-  gl::ShaderSource(shader, 6, sources, nullptr);
+  gl::ShaderSource(shader, count, sources, nullptr);
   gl::CompileShader(shader);
   GLint ok = 0;
   gl::GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -187,11 +232,16 @@ GLuint compile(GLenum type, const char* body, bool per_vertex, bool section) {
   return shader;
 }
 
+GLuint compile(GLenum type, const char* body, bool per_vertex, bool section) {
+  const std::string materials = "#define VL_MATERIALS " + std::to_string(kMaterialCount) + "\n";
+  const char* sources[] = {"#version 330 core\n", materials.c_str(), per_vertex ? "#define VL_PER_VERTEX\n" : "",
+                           section ? "#define VL_SECTION\n" : "", type == GL_VERTEX_SHADER || !per_vertex ? kLighting : "", body};
+  return compile_source(type, 6, sources);
+}
+
 /// section: the cutaway's variant, which writes the tongue cap's depth (a shader writing
 /// gl_FragDepth loses early depth testing, so the front view keeps the plain one).
-GLuint link_program(bool per_vertex, bool section) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, per_vertex, section);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, per_vertex, section);
+GLuint link(GLuint vs, GLuint fs) {
   const GLuint program = gl::CreateProgram();
   gl::AttachShader(program, vs);
   gl::AttachShader(program, fs);
@@ -207,6 +257,16 @@ GLuint link_program(bool per_vertex, bool section) {
     throw std::runtime_error(std::string("head shader does not link: ") + log);
   }
   return program;
+}
+
+GLuint link_program(bool per_vertex, bool section) {
+  return link(compile(GL_VERTEX_SHADER, kVertexShader, per_vertex, section),
+              compile(GL_FRAGMENT_SHADER, kFragmentShader, per_vertex, section));
+}
+
+GLuint link_mark_program() {
+  return link(compile_source(GL_VERTEX_SHADER, 1, &kMarkVertexShader),
+              compile_source(GL_FRAGMENT_SHADER, 1, &kMarkFragmentShader));
 }
 
 glm::vec3 srgb_to_linear(const glm::vec3& c) {
@@ -255,10 +315,49 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
   gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count_), mesh.materials.data(), GL_STATIC_DRAW);
   gl::VertexAttribIPointer(2, 1, GL_UNSIGNED_BYTE, 1, nullptr);
   gl::EnableVertexAttribArray(2);
+  const std::vector<float> no_highlight(vertex_count_, 0.0f);
+  gl::GenBuffers(1, &highlight_vbo_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, highlight_vbo_);
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count_ * sizeof(float)), no_highlight.data(), GL_STREAM_DRAW);
+  gl::VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+  gl::EnableVertexAttribArray(3);
+  // The styled draws' copy of the triangles grouped by material; the plain draw keeps the
+  // mesh's own order (its pictures stay bit-identical).
+  std::vector<std::vector<std::uint32_t>> groups(kMaterialCount);
+  for (std::size_t t = 0; t < index_count_; t += 3) {
+    auto& group = groups[static_cast<std::size_t>(mesh.materials[mesh.indices[t]])];
+    group.insert(group.end(), mesh.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                 mesh.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  std::vector<std::uint32_t> grouped;
+  grouped.reserve(index_count_);
+  material_first_.push_back(0);
+  for (const auto& group : groups) {
+    grouped.insert(grouped.end(), group.begin(), group.end());
+    material_first_.push_back(grouped.size());
+  }
+  gl::GenBuffers(1, &material_ebo_);
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, material_ebo_);
+  gl::BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_count_ * sizeof(std::uint32_t)),
+                 grouped.data(), GL_STATIC_DRAW);
   gl::GenBuffers(1, &ebo_);
   gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
   gl::BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_count_ * sizeof(std::uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
+  gl::BindVertexArray(0);
+
+  mark_program_ = link_mark_program();
+  gl::GenVertexArrays(1, &mark_vao_);
+  gl::BindVertexArray(mark_vao_);
+  gl::GenBuffers(1, &mark_vbo_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, mark_vbo_);
+  const auto stride = static_cast<GLsizei>(sizeof(PointMark));
+  static_assert(sizeof(PointMark) == 10 * sizeof(float), "a mark is uploaded as 10 floats");
+  gl::VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(PointMark, position_mm)));
+  gl::VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(PointMark, fill_srgb)));
+  gl::VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(PointMark, outline_srgb)));
+  gl::VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(PointMark, diameter_px)));
+  for (GLuint a = 0; a < 4; ++a) gl::EnableVertexAttribArray(a);
   gl::BindVertexArray(0);
 
   // Material constants never change: set them once, in both programs.
@@ -286,17 +385,22 @@ HeadRenderer::HeadRenderer(const head::HeadMesh& mesh, const Appearance& appeara
     gl::Uniform3fv(gl::GetUniformLocation(program, "u_ambient"), 1, glm::value_ptr(appearance_.ambient));
     gl::Uniform1f(gl::GetUniformLocation(program, "u_interior_depth_mm"), appearance_.interior_depth_mm);
     gl::Uniform1fv(gl::GetUniformLocation(program, "u_cap_at_plane"), n, cap_at_plane.data());
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_alpha"), 1.0f);
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_on"), 0.0f);
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_pass"), 0.0f);
   }
   gl::UseProgram(0);
   gl::check_error("HeadRenderer setup");
 }
 
 HeadRenderer::~HeadRenderer() {
-  const GLuint buffers[] = {position_vbo_, normal_vbo_, material_vbo_, ebo_};
-  gl::DeleteBuffers(4, buffers);
+  const GLuint buffers[] = {position_vbo_, normal_vbo_, material_vbo_, ebo_, highlight_vbo_, material_ebo_, mark_vbo_};
+  gl::DeleteBuffers(7, buffers);
   gl::DeleteVertexArrays(1, &vao_);
+  gl::DeleteVertexArrays(1, &mark_vao_);
   gl::DeleteProgram(program_);
   gl::DeleteProgram(section_program_);
+  gl::DeleteProgram(mark_program_);
 }
 
 void HeadRenderer::update(const head::HeadMesh& mesh) {
@@ -312,7 +416,107 @@ void HeadRenderer::update(const head::HeadMesh& mesh) {
   gl::BindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+void HeadRenderer::set_highlight(std::span<const float> weights) {
+  if (!weights.empty() && weights.size() != vertex_count_) {
+    throw std::invalid_argument("HeadRenderer::set_highlight: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(vertex_count_) + " vertices");
+  }
+  if (weights.empty() && !highlighted_) return;
+  const std::vector<float> zeros(weights.empty() ? vertex_count_ : 0, 0.0f);
+  const float* data = weights.empty() ? zeros.data() : weights.data();
+  gl::BindBuffer(GL_ARRAY_BUFFER, highlight_vbo_);
+  gl::BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertex_count_ * sizeof(float)), data);
+  gl::BindBuffer(GL_ARRAY_BUFFER, 0);
+  highlighted_ = !weights.empty();
+}
+
 void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const {
+  const bool cut = camera.clip_plane_mm.has_value();
+  const GLuint program = cut ? section_program_ : program_;
+  begin_draw(camera, width_px, height_px, program);
+  gl::BindVertexArray(vao_);
+  gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
+  gl::BindVertexArray(0);
+  gl::UseProgram(0);
+}
+
+void HeadRenderer::draw(const Camera& camera, int width_px, int height_px, const DrawStyle& style) const {
+  style.validate();
+  const bool cut = camera.clip_plane_mm.has_value();
+  const GLuint program = cut ? section_program_ : program_;
+  begin_draw(camera, width_px, height_px, program);
+  gl::Uniform3fv(gl::GetUniformLocation(program, "u_highlight"), 1, glm::value_ptr(srgb_to_linear(style.highlight_srgb)));
+  gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_on"), 1.0f);
+  const GLint alpha = gl::GetUniformLocation(program, "u_alpha");
+  gl::BindVertexArray(vao_);
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, material_ebo_);
+  const auto draw_group = [&](std::size_t m) {
+    const std::size_t first = material_first_[m], count = material_first_[m + 1] - first;
+    if (count == 0) return;
+    gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
+  };
+  gl::Uniform1f(alpha, 1.0f);
+  for (std::size_t m = 0; m < kMaterialCount; ++m)
+    if (style.opacity[m] >= 1.0f) draw_group(m);
+  // See-through parts: blended over the opaque picture in one unsorted pass, their front faces
+  // only (every part is a closed outward-facing surface, so the back faces are its far side and
+  // would double its opacity) and without writing depth, so a part behind another still shows.
+  gl::Enable(GL_BLEND);
+  gl::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl::DepthMask(GL_FALSE);
+  gl::Enable(GL_CULL_FACE);
+  gl::CullFace(GL_BACK);
+  for (std::size_t m = 0; m < kMaterialCount; ++m) {
+    if (style.opacity[m] <= 0.0f || style.opacity[m] >= 1.0f) continue;
+    gl::Uniform1f(alpha, style.opacity[m]);
+    draw_group(m);
+  }
+  gl::Disable(GL_CULL_FACE);
+  gl::DepthMask(GL_TRUE);
+  gl::Disable(GL_BLEND);
+  gl::Uniform1f(alpha, 1.0f);
+  // The highlight (tongue-palate contact) over whatever see-through part covers it: the opaque
+  // parts again, only where their highlight weight is at least one half, flat in the highlight
+  // colour. The see-through pass wrote no depth, so the depth buffer still holds the opaque
+  // surfaces and LEQUAL lets exactly their visible fragments through.
+  if (highlighted_) {
+    gl::DepthFunc(GL_LEQUAL);
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_pass"), 1.0f);
+    gl::Uniform3fv(gl::GetUniformLocation(program, "u_highlight_srgb"), 1, glm::value_ptr(style.highlight_srgb));
+    for (std::size_t m = 0; m < kMaterialCount; ++m)
+      if (style.opacity[m] >= 1.0f) draw_group(m);
+    gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_pass"), 0.0f);
+    gl::DepthFunc(GL_LESS);
+  }
+  gl::Uniform1f(gl::GetUniformLocation(program, "u_highlight_on"), 0.0f);
+  gl::BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);  // the VAO's own again, for the plain draw
+  gl::BindVertexArray(0);
+  gl::UseProgram(0);
+  draw_marks(camera, style.marks);
+}
+
+void HeadRenderer::draw_marks(const Camera& camera, const std::vector<PointMark>& marks) const {
+  if (marks.empty()) return;
+  gl::UseProgram(mark_program_);
+  const glm::mat4 view_projection = camera.projection * camera.view;
+  gl::UniformMatrix4fv(gl::GetUniformLocation(mark_program_, "u_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+  gl::BindVertexArray(mark_vao_);
+  gl::BindBuffer(GL_ARRAY_BUFFER, mark_vbo_);
+  gl::BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(marks.size() * sizeof(PointMark)), marks.data(), GL_STREAM_DRAW);
+  gl::Disable(GL_DEPTH_TEST);
+  gl::Disable(GL_CLIP_DISTANCE0);
+  gl::Enable(GL_PROGRAM_POINT_SIZE);
+  gl::DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(marks.size()));  // colours are sRGB in and out
+  gl::Disable(GL_PROGRAM_POINT_SIZE);
+  gl::Enable(GL_DEPTH_TEST);
+  gl::BindBuffer(GL_ARRAY_BUFFER, 0);
+  gl::BindVertexArray(0);
+  gl::UseProgram(0);
+}
+
+void HeadRenderer::begin_draw(const Camera& camera, int width_px, int height_px, std::uint32_t program) const {
   const glm::vec3 bg = appearance_.background_srgb;
   gl::Viewport(0, 0, width_px, height_px);
   gl::ClearColor(bg.r, bg.g, bg.b, 1.0f);
@@ -323,7 +527,6 @@ void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const
   gl::Enable(GL_MULTISAMPLE);
 
   const bool cut = camera.clip_plane_mm.has_value();
-  const GLuint program = cut ? section_program_ : program_;
   gl::UseProgram(program);
   const glm::mat4 view_projection = camera.projection * camera.view;
   gl::UniformMatrix4fv(gl::GetUniformLocation(program, "u_view_projection"), 1, GL_FALSE,
@@ -346,11 +549,6 @@ void HeadRenderer::draw(const Camera& camera, int width_px, int height_px) const
   gl::Uniform4fv(gl::GetUniformLocation(program, "u_clip_plane"), 1, glm::value_ptr(plane));
   gl::Uniform1f(gl::GetUniformLocation(program, "u_occlusion"), cut ? 0.0f : 1.0f);
   gl::Uniform1f(gl::GetUniformLocation(program, "u_section"), cut ? 1.0f : 0.0f);
-
-  gl::BindVertexArray(vao_);
-  gl::DrawElements(GL_TRIANGLES, static_cast<GLsizei>(index_count_), GL_UNSIGNED_INT, nullptr);
-  gl::BindVertexArray(0);
-  gl::UseProgram(0);
 }
 
 }  // namespace vl::render

@@ -152,7 +152,7 @@ TEST_F(RenderGl, PngRoundTripIsExact) {
 
 TEST(RenderViews, NamesRoundTripAndUnknownIsInputError) {
   for (const auto& name : view_names()) EXPECT_EQ(view_name(view_from_name(name)), name);
-  EXPECT_THROW(view_from_name("top"), InputError);
+  EXPECT_THROW(view_from_name("bottom"), InputError);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ add_library(vl_stimuli_generator
   src/natural_timing.cpp)
 target_include_directories(vl_stimuli_generator PUBLIC include)
 target_link_libraries(vl_stimuli_generator PUBLIC vl_stimuli vl_common
-  PRIVATE vl_render vl_media vl_speech vl_synthesis vl_wordlists vl_alignment Threads::Threads)
+  PRIVATE vl_render vl_epg_synthetic vl_head vl_media vl_speech vl_synthesis vl_wordlists vl_alignment Threads::Threads)
 
 vl_add_test(NAME stimuli_generator_test SOURCES src/video_set_test.cpp src/synthetic_set_test.cpp
   LIBS vl_stimuli_generator vl_synthesis vl_test_support)

@@ -1,6 +1,8 @@
 // `visemelab render` end to end: --text bin writes frames, speech.wav, clip.mp4 and clip.json
 // that agree with each other; bad input exits 2 and leaves no clip behind.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -115,10 +117,40 @@ TEST(RenderCli, SidedSetRecordsItsMidlineBlend) {
   std::filesystem::remove_all(dir);
 }
 
+// The views inside the mouth: the top view at the /t/ of "tea" shows the tongue's contact with
+// the palate in yellow and the 62 electrodes of the Reading palate, the touched ones filled black;
+// clip.json says which view, with or without the lips, and how many electrodes.
+TEST(RenderCli, TopViewShowsTheContactAndTheElectrodes) {
+  const auto dir = fresh("top");
+  ASSERT_EQ(run("--text tea --view top --still t --no-frames -o " + (dir / "top").string()), 0);
+  ASSERT_EQ(run("--text tea --view side-cut --no-lips --no-frames -o " + (dir / "cut").string()), 0);
+  const auto top = nlohmann::json::parse(vl::read_file(dir / "top/clip.json"));
+  const auto cut = nlohmann::json::parse(vl::read_file(dir / "cut/clip.json"));
+  EXPECT_EQ(top["view"], "top");
+  EXPECT_EQ(top["lips"], true);
+  EXPECT_EQ(top["electrodes"], 62);
+  EXPECT_EQ(cut["view"], "side-cut");
+  EXPECT_EQ(cut["lips"], false);
+  EXPECT_FALSE(cut.contains("electrodes"));
+  const Image still = read_png(dir / "top/still-t.png");
+  int yellow = 0, black = 0;
+  for (int y = 0; y < still.height_px; ++y)
+    for (int x = 0; x < still.width_px; ++x) {
+      const std::uint8_t* p = still.pixel(x, y);
+      yellow += p[0] > 200 && p[1] > 170 && p[2] < 60;
+      black += std::max({p[0], p[1], p[2]}) < 25;  // fill 0.05; the open dots' rims are 0.15
+    }
+  std::printf("top view at the /t/ of tea: %d yellow (contact) and %d black (touched electrodes) pixels\n", yellow, black);
+  EXPECT_GT(yellow, 5000);  // measured 13,000-odd: the horseshoe of an alveolar stop
+  EXPECT_GT(black, 150);    // about 35 px per touched electrode dot
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RenderCli, BadInputExitsTwoAndWritesNothing) {
   const auto dir = fresh("bad");
   EXPECT_EQ(run("--text bin --size 641x480 -o " + dir.string()), 2);
-  EXPECT_EQ(run("--text bin --view top -o " + dir.string()), 2);
+  EXPECT_EQ(run("--text bin --view bottom -o " + dir.string()), 2);
+  EXPECT_EQ(run("--text bin --view top --epg-layout nosuch -o " + dir.string()), 2);
   EXPECT_EQ(run("--text bin --still zz -o " + dir.string()), 2);
   EXPECT_EQ(run("--text bin --still aa -o " + dir.string()), 2);  // no /aa/ in "bin"
   EXPECT_EQ(run("--text b1n -o " + dir.string()), 2);

@@ -26,13 +26,13 @@ struct SearchStart {
 /// `keep` - 1 best of the others, lowest cost first; `keep` 0 or 1: only the target.
 inline std::vector<SearchStart> first_search_starts(const ParameterSet& set, Phoneme phoneme, std::span<const std::size_t> fitted,
                                                     int keep, const std::function<double(const std::vector<double>&)>& cost) {
-  const std::vector<double> own = phoneme_target_values(set, phoneme);
+  const std::vector<double> own = set.targets(phoneme);
   if (keep <= 1) return {{own, cost(own)}};
   std::vector<SearchStart> all = {{own, cost(own)}};
   for (const Phoneme other : all_phonemes()) {
     if (other == phoneme || other == Phoneme::SIL) continue;
     std::vector<double> v = own;
-    const std::vector<double> theirs = phoneme_target_values(set, other);
+    const std::vector<double> theirs = set.targets(other);
     for (std::size_t k : fitted) v[k] = theirs[k];
     // Phonemes that share a tongue (/s z/, /t d n/) give one candidate.
     if (std::any_of(all.begin(), all.end(), [&](const SearchStart& c) { return c.values == v; })) continue;

@@ -182,7 +182,7 @@ EpgFitResult fit_tongue_to_epg(const epg::SyntheticEpg& epg, const ParameterSet&
       result.interrupted = true;
       break;
     }
-    const std::vector<double> start = phoneme_target_values(set, t.phoneme);
+    const std::vector<double> start = set.targets(t.phoneme);
     PhonemeEpgFit fit;
     fit.phoneme = t.phoneme;
     fit.source = t.source;

@@ -24,11 +24,6 @@ const epg::SyntheticEpg& synthetic() {
 }
 Phoneme ph(const char* s) { return phoneme_from_arpabet(s).value(); }
 
-std::vector<double> targets_of(const ParameterSet& set, Phoneme p) {
-  std::vector<double> v;
-  for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(p, k).target);
-  return v;
-}
 std::vector<bool> contacts_at(const std::vector<double>& values) {
   head::HeadMesh mesh = synthetic().head().neutral();
   synthetic().head().deform(values, mesh);
@@ -82,7 +77,7 @@ TEST(TongueEpgFit, SurrogateAgreesWithTheSyntheticContacts) {
   const head::TongueModel model(synthetic().head());
   std::size_t agree = 0, total = 0;
   for (const char* p : {"t", "k", "s", "iy", "l", "aa"}) {
-    const std::vector<double> v = targets_of(baseline(), ph(p));
+    const std::vector<double> v = baseline().targets(ph(p));
     const std::vector<double> s = epg_signed_distances_mm(synthetic(), model, v);
     const std::vector<bool> c = contacts_at(v);
     for (std::size_t e = 0; e < s.size(); ++e) agree += (s[e] <= synthetic().options().contact_distance_mm) == c[e], ++total;
@@ -95,7 +90,7 @@ TEST(TongueEpgFit, PerturbedTKSAreFittedBackToTheirPatterns) {
   std::mt19937_64 rng(12);
   ParameterSet start = baseline();
   std::vector<EpgTarget> targets;
-  for (const char* p : {"t", "k", "s"}) targets.push_back({ph(p), contacts_at(targets_of(baseline(), ph(p))), 1, std::string("synthetic /") + p + "/"});
+  for (const char* p : {"t", "k", "s"}) targets.push_back({ph(p), contacts_at(baseline().targets(ph(p))), 1, std::string("synthetic /") + p + "/"});
   // Every phoneme's tongue is perturbed, not only the three fitted: the first search looks at the
   // set's other shapes, and an untouched /z/ would hand the fit baseline /s/.
   for (const Phoneme q : all_phonemes())

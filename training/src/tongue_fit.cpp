@@ -211,12 +211,6 @@ nlohmann::ordered_json tongue_fit_header_json(const TongueFitInputs& inputs) {
   return doc;
 }
 
-std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phoneme) {
-  std::vector<double> v;
-  for (std::size_t k = 0; k < set.parameter_count(); ++k) v.push_back(set.definition(phoneme, k).target);
-  return v;
-}
-
 std::vector<double> with_fitted_values(std::vector<double> values, std::span<const std::size_t> indices, std::span<const double> fitted) {
   for (std::size_t m = 0; m < indices.size(); ++m) values[indices[m]] = fitted[m];
   return values;
@@ -288,7 +282,7 @@ TongueFitResult fit_tongue(const head::Head& head, const ParameterSet& set, cons
       result.interrupted = true;
       break;
     }
-    const std::vector<double> start = phoneme_target_values(set, o.phoneme);
+    const std::vector<double> start = set.targets(o.phoneme);
     PhonemeTongueFit fit;
     fit.phoneme = o.phoneme;
     fit.source = o.source;

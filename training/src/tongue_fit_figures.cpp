@@ -173,7 +173,7 @@ void write_tongue_fit_figures(const fs::path& dir, const head::Head& head, const
   for (const PhonemeTongueFit& f : result.phonemes) {
     const auto obs = std::find_if(observations.begin(), observations.end(), [&](const TongueObservation& o) { return o.phoneme == f.phoneme; });
     if (obs == observations.end()) continue;
-    const std::vector<double> before = phoneme_target_values(set, f.phoneme);
+    const std::vector<double> before = set.targets(f.phoneme);
     const std::vector<double> after = with_fitted_values(before, result.indices, f.after);
 
     PhonemeDrawing d;

@@ -15,6 +15,8 @@
 #include "visemelab/common/worker_pool.hpp"
 #include "visemelab/render/clip_metadata.hpp"
 #include "visemelab/render/clip_renderer.hpp"
+#include "visemelab/render/inside_view.hpp"
+#include "visemelab/epg/synthetic_epg.hpp"
 #include "visemelab/speech/speech.hpp"
 #include "visemelab/stimuli/manifest.hpp"
 #include "visemelab/stimuli/natural_timing.hpp"
@@ -25,13 +27,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-render::ClipSettings clip_settings(const SyntheticSetOptions& o) {
+render::ClipSettings clip_settings(const SyntheticSetOptions& o, const ParameterSet& set) {
   render::ClipSettings s;
   s.width_px = o.width_px;
   s.height_px = o.height_px;
   s.fps = o.fps;
   s.view = render::view_from_name(o.view);
   s.write_frames = o.write_frames;
+  s.lips = o.lips;
+  if (s.view == render::View::Top) {
+    // The electrodes on this talker's palate, where synthetic EPG puts them (synthesis/epg).
+    s.electrodes_mm = epg::electrode_positions_mm(
+        head::Head(set, s.head), epg::ElectrodeLayout::load(epg::ElectrodeLayout::bundled_path(o.epg_layout)));
+  }
   return s;
 }
 
@@ -97,6 +105,8 @@ bool reusable(const fs::path& folder, const std::string& word, const ParameterSe
   }
   return out.word == word && out.parameter_set_sha256 == set.sha256() && out.fps == s.fps &&
          out.width_px == s.width_px && out.height_px == s.height_px && out.view == render::view_name(s.view) &&
+         out.lips == (render::inside_view_of(s.view) ? std::optional(s.lips) : std::nullopt) &&
+         out.electrodes == (s.view == render::View::Top ? std::optional(s.electrodes_mm.size()) : std::nullopt) &&
          out.coarticulation_model == s.model && out.software_version == software_version() &&
          (out.frames_written || !s.write_frames) && out.timing == timing &&
          (!timing || out.audio_source == audio_source) && sha256_file(folder / "clip.mp4") == out.clip_sha256 &&
@@ -130,7 +140,7 @@ SyntheticSetReport build_synthetic_set(const std::vector<std::string>& words, co
     throw std::invalid_argument("build_synthetic_set: talker '" + talker.name + "' is not synthetic");
   const Stopwatch watch;
   const ParameterSet set = ParameterSet::load(talker.source);
-  const render::ClipSettings settings = clip_settings(options);
+  const render::ClipSettings settings = clip_settings(options, set);
   const Lexicon& lexicon = Lexicon::bundled();
   // The natural talker's timing, every word checked before anything is written.
   std::optional<NaturalTiming> timing;

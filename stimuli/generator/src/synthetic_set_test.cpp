@@ -76,7 +76,7 @@ TEST(SyntheticSet, BadOptionsAndFilesAreNamed) {
     EXPECT_STREQ(e.what(), "width_px: must be even and between 16 and 4096 (H.264 with yuv420p), got 641");
   }
   o.width_px = 640;
-  o.view = "top";
+  o.view = "bottom";
   EXPECT_THROW(o.validate(), OptionError);
   o.view = "front";
   o.workers = 0;

@@ -326,6 +326,13 @@ std::optional<std::size_t> ParameterSet::index_of(const std::string& parameter) 
 const Definition& ParameterSet::definition(Phoneme p, std::size_t k) const { return table_[index(p)][k]; }
 bool ParameterSet::is_listed(Phoneme p, std::size_t k) const { return listed_[index(p)][k]; }
 
+std::vector<double> ParameterSet::targets(Phoneme p) const {
+  std::vector<double> v;
+  v.reserve(parameters_.size());
+  for (std::size_t k = 0; k < parameters_.size(); ++k) v.push_back(definition(p, k).target);
+  return v;
+}
+
 void ParameterSet::set_definition(Phoneme p, std::size_t k, const Definition& d) {
   table_[index(p)][k] = d;
   listed_[index(p)][k] = true;

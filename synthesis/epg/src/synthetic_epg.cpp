@@ -56,6 +56,14 @@ std::vector<glm::vec3> positions_of(const std::vector<PlacedElectrode>& electrod
   return out;
 }
 
+}  // namespace
+
+std::vector<glm::vec3> electrode_positions_mm(const head::Head& head, const ElectrodeLayout& layout) {
+  return positions_of(place_electrodes(head, layout));
+}
+
+namespace {
+
 std::vector<std::string> names_of(const ParameterSet& set) {
   std::vector<std::string> out;
   for (const ParameterSpec& p : set.parameters()) out.push_back(p.name);

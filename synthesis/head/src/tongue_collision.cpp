@@ -18,7 +18,10 @@
 // moved stay bit-identical.
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "head_impl.hpp"
 #include "palate.hpp"
@@ -54,6 +57,15 @@ std::size_t correct_mirrored(const Liner& liner, std::span<glm::vec3> points) {
 
 std::size_t Head::Impl::apply_tongue_collision(std::span<glm::vec3> tongue_positions) const {
   return correct_mirrored(*liner, tongue_positions);
+}
+
+std::optional<double> Head::roof_gap_mm(const glm::vec3& point_mm) const {
+  // The liner covers the head's left half (x >= 0); the roof is symmetric, so a right-half point
+  // asks about its mirror image, as correct_mirrored() does.
+  const glm::vec3 p(std::abs(point_mm.x), point_mm.y, point_mm.z);
+  const std::optional<double> roof_mm = impl_->liner->radius_mm(p);
+  if (!roof_mm) return std::nullopt;
+  return *roof_mm - glm::length(glm::dvec3(p) - glm::dvec3(impl_->liner->options().origin_mm));
 }
 
 }  // namespace vl::head

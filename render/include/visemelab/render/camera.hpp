@@ -9,6 +9,12 @@
 // the cut, framed on the mouth cavity from the lips to the velum and the pharyngeal wall; the
 // inside is not darkened and the cut faces are filled flat in section colours (head_renderer.cpp).
 //
+// The views inside the mouth (the speech tutor's, inside_view.hpp, which says how they are drawn)
+// are framed on the mouth: `inside-front` on the oral cavity from in front, `inside-side` on the
+// tongue from the head's left, `side-cut` as the cutaway, and `top` looking down on the palate
+// with the front of the mouth at the top of the picture and the talker's left on the left (as a
+// palatogram).
+//
 //   vl::render::FaceLandmarks marks{head.mouth_centre_mm(), head.eye_centre_mm(false), head.eye_centre_mm(true)};
 //   vl::render::Camera cam = vl::render::make_camera(vl::render::view_from_name("front"), marks, 640.0 / 480.0);
 #pragma once
@@ -22,9 +28,10 @@
 
 namespace vl::render {
 
-enum class View { Front, ThreeQuarter, Side, Cutaway };
+enum class View { Front, ThreeQuarter, Side, Cutaway, InsideFront, InsideSide, SideCut, Top };
 
-/// "front", "three-quarter", "side" or "cutaway"; anything else is OptionError("view", ...).
+/// "front", "three-quarter", "side", "cutaway", "inside-front", "inside-side", "side-cut" or
+/// "top"; anything else is OptionError("view", ...).
 View view_from_name(const std::string& name);
 std::string view_name(View view);
 std::vector<std::string> view_names();
@@ -34,6 +41,8 @@ struct FaceLandmarks {
   glm::vec3 mouth_centre_mm{0.0f};
   glm::vec3 left_eye_mm{-32.0f, 70.0f, -15.0f};
   glm::vec3 right_eye_mm{32.0f, 70.0f, -15.0f};
+  glm::vec3 upper_incisor_mm{0.0f, 3.0f, -2.0f};   ///< the upper incisors' incisal edge, midline
+  glm::vec3 soft_palate_mm{0.0f, 12.0f, -50.0f};   ///< the hard/soft palate junction, midline
 };
 
 struct Camera {

@@ -42,7 +42,7 @@ struct ClipMetadata {
   std::size_t frames = 0;
   double duration_s = 0.0;
   int width_px = 0, height_px = 0;
-  std::string view;                  ///< "front", "three-quarter", "side"
+  std::string view;                  ///< camera.hpp's view names: "front", ..., "side-cut", "top"
   std::string audio_source;          ///< "espeak-ng", "silence" or "recording"
   int audio_sample_rate_hz = 0;
   std::string speech_sha256;         ///< of speech.wav
@@ -55,6 +55,10 @@ struct ClipMetadata {
   std::optional<ClipTiming> timing;  ///< only for a clip timed to a natural recording
   /// Only for a set that gives parameters per side: the head's midline compromise (HeadOptions).
   std::optional<double> midline_blend_mm;
+  /// Only for a view inside the mouth: whether the lips were drawn, and how many EPG electrodes
+  /// the top view showed.
+  std::optional<bool> lips;
+  std::optional<std::size_t> electrodes;
 };
 
 nlohmann::ordered_json to_json(const ClipMetadata& m);

@@ -50,6 +50,11 @@ struct ClipSettings {
   std::string x264_preset = "veryfast";
   int crf = 18;
   head::HeadOptions head;     ///< how the head is built (the midline compromise of a set given per side)
+  /// The views inside the mouth (inside-front, inside-side, side-cut, top; inside_view.hpp):
+  /// whether the lips are drawn, and the EPG electrodes the top view shows (head millimetres, on
+  /// the palate; vl::epg::place_electrodes), each filled while the tongue touches it.
+  bool lips = true;
+  std::vector<glm::vec3> electrodes_mm;
 };
 
 struct ClipRequest {

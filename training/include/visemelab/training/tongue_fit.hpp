@@ -110,8 +110,6 @@ std::vector<double> tongue_point_errors_mm(const head::TongueModel& model, std::
                                            std::span<const glm::dvec3> points, std::size_t* unmatched = nullptr,
                                            std::vector<double>* facing = nullptr);
 
-/// Every parameter's target for `phoneme` in `set`, set order: where each fit starts.
-std::vector<double> phoneme_target_values(const ParameterSet& set, Phoneme phoneme);
 /// `values` (set order) with the fitted parameters `indices` set to `fitted` (their order).
 std::vector<double> with_fitted_values(std::vector<double> values, std::span<const std::size_t> indices, std::span<const double> fitted);
 

@@ -36,7 +36,10 @@ struct SyntheticSetOptions {
   int width_px = 640;
   int height_px = 480;
   double fps = 30.0;
-  std::string view = "front";
+  std::string view = "front";  ///< a camera view of render/camera.hpp, the face's or one inside the mouth
+  bool lips = true;            ///< the views inside the mouth: draw the lips
+  /// The top view: the EPG layout whose electrodes it shows (data/epg_layouts/<name>.json).
+  std::string epg_layout = "reading62";  // epg::kDefaultLayout (this header does not include vl_epg)
   int workers = 2;             ///< render threads (one GL context each)
   bool write_frames = false;   ///< also keep DIR/<word>/frames/*.png (slow: PNG encoding)
   bool quiet = false;          ///< no progress on stderr

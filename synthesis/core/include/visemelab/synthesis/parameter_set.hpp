@@ -91,6 +91,9 @@ class ParameterSet {
 
   /// Resolved definition (listed or defaulted) of phoneme p for parameter index k.
   const Definition& definition(Phoneme p, std::size_t k) const;
+  /// Every parameter at p's target, in set order (the defaults' where p lists none): the pose of
+  /// the phoneme on its own, uncoarticulated (the tutor's pictures, the tongue fits' start).
+  std::vector<double> targets(Phoneme p) const;
   /// True if the pair is written in the file's "segments" section.
   bool is_listed(Phoneme p, std::size_t k) const;
   /// Replaces a definition and marks it listed (training writes through this).

@@ -43,6 +43,8 @@ struct PlacedElectrode {
 
 /// The layout's electrodes on the head's palate, in layout order.
 std::vector<PlacedElectrode> place_electrodes(const head::Head& head, const ElectrodeLayout& layout);
+/// Their positions only (what the renderer's top view draws).
+std::vector<glm::vec3> electrode_positions_mm(const head::Head& head, const ElectrodeLayout& layout);
 
 struct SyntheticEpgOptions {
   /// Tongue-to-electrode distance at which an electrode counts as touched (mm); finite, > 0 and

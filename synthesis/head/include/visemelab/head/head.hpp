@@ -39,6 +39,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -107,6 +108,12 @@ class Head {
   /// lingual and occlusal/incisal faces of the upper teeth, all facing into the mouth. Fixed:
   /// no parameter moves the palate, the upper gums or the upper teeth.
   const TriangleSet& roof_surface() const;
+  /// How far `point_mm` lies below the roof of the mouth along the line from the collision
+  /// liner's origin through it (seed section 4.3; the line the tongue is corrected along): 0 on
+  /// the roof (a tongue vertex the collision pass put there), positive inside the mouth. Empty
+  /// where that line meets no roof (the open back and bottom of the mouth). One liner lookup, so
+  /// cheap enough to ask for every tongue vertex of every frame (the tutor's contact colouring).
+  std::optional<double> roof_gap_mm(const glm::vec3& point_mm) const;
   /// A point of the hard palate's oral surface (the vault the tongue touches), for electrode
   /// placement: `along` 0 just behind the upper central incisors (at the gum line) .. 1 at the
   /// hard/soft palate junction, equal steps in z (the palate is 46 mm long); `across` -1 at the
