@@ -9,6 +9,9 @@
 #   head-cutaway-velum.png           the mid-sagittal cutaway (`--view cutaway`, 800x600, cropped
 #                                    to the mouth) at velum_opening 0, 0.5 and 1, side by side
 #                                    (ImageMagick)
+#   tutor-PH-views.png, tutor-ch-phases.png
+#                                    the tutor's four views inside the mouth at /s sh t l/'s
+#                                    targets; /ch/'s closure and its release into /sh/
 #   head-asymmetric-aa.png           /aa/ of the asymmetric example set (lips per side) with and
 #                                    without the midline compromise, mouth crops side by side
 #   articulation-PH.png              for /t k s sh l iy aa/ held 0.4 s: the mid-sagittal cutaway
@@ -79,4 +82,10 @@ for blend in 8 0; do
     -font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf -pointsize 20 -annotate +0+6 "midline blend $blend mm" "$tmp/asym-$blend.png"
 done
 convert "$tmp/asym-8.png" "$tmp/asym-0.png" -background white +append +repage "$here/docs/head-asymmetric-aa.png"
-echo "stills written to $here/docs/head-*.png and docs/articulation-*.png"
+# The speech tutor's views inside the mouth (`visemelab tutor --pictures`), each phoneme at its
+# targets: front, side, side cut and top in one picture; /ch/ in its two phases.
+"$vl" tutor --pictures "$tmp/tutor" --phoneme s --phoneme sh --phoneme t --phoneme l --phoneme ch \
+  --size 320x240 >/dev/null 2>&1
+for ph in s sh t l; do cp "$tmp/tutor/$ph-views.png" "$here/docs/tutor-$ph-views.png"; done
+cp "$tmp/tutor/ch-phases.png" "$here/docs/tutor-ch-phases.png"
+echo "stills written to $here/docs/head-*.png, docs/articulation-*.png and docs/tutor-*.png"

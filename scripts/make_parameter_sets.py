@@ -24,9 +24,13 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   closed and the outer two columns in contact back through row 6, synthetic_epg_phonetics_test),
   with a 1.5 mm groove that keeps the centre behind the closure open; /s z/ bring the tip near the ridge (12 mm)
   with a 4.5 mm central groove and the sides up 12 mm (lateral contact, the channel open in
-  the front rows); /sh zh ch jh/ put the blade further back (tip drawn back, dorsum bunched
-  0.35-0.4) with a wider, deeper groove (4.5-5 mm) and the sides up only 6 mm, a wider and
-  more posterior channel than /s/'s; /l/ raises the tip (16 mm) and lowers the sides 4 mm
+  the front rows); /sh zh/ put the blade further back (tip drawn back, dorsum bunched 0.4)
+  with a wider, deeper groove (5 mm) and the sides up only 6 mm, a wider and more posterior
+  channel than /s/'s; /ch jh/ are the affricate's closure held: the blade up against the
+  front of the hard palate just behind /t/'s place (tip 18 mm, advance 1.5 mm; body 10 mm up
+  and 4 mm forward), no groove and the sides up 12 mm, so the palatogram closes across its
+  first rows (a wider band, further back, than /t/'s), released into /sh/ by coarticulation
+  (the tutor shows both phases); /l/ raises the tip (16 mm) and lowers the sides 4 mm
   (lateral airflow); /k g ng/ raise the dorsum 16 mm against the velum and the back of the
   hard palate (row 8 closed all across) and draw it back; /iy/ is front and high (body 8 mm,
   sides 12 mm: lateral contact from row 2 to row 7, the centre open) with the root advanced; /aa ao/ low and back with the
@@ -120,33 +124,34 @@ TARGETS = {
     "cheek_hollow": {"uw": 0.4, "w": 0.4, "ow": 0.3, "oy": 0.2},
     "philtrum_indent": {"p": 0.3, "b": 0.3, "m": 0.3, "uw": 0.3, "w": 0.3},
     "tongue_tip_height": {"t": 15.0, "d": 15.0, "n": 15.0, "l": 18.0, "s": 12.0, "z": 12.0,
-                          "sh": 12.0, "zh": 12.0, "ch": 15.0, "jh": 15.0, "th": 7.0, "dh": 7.0,
+                          "sh": 12.0, "zh": 12.0, "ch": 18.0, "jh": 18.0, "th": 7.0, "dh": 7.0,
                           "r": 6.0, "er": 6.0, "iy": 3.0, "ih": 2.0, "ey": 2.0, "y": 3.0},
-    "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 2.5, "d": 2.5, "n": 2.5, "l": 3.0,
+    "tongue_tip_advance": {"th": 12.0, "dh": 12.0, "t": 2.5, "d": 2.5, "n": 2.5, "l": 3.0, "ch": 1.5, "jh": 1.5,
                            "s": 3.5, "z": 3.5, "iy": 2.0, "aa": -1.0, "ao": -2.0, "k": -3.0,
                            "g": -3.0, "ng": -3.0, "uw": -2.0, "r": -2.0, "er": -3.0},
     "tongue_body_height": {"k": 16.0, "g": 16.0, "ng": 16.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
                            "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
                            "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
-                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 8.0, "jh": 8.0, "aa": -4.0,
+                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 10.0, "jh": 10.0, "aa": -4.0,
                            "ao": -1.0, "t": 6.0, "d": 6.0, "n": 6.0},
     # (/aa ao/ less than their backness suggests: the open jaw draws the whole tongue back, and
     # more put the root's sides into the pharynx's lateral walls.)
     "tongue_body_advance": {"iy": 5.0, "ih": 4.0, "ey": 3.0, "y": 5.0, "eh": 3.0, "ae": 2.0,
                             "k": -3.0, "g": -3.0, "ng": -3.0, "uw": -4.0, "ow": -4.0,
                             "aa": -2.0, "ao": -2.5, "uh": -3.0, "w": -4.0, "r": -2.0,
-                            "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0, "t": 6.0, "d": 6.0, "n": 6.0},
+                            "er": -2.0, "ay": -3.0, "aw": -2.0, "oy": -4.0, "t": 6.0, "d": 6.0, "n": 6.0,
+                            "ch": 4.0, "jh": 4.0},
     # Tip narrowed for the apical and grooved consonants, spread between the teeth for /th dh/.
     "tongue_tip_width": {"t": -2.0, "d": -2.0, "n": -2.0, "s": -3.0, "z": -3.0, "l": -3.0,
                          "sh": -2.0, "zh": -2.0, "ch": -2.0, "jh": -2.0, "r": -2.0, "er": -2.0,
                          "th": 2.0, "dh": 2.0},
     # Central groove: /s z/ narrow and deep, /sh zh ch jh/ wider and deeper (Stone et al. 1992).
-    "tongue_groove": {"s": 4.5, "z": 4.5, "sh": 5.0, "zh": 5.0, "ch": 4.5, "jh": 4.5, "r": 1.5,
+    "tongue_groove": {"s": 4.5, "z": 4.5, "sh": 5.0, "zh": 5.0, "ch": 0.0, "jh": 0.0, "r": 1.5,
                       "er": 1.5, "th": 0.5, "dh": 0.5, "iy": 1.0, "ey": 0.5, "y": 1.0, "t": 1.5, "d": 1.5, "n": 1.5},
     # Lateral margins up to the upper molars (the seal of /t d n s z sh/, the sides of /iy/),
     # down for the lateral /l/.
     "tongue_sides_height": {"t": 12.0, "d": 12.0, "n": 12.0, "s": 12.0, "z": 12.0, "sh": 6.0,
-                            "zh": 6.0, "ch": 6.0, "jh": 6.0, "iy": 12.0, "ih": 3.5, "ey": 4.0,
+                            "zh": 6.0, "ch": 12.0, "jh": 12.0, "iy": 12.0, "ih": 3.5, "ey": 4.0,
                             "eh": 2.0, "ae": 1.0, "y": 5.0, "k": 6.0, "g": 6.0, "ng": 6.0,
                             "r": 3.0, "er": 3.0, "th": 2.0, "dh": 2.0, "l": -4.0, "aa": -1.0,
                             "ao": -1.0},

@@ -79,6 +79,11 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
+if(TARGET vl_tutor)
+  # `visemelab tutor --pictures`: the views inside the mouth as files (tutor_cli_test.cpp).
+  vl_add_test(NAME tutor_cli_test TIMEOUT 600 SOURCES src/tutor_cli_test.cpp LIBS vl_render vl_test_support)
+  list(APPEND VL_CLI_TESTS tutor_cli_test)
+endif()
 if(TARGET vl_features_extract AND TARGET vl_experiment)
   # observe + the visible observer on small sets rendered by the test (observe_cli_test.cpp).
   vl_add_test(NAME observe_cli_test TIMEOUT 600 RESOURCE_LOCK observe_cli_sets SOURCES src/observe_cli_test.cpp

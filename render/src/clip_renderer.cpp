@@ -21,7 +21,6 @@
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/render/head_renderer.hpp"
 #include "visemelab/render/inside_view.hpp"
-#include "visemelab/head/proximity.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
 
 namespace vl::render {
@@ -49,10 +48,7 @@ struct ClipRenderer::Impl {
   FrameTarget target;
   Camera camera;
   std::unique_ptr<CoarticulationModel> model;
-  std::optional<InsideViewOptions> inside;  ///< set for the views inside the mouth
-  DrawStyle style;
-  std::optional<head::ProximitySensors> electrodes;
-  std::vector<bool> touched;
+  std::optional<InsideDrawing> inside;  ///< set for the views inside the mouth
 
   Impl(const ParameterSet& s, const ClipSettings& cs)
       : settings(cs),
@@ -64,27 +60,15 @@ struct ClipRenderer::Impl {
         camera(make_camera(cs.view, landmarks_of(head), double(cs.width_px) / cs.height_px)),
         model(make_coarticulation_model(cs.model)) {
     renderer.set_mouth_centre(head.mouth_centre_mm());
-    if (const std::optional<InsideView> v = inside_view_of(cs.view)) {
-      inside = InsideViewOptions{*v, cs.lips};
-      style = inside_style(*inside);
-      // The same contact test as synthetic EPG's (synthesis/epg): the tongue within 0.5 mm.
-      if (*v == InsideView::Top && !cs.electrodes_mm.empty())
-        electrodes.emplace(cs.electrodes_mm, head::ProximityOptions{inside->contact_distance_mm});
-    }
+    if (const std::optional<InsideView> v = inside_view_of(cs.view))
+      inside.emplace(head, InsideViewOptions{*v, cs.lips}, cs.electrodes_mm);
   }
 
   void draw_into(std::span<const double> values, Image& out) {
     head.deform(values, mesh);
     renderer.update(mesh);
-    if (inside) {
-      renderer.set_highlight(tongue_contact(head, mesh, inside->contact_distance_mm));
-      if (electrodes) {
-        electrodes->sense(mesh.positions_mm, head.tongue_triangle_indices(), touched);
-        style.marks = electrode_marks(electrodes->sensors_mm(), touched);
-      }
-    }
     target.bind();
-    if (inside) renderer.draw(camera, target.width_px(), target.height_px(), style);
+    if (inside) renderer.draw(camera, target.width_px(), target.height_px(), inside->prepare(renderer, mesh));
     else renderer.draw(camera, target.width_px(), target.height_px());
     target.read(out);
   }
@@ -221,7 +205,7 @@ ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& reque
   meta.view = view_name(m.settings.view);
   if (m.inside) {
     meta.lips = m.settings.lips;
-    if (m.inside->view == InsideView::Top) meta.electrodes = m.settings.electrodes_mm.size();
+    if (m.inside->options().view == InsideView::Top) meta.electrodes = m.settings.electrodes_mm.size();
   }
   const auto& specs = m.set.parameters();
   if (std::any_of(specs.begin(), specs.end(), [](const ParameterSpec& p) { return match_head_parameter(p.name).side != Side::Both; }))

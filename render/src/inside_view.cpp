@@ -4,6 +4,9 @@
 #include <cmath>
 #include <optional>
 
+#include "visemelab/head/proximity.hpp"
+#include "visemelab/render/head_renderer.hpp"
+
 #include "visemelab/common/error.hpp"
 
 namespace vl::render {
@@ -117,6 +120,21 @@ std::vector<PointMark> electrode_marks(const std::vector<glm::vec3>& positions_m
                      diameter_px});
   }
   return marks;
+}
+
+InsideDrawing::InsideDrawing(const head::Head& head, const InsideViewOptions& options, std::vector<glm::vec3> electrodes_mm)
+    : head_(&head), options_(options), style_(inside_style(options)), sensor_distance_mm_(options.contact_distance_mm) {
+  if (options.view == InsideView::Top) electrodes_mm_ = std::move(electrodes_mm);
+}
+
+const DrawStyle& InsideDrawing::prepare(HeadRenderer& renderer, const head::HeadMesh& deformed) {
+  renderer.set_highlight(tongue_contact(*head_, deformed, options_.contact_distance_mm));
+  if (!electrodes_mm_.empty()) {
+    const head::ProximitySensors sensors(electrodes_mm_, head::ProximityOptions{sensor_distance_mm_});
+    sensors.sense(deformed.positions_mm, head_->tongue_triangle_indices(), touched_);
+    style_.marks = electrode_marks(electrodes_mm_, touched_);
+  }
+  return style_;
 }
 
 }  // namespace vl::render

@@ -17,8 +17,6 @@ namespace {
 
 using json = nlohmann::json;
 constexpr const char* kFormat = "visemelab.internal-visemes.v1";
-constexpr std::array<std::pair<TutorView, const char*>, 4> kViews{
-    {{TutorView::Front, "front"}, {TutorView::Side, "side"}, {TutorView::SideCut, "side-cut"}, {TutorView::Top, "top"}}};
 
 struct Reader {
   std::string source;
@@ -65,9 +63,12 @@ InternalViseme read_viseme(const Reader& r, const json& v, const std::string& at
     const std::string vat = at + ".views[" + std::to_string(k) + "]";
     r.only(views[k], {"view", "preferred"}, vat);
     const std::string name = r.text(views[k], "view", vat);
-    const auto known = std::find_if(kViews.begin(), kViews.end(), [&](const auto& e) { return name == e.second; });
-    if (known == kViews.end()) r.fail(vat + ".view", "'" + name + "' is not a view (front, side, side-cut, top)");
-    VisemeView view{known->first, false};
+    VisemeView view;
+    try {
+      view.view = render::inside_view_from_name(name);
+    } catch (const OptionError&) {
+      r.fail(vat + ".view", "'" + name + "' is not a view (front, side, side-cut, top)");
+    }
     if (views[k].contains("preferred")) {
       if (!views[k]["preferred"].is_boolean()) r.fail(vat + ".preferred", "must be true or false");
       view.preferred = views[k]["preferred"].get<bool>();
@@ -92,12 +93,6 @@ InternalViseme read_viseme(const Reader& r, const json& v, const std::string& at
 }
 
 }  // namespace
-
-std::string view_name(TutorView v) {
-  for (const auto& [view, name] : kViews)
-    if (view == v) return name;
-  return "?";
-}
 
 InternalVisemes InternalVisemes::load(const std::filesystem::path& path) {
   const Reader r{path.string()};

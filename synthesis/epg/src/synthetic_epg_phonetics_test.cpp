@@ -6,6 +6,10 @@
 #include <cstdio>
 #include <string>
 
+#include <array>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "visemelab/epg/indices.hpp"
@@ -130,6 +134,45 @@ TEST(EpgPhonetics, AlveolarFricativesLeaveACentralChannelAndPostalveolarsSitFurt
     // ... and the central channel open through the front rows.
     for (int r = 1; r <= 3; ++r) EXPECT_FALSE(g.at[r][4] || g.at[r][5]) << ph << " row " << r;
     EXPECT_TRUE(mirror_symmetric(g)) << ph;
+  }
+}
+
+// Whether air can pass: a path of open electrodes, stepping to one of the four neighbours, from
+// the back row (8) to the front row (1).
+bool open_path(const Palatogram& g) {
+  auto present = [](int r, int c) { return c >= 1 && c <= 8 && r >= 1 && r <= 8 && !(r == 1 && (c == 1 || c == 8)); };
+  std::array<std::array<bool, 9>, 9> seen{};
+  std::vector<std::pair<int, int>> todo;
+  for (int c = 1; c <= 8; ++c)
+    if (!g.at[8][c]) todo.push_back({8, c}), seen[8][c] = true;
+  while (!todo.empty()) {
+    const auto [r, c] = todo.back();
+    todo.pop_back();
+    if (r == 1) return true;
+    for (const auto& [dr, dc] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+      const int nr = r + dr, nc = c + dc;
+      if (present(nr, nc) && !seen[nr][nc] && !g.at[nr][nc]) seen[nr][nc] = true, todo.push_back({nr, nc});
+    }
+  }
+  return false;
+}
+
+TEST(EpgPhonetics, AffricatesCloseBehindTheAlveolarsAndReleaseIntoTheFricative) {
+  // The closure held: no open path from the back of the palate to the front (the air is
+  // stopped, as for /t/), but behind /t/'s place: the alveolar row open and the contact's centre
+  // of gravity further back; /sh/, the release, leaves the central channel open.
+  const Palatogram t = at_target("t"), sh = at_target("sh");
+  EXPECT_FALSE(open_path(t)) << "/t/ closes";
+  EXPECT_TRUE(open_path(sh)) << "/sh/ lets the air through its channel";
+  for (const char* ph : {"ch", "jh"}) {
+    const Palatogram g = at_target(ph);
+    EXPECT_FALSE(open_path(g)) << "/" << ph << "/: the closure stops the air";
+    EXPECT_EQ(g.row_count(1), 0) << "/" << ph << "/: behind the alveolar row";
+    EXPECT_LT(g.index(EpgIndex::kCog), t.index(EpgIndex::kCog)) << "/" << ph << "/: more posterior than /t/";
+    for (int r = 3; r <= 6; ++r) EXPECT_TRUE(sides(g, r)) << "/" << ph << "/: lateral seal in row " << r;
+    // (Not asserted mirror-symmetric: one electrode at the edge of the contact in row 5 is
+    // touched on one side only, the left and right electrodes not lying quite alike on the
+    // mesh's palate.)
   }
 }
 

@@ -72,4 +72,33 @@ std::vector<float> tongue_contact(const head::Head& head, const head::HeadMesh& 
 std::vector<PointMark> electrode_marks(const std::vector<glm::vec3>& positions_mm, const std::vector<bool>& touched,
                                        float diameter_px = 9.0f);
 
+class HeadRenderer;
+
+/// One view inside the mouth, frame after frame: its style, and per frame the contact highlight
+/// and (top view) the electrodes touched, the same 0.5 mm test as synthetic EPG's
+/// (head/proximity.hpp). What ClipRenderer and the tutor draw with.
+///
+///   vl::render::InsideDrawing cut(head, {vl::render::InsideView::SideCut, true}, {});
+///   head.deform(values, mesh);
+///   renderer.update(mesh);
+///   renderer.draw(cut.camera(640.0 / 480.0), 640, 480, cut.prepare(renderer, mesh));
+class InsideDrawing {
+ public:
+  /// `electrodes_mm` are drawn in the top view only (vl::epg::electrode_positions_mm). Throws
+  /// vl::OptionError for bad options.
+  InsideDrawing(const head::Head& head, const InsideViewOptions& options, std::vector<glm::vec3> electrodes_mm);
+  const InsideViewOptions& options() const { return options_; }
+  Camera camera(double aspect) const { return make_inside_camera(options_.view, *head_, aspect); }
+  /// Sets the renderer's highlight to `deformed`'s contact and returns the style to draw it with.
+  const DrawStyle& prepare(HeadRenderer& renderer, const head::HeadMesh& deformed);
+
+ private:
+  const head::Head* head_;
+  InsideViewOptions options_;
+  DrawStyle style_;
+  std::vector<glm::vec3> electrodes_mm_;
+  std::vector<bool> touched_;
+  double sensor_distance_mm_;
+};
+
 }  // namespace vl::render

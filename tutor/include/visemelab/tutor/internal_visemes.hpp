@@ -14,14 +14,16 @@
 #include <vector>
 
 #include "visemelab/common/phoneme.hpp"
+#include "visemelab/render/inside_view.hpp"
 
 namespace vl::tutor {
 
-/// The tutor's four views of the mouth (skin and eyes removed): front and side with the skin
-/// 50 % transparent, the mid-sagittal side cut, and the top view through the palate.
-enum class TutorView { Front, Side, SideCut, Top };
+/// The tutor's four views of the mouth (skin and eyes removed): front and side with the teeth,
+/// gums and palate 50 % transparent, the mid-sagittal side cut, and the top view through the
+/// palate; drawn by render/ (inside_view.hpp), which names them.
+using TutorView = render::InsideView;
 /// "front", "side", "side-cut", "top".
-std::string view_name(TutorView v);
+inline std::string view_name(TutorView v) { return render::inside_view_name(v); }
 
 struct VisemeView {
   TutorView view = TutorView::SideCut;
