@@ -53,6 +53,11 @@ if(TARGET vl_runner)
     SOURCES src/runner_window_test.cpp
     LIBS vl_runner vl_experiment vl_stimuli vl_test_support)
   list(APPEND VL_CLI_TESTS run_cli_test runner_window_test)
+  # A view comparison: two views of one set as two talkers, stimuli -> plan -> runner -> analyze.
+  vl_add_test(NAME view_comparison_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
+    SOURCES src/view_comparison_test.cpp
+    LIBS vl_render vl_experiment vl_test_support)
+  list(APPEND VL_CLI_TESTS view_comparison_test)
 endif()
 if(TARGET vl_stations)
   # `visemelab run --stations` and four `visemelab station` windows on one Xvfb, audio through JACK.
