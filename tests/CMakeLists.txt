@@ -86,7 +86,7 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
 endif()
 if(TARGET vl_tutor)
   # `visemelab tutor --pictures`: the views inside the mouth as files (tutor_cli_test.cpp).
-  vl_add_test(NAME tutor_cli_test TIMEOUT 600 SOURCES src/tutor_cli_test.cpp LIBS vl_render vl_test_support)
+  vl_add_test(NAME tutor_cli_test TIMEOUT 600 SOURCES src/tutor_cli_test.cpp LIBS vl_render vl_media vl_test_support)
   list(APPEND VL_CLI_TESTS tutor_cli_test)
 endif()
 if(TARGET vl_features_extract AND TARGET vl_experiment)

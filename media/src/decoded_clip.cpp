@@ -128,10 +128,16 @@ class Decoder {
                                 clip_.height, AV_PIX_FMT_RGB24, SWS_BILINEAR, nullptr, nullptr, nullptr));
       if (!sws_) throw InputError(path_.string(), "cannot convert video frames to RGB");
     }
-    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(clip_.width) * clip_.height * 3);
+    // swscale's vector code writes whole blocks of pixels: for a width that is not a multiple of
+    // its block (16 px and more) the last row runs past width x 3 bytes, so the buffer is padded
+    // and then cut to the picture (a 488 px wide clip corrupted the heap without it).
+    const std::size_t bytes = static_cast<std::size_t>(clip_.width) * clip_.height * 3;
+    constexpr std::size_t kSwscalePadding = 256;
+    std::vector<std::uint8_t> rgb(bytes + kSwscalePadding);
     std::uint8_t* dst[4] = {rgb.data(), nullptr, nullptr, nullptr};
     int stride[4] = {clip_.width * 3, 0, 0, 0};
     sws_scale(sws_.get(), f.data, f.linesize, 0, f.height, dst, stride);
+    rgb.resize(bytes);
     clip_.frames.push_back(std::move(rgb));
     clip_.frame_pts_s.push_back(static_cast<double>(f.best_effort_timestamp) * video_time_base_s_);
   }

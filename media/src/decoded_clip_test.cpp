@@ -33,6 +33,23 @@ double tone_hz(const DecodedClip& c, int ch) {
   return crossings / 2.0 / (static_cast<double>(frames - 2 * skip) / c.audio_format.sample_rate_hz);
 }
 
+// swscale writes whole blocks of pixels: a width that is not a multiple of 16 (488, a lesson clip
+// of two 240 px views and a gap) ran the last row past the picture's bytes and corrupted the heap
+// (seen as a crash in a later malloc; the AddressSanitizer suite reports the write).
+TEST(MediaDecodedClip, DecodesWidthsThatAreNotAMultipleOfTheConvertersBlock) {
+  const test::TempDir dir("media_decode_odd_width");
+  for (const int width : {488, 330, 18}) {
+    const auto clip = dir / ("w" + std::to_string(width) + ".mp4");
+    test::make_test_clip(clip, {.seconds = 0.2, .fps = 30, .width_px = width, .height_px = 66});
+    for (int round = 0; round < 3; ++round) {
+      const DecodedClip c = decode_clip(clip, nullptr);
+      ASSERT_EQ(c.width, width);
+      ASSERT_EQ(c.frames.size(), 6u);
+      for (const auto& f : c.frames) EXPECT_EQ(f.size(), static_cast<std::size_t>(width) * 66 * 3);
+    }
+  }
+}
+
 TEST(MediaDecodedClip, DecodesEveryFrameAndTheToneAtTheOutputRate) {
   const test::TempDir dir("media_decode");
   test::make_test_clip(dir / "tone.mp4", {.seconds = 1.0, .fps = 30, .width_px = 320, .height_px = 240});

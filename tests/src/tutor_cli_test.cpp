@@ -1,12 +1,18 @@
 // `visemelab tutor --pictures` end to end: every view of each phoneme at its targets as PNG files
 // of the asked size, the contact in yellow where the tongue touches the palate (/t/) and nowhere
-// at /aa/, /ch/'s two phases; bad input exits 2, names the flag or the phoneme, and writes nothing.
+// at /aa/, /ch/'s two phases; --export's lesson clips; bad input exits 2, names the flag, the
+// phoneme or the word, and writes nothing.
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "visemelab/common/csv.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/sha256.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/render/image.hpp"
 #include "visemelab/test/process.hpp"
 #include "visemelab/test/temp_dir.hpp"
@@ -51,6 +57,38 @@ TEST(TutorCli, PicturesShowEachViewAndTheContact) {
       << "the closure touches more of the palate than its release into /sh/";
 }
 
+// --export: lesson clips that decode with FFmpeg to the frames lessons.csv states, a quarter-speed
+// clip of a word with four times the frames of the normal one (and no sound), both listed.
+TEST(TutorCli, ExportedLessonClipsDecodeToTheirFrames) {
+  const test::TempDir dir("tutor_cli_export");
+  const auto words = dir.write("words.txt", "tie\nsash\n");
+  const auto out = dir / "lessons";
+  for (const char* speed : {"1", "0.25"}) {
+    const test::CommandResult r = test::run_command(tutor("--export " + out.string() + " --words " + words.string() +
+                                                          " --speed " + speed + " --size 240x180"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const CsvTable index = read_csv(out / "lessons.csv");
+  ASSERT_EQ(index.rows.size(), 4u);
+  std::map<std::string, std::size_t> frames;
+  for (const auto& row : index.rows) {
+    const std::string clip = index.text(row, "clip");
+    const media::DecodedClip d = media::decode_clip(out / clip, nullptr);
+    EXPECT_EQ(d.frames.size(), static_cast<std::size_t>(index.number(row, "frames"))) << clip;
+    EXPECT_EQ(d.width, 2 * 240 + 8) << clip;
+    EXPECT_EQ(index.text(row, "sha256"), sha256_file(out / clip)) << clip;
+    frames[clip] = d.frames.size();
+  }
+  for (const char* w : {"tie", "sash"}) {
+    const std::size_t n = frames.at(std::string(w) + ".mp4"), q = frames.at(std::string(w) + "-slow4.mp4");
+    std::printf("%s: %zu frames at speed 1, %zu at 1/4\n", w, n, q);
+    EXPECT_NEAR(double(q), 4.0 * double(n - 1) + 1.0, 4.0) << w;
+  }
+  const media::AudioFormat mono{22050, 1};
+  EXPECT_GT(media::decode_clip(out / "tie.mp4", &mono).audio.size(), 10000u) << "the speech at speed 1";
+  EXPECT_THROW(media::decode_clip(out / "tie-slow4.mp4", &mono), InputError) << "slowed clips have no sound";
+}
+
 TEST(TutorCli, BadInputExitsTwoNamingItAndWritesNothing) {
   const test::TempDir dir("tutor_cli_bad");
   const auto out = dir / "pictures";
@@ -63,6 +101,15 @@ TEST(TutorCli, BadInputExitsTwoNamingItAndWritesNothing) {
   const test::CommandResult bad_set = test::run_command(tutor("--pictures " + out.string() + " --params /nonexistent.json"));
   EXPECT_EQ(bad_set.exit_code, 2);
   EXPECT_NE(bad_set.err.find("/nonexistent.json"), std::string::npos) << bad_set.err;
+  const auto words = dir.write("words.txt", "tie\nxqzv\n");
+  const test::CommandResult bad_word = test::run_command(tutor("--export " + out.string() + " --words " + words.string()));
+  EXPECT_EQ(bad_word.exit_code, 2);
+  EXPECT_NE(bad_word.err.find("xqzv"), std::string::npos) << bad_word.err;
+  const test::CommandResult bad_speed = test::run_command(tutor("--export " + out.string() + " --words " + words.string() + " --speed 0.3"));
+  EXPECT_EQ(bad_speed.exit_code, 2);
+  EXPECT_NE(bad_speed.err.find("--speed"), std::string::npos) << bad_speed.err;
+  const test::CommandResult neither = test::run_command(tutor(""));
+  EXPECT_EQ(neither.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
