@@ -27,10 +27,10 @@ The numbers are hand-set phonetic targets, not measurements. Where they come fro
   the front rows); /sh zh/ put the blade further back (tip drawn back, dorsum bunched 0.4)
   with a wider, deeper groove (5 mm) and the sides up only 6 mm, a wider and more posterior
   channel than /s/'s; /ch jh/ are the affricate's closure held: the blade up against the
-  front of the hard palate just behind /t/'s place (tip 18 mm, advance 1.5 mm; body 10 mm up
-  and 4 mm forward), no groove and the sides up 12 mm, so the palatogram closes across its
-  first rows (a wider band, further back, than /t/'s), released into /sh/ by coarticulation
-  (the tutor shows both phases); /l/ raises the tip (16 mm) and lowers the sides 4 mm
+  front of the hard palate just behind /t/'s place (tip 18 mm, advance 1.5 mm; body 8 mm up
+  and 4 mm forward), no groove and the sides up 9 mm, so the palatogram closes behind its
+  alveolar row (the tongue's volume within 6 % of rest: the sides at 12 mm, as /t/'s, cost
+  17 %), released into /sh/ by coarticulation (the tutor shows both phases); /l/ raises the tip (16 mm) and lowers the sides 4 mm
   (lateral airflow); /k g ng/ raise the dorsum 16 mm against the velum and the back of the
   hard palate (row 8 closed all across) and draw it back; /iy/ is front and high (body 8 mm,
   sides 12 mm: lateral contact from row 2 to row 7, the centre open) with the root advanced; /aa ao/ low and back with the
@@ -132,7 +132,7 @@ TARGETS = {
     "tongue_body_height": {"k": 16.0, "g": 16.0, "ng": 16.0, "iy": 8.0, "ih": 6.0, "ey": 4.0,
                            "eh": 3.0, "ah": 1.0, "ae": -1.0, "y": 9.0, "uw": 7.0, "uh": 5.0,
                            "ow": 3.0, "oy": 1.0, "ay": -1.5, "aw": -1.5, "er": 5.0, "r": 3.0,
-                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 10.0, "jh": 10.0, "aa": -4.0,
+                           "w": 8.0, "sh": 8.0, "zh": 8.0, "ch": 8.0, "jh": 8.0, "aa": -4.0,
                            "ao": -1.0, "t": 6.0, "d": 6.0, "n": 6.0},
     # (/aa ao/ less than their backness suggests: the open jaw draws the whole tongue back, and
     # more put the root's sides into the pharynx's lateral walls.)
@@ -151,7 +151,7 @@ TARGETS = {
     # Lateral margins up to the upper molars (the seal of /t d n s z sh/, the sides of /iy/),
     # down for the lateral /l/.
     "tongue_sides_height": {"t": 12.0, "d": 12.0, "n": 12.0, "s": 12.0, "z": 12.0, "sh": 6.0,
-                            "zh": 6.0, "ch": 12.0, "jh": 12.0, "iy": 12.0, "ih": 3.5, "ey": 4.0,
+                            "zh": 6.0, "ch": 9.0, "jh": 9.0, "iy": 12.0, "ih": 3.5, "ey": 4.0,
                             "eh": 2.0, "ae": 1.0, "y": 5.0, "k": 6.0, "g": 6.0, "ng": 6.0,
                             "r": 3.0, "er": 3.0, "th": 2.0, "dh": 2.0, "l": -4.0, "aa": -1.0,
                             "ao": -1.0},
