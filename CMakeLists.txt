@@ -37,7 +37,7 @@ endif()
 # VISEMELAB_PARTS limits the build to some folders (e.g. "common;wordlists;synthesis") while
 # others are being written; the default builds everything. media (FFmpeg decode and encode)
 # comes with any part that reads or writes clips.
-set(VISEMELAB_ALL_PARTS common wordlists synthesis media render tutor stimuli features alignment experiment analysis training app tests)
+set(VISEMELAB_ALL_PARTS common wordlists synthesis media render stimuli features alignment experiment tutor analysis training app tests)
 set(VISEMELAB_PARTS "${VISEMELAB_ALL_PARTS}" CACHE STRING "Folders to build")
 set(vl_parts ${VISEMELAB_PARTS})
 foreach(part render stimuli experiment)

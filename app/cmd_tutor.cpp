@@ -1,7 +1,8 @@
-// visemelab-requires: vl_tutor vl_render vl_wordlists
-// `visemelab tutor`: the speech tutor (seed section 9). --pictures writes every view inside the
-// mouth of chosen phonemes at their targets (vl::tutor::write_pictures); --export writes a lesson
-// clip per word (vl::tutor::write_lesson_clip). Thin glue over vl_tutor.
+// visemelab-requires: vl_tutor vl_tutor_window vl_render vl_wordlists
+// `visemelab tutor`: the speech tutor (seed section 9). Without --pictures or --export, its window
+// (vl::tutor::run_tutor_window); --pictures writes every view inside the mouth of chosen phonemes
+// at their targets (vl::tutor::write_pictures); --export writes a lesson clip per word
+// (vl::tutor::export_lessons). Thin glue over vl_tutor.
 #include <iostream>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/tutor/lesson.hpp"
 #include "visemelab/tutor/pictures.hpp"
+#include "visemelab/tutor/tutor_window.hpp"
 #include "visemelab/wordlists/word_list.hpp"
 
 namespace {
@@ -25,7 +27,46 @@ struct Options {
   std::vector<std::filesystem::path> word_files;
   double speed = 1.0;
   double fps = 30.0;
+  // The window.
+  std::string word, phoneme, viseme, views, window = "1440x820", audio_device, events;
+  std::vector<std::string> compare;
+  bool no_lips = false, play = false, pause_at_peaks = false, no_audio = false;
 };
+
+/// The window (no --pictures, no --export).
+int open_window(const Options& o, const vl::ParameterSet& set, const vl::tutor::SceneOptions& so) {
+  vl::tutor::TutorWindowOptions w;
+  const auto size = vl::cli::parse_frame_size(o.window, "--window");
+  w.width_px = size.width_px;
+  w.height_px = size.height_px;
+  w.view_width_px = so.view_width_px;
+  w.view_height_px = so.view_height_px;
+  w.word = o.word;
+  if (!o.phoneme.empty()) {
+    w.phoneme = vl::phoneme_from_arpabet(o.phoneme);
+    if (!w.phoneme) throw vl::OptionError("--phoneme", "'" + o.phoneme + "' is not an ARPAbet phoneme");
+  }
+  w.viseme = o.viseme;
+  w.compare = o.compare;
+  for (const std::string& name : vl::cli::split_list(o.views)) {
+    vl::tutor::ViewChoice v;
+    v.view = vl::cli::with_flags({{"view", "--views"}}, [&] { return vl::render::inside_view_from_name(name); });
+    v.lips = !o.no_lips;
+    w.views.push_back(v);
+  }
+  w.speed = o.speed;
+  w.play = o.play;
+  w.pause_at_peaks = o.pause_at_peaks;
+  w.audio = !o.no_audio;
+  w.audio_device = o.audio_device;
+  if (!o.events.empty() && o.events != "-") throw vl::OptionError("--events", "the tutor writes its events to stdout: give -");
+  w.events = o.events == "-";
+  vl::cli::validated(w, {{"width_px", "--window"}, {"height_px", "--window"}, {"view_width_px", "--size"},
+                         {"view_height_px", "--size"}, {"speed", "--speed"}, {"word", "--word"}, {"play", "--play"},
+                         {"compare", "--compare"}, {"viseme", "--viseme"}});
+  return vl::cli::with_flags({{"compare", "--compare"}, {"viseme", "--viseme"}},
+                             [&] { return vl::tutor::run_tutor_window(set, w); });
+}
 
 /// --export: a lesson clip per word, and lessons.csv listing them (written last; vl::tutor::export_lessons).
 int export_lessons(const Options& o, const vl::tutor::InternalVisemes& visemes, const vl::ParameterSet& set,
@@ -60,20 +101,35 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--speed", o->speed, "--export: playback speed 1, 0.5, 0.25 or 0.125 (slowed clips are silent)")
       ->capture_default_str();
   cmd.add_option("--fps", o->fps, "--export: frames per second of the clips")->capture_default_str();
-  cmd.add_option("--phoneme", o->phonemes, "ARPAbet phoneme to picture (repeatable)");
+  cmd.add_option("--word", o->word, "The window: show this lexicon word (play it with Space or --play)");
+  cmd.add_option("--phoneme", o->phonemes,
+                 "ARPAbet phoneme: --pictures: one to picture (repeatable); the window: show it at its targets");
+  cmd.add_option("--viseme", o->viseme, "The window: show this internal viseme (data/tutor/internal_visemes.json)");
+  cmd.add_option("--compare", o->compare, "The window: two internal visemes side by side (give it twice)");
+  cmd.add_option("--views", o->views, "The window: the views to show, e.g. top,side-cut (front, side, side-cut, top)");
+  cmd.add_flag("--no-lips", o->no_lips, "The window, with --views: leave the lips out");
+  cmd.add_flag("--play", o->play, "The window: start playing --word at once");
+  cmd.add_flag("--pause-at-peaks", o->pause_at_peaks, "The window: stop at each segment's peak while playing");
+  cmd.add_option("--audio-device", o->audio_device, "The window: PortAudio output device (default: the system's)");
+  cmd.add_flag("--no-audio", o->no_audio, "The window: no sound");
+  cmd.add_option("--window", o->window, "The window's size WIDTHxHEIGHT")->capture_default_str();
+  cmd.add_option("--events", o->events, "The window: - writes what it shows as JSON lines on stdout (for tests)");
   cmd.add_option("--size", o->size, "Each view's size WIDTHxHEIGHT")->capture_default_str();
   cmd.footer(
       "Views (skin and eyes removed; tongue-palate contact in yellow): front and side (teeth, gums and palate\n"
       "half transparent), side-cut (the mid-sagittal section), top (down through the palate, with the EPG\n"
       "electrodes, filled where touched). The lips are drawn for the rounded sounds (data/tutor/internal_visemes.json).\n\n"
       "Examples:\n"
+      "  visemelab tutor --word sash                       # the window\n"
+      "  visemelab tutor --compare 'alveolar fricative' --compare 'postalveolar fricative'\n"
       "  visemelab tutor --pictures out/tutor\n"
       "  visemelab tutor --export out/lessons --words wordlists/practice_words.txt --speed 0.25\n"
       "  visemelab tutor --pictures out/s --phoneme s --phoneme sh --size 640x480");
   return [o] {
-    if (o->pictures.empty() && o->export_dir.empty())
-      throw vl::OptionError("--pictures", "say what to make: --pictures DIR or --export DIR --words F");
     const vl::tutor::InternalVisemes visemes = vl::tutor::InternalVisemes::load(vl::tutor::InternalVisemes::bundled_path());
+    const bool window = o->pictures.empty() && o->export_dir.empty();
+    if (window && o->phonemes.size() > 1) throw vl::OptionError("--phoneme", "the window shows one phoneme at a time");
+    if (window && !o->phonemes.empty()) o->phoneme = o->phonemes.front();
     std::vector<vl::Phoneme> phonemes;
     for (const std::string& name : o->phonemes) {
       const auto p = vl::phoneme_from_arpabet(name);
@@ -88,6 +144,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.view_height_px = size.height_px;
     vl::cli::validated(so, {{"view_width_px", "--size"}, {"view_height_px", "--size"}});
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
+    if (window) return open_window(*o, set, so);
     if (!o->export_dir.empty()) return export_lessons(*o, visemes, set, so);
     vl::render::OffscreenContext gl;
     vl::tutor::Scene scene(set, so);

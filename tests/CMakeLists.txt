@@ -84,6 +84,12 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
+if(TARGET vl_tutor_window)
+  # The tutor's window under Xvfb, keys by xdotool, screenshots judged (tutor_window_test.cpp).
+  vl_add_test(NAME tutor_window_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
+    SOURCES src/tutor_window_test.cpp LIBS vl_render vl_test_support)
+  list(APPEND VL_CLI_TESTS tutor_window_test)
+endif()
 if(TARGET vl_tutor)
   # `visemelab tutor --pictures`: the views inside the mouth as files (tutor_cli_test.cpp).
   vl_add_test(NAME tutor_cli_test TIMEOUT 600 SOURCES src/tutor_cli_test.cpp LIBS vl_render vl_media vl_test_support)

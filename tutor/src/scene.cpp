@@ -11,6 +11,7 @@
 #include "visemelab/epg/layout.hpp"
 #include "visemelab/epg/synthetic_epg.hpp"
 #include "visemelab/head/head.hpp"
+#include "visemelab/head/proximity.hpp"
 #include "visemelab/render/frame_target.hpp"
 #include "visemelab/render/head_renderer.hpp"
 #include "visemelab/render/inside_view.hpp"
@@ -35,6 +36,7 @@ struct Scene::Impl {
   head::HeadMesh mesh;
   render::HeadRenderer renderer;
   render::FrameTarget target;
+  epg::ElectrodeLayout layout;
   std::vector<glm::vec3> electrodes_mm;
   std::map<std::pair<int, bool>, render::InsideDrawing> drawings;
 
@@ -45,7 +47,8 @@ struct Scene::Impl {
         mesh(head.neutral()),
         renderer(mesh),
         target(o.view_width_px, o.view_height_px, o.msaa_samples),
-        electrodes_mm(epg::electrode_positions_mm(head, epg::ElectrodeLayout::load(epg::ElectrodeLayout::bundled_path(o.epg_layout)))) {
+        layout(epg::ElectrodeLayout::load(epg::ElectrodeLayout::bundled_path(o.epg_layout))),
+        electrodes_mm(epg::electrode_positions_mm(head, layout)) {
     renderer.set_mouth_centre(head.mouth_centre_mm());
   }
 
@@ -89,6 +92,20 @@ const SceneOptions& Scene::options() const { return impl_->options; }
 render::Image Scene::draw(std::span<const double> values, const ViewChoice& view) {
   impl_->pose(values);
   return impl_->draw_posed(view);
+}
+
+std::vector<std::pair<int, int>> Scene::electrode_grid() const {
+  std::vector<std::pair<int, int>> out;
+  for (const epg::Electrode& e : impl_->layout.electrodes) out.emplace_back(e.id.row, e.id.column);
+  return out;
+}
+
+std::vector<bool> Scene::contacts(std::span<const double> values) {
+  impl_->pose(values);
+  const head::ProximitySensors sensors(impl_->electrodes_mm, head::ProximityOptions{});
+  std::vector<bool> touched;
+  sensors.sense(impl_->mesh.positions_mm, impl_->head.tongue_triangle_indices(), touched);
+  return touched;
 }
 
 render::Image Scene::draw_side_by_side(std::span<const double> values, const std::vector<ViewChoice>& views) {

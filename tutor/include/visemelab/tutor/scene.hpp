@@ -14,6 +14,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "visemelab/render/image.hpp"
@@ -59,6 +60,11 @@ class Scene {
   render::Image draw(std::span<const double> values, const ViewChoice& view);
   /// The views left to right, 8 px apart, on a dark grey.
   render::Image draw_side_by_side(std::span<const double> values, const std::vector<ViewChoice>& views);
+  /// Where each electrode of the layout sits on the palatogram grid, (row, column) from 1, in
+  /// layout order; and which of them the tongue touches at `values` (synthetic EPG's test: the
+  /// tongue's surface within 0.5 mm), for the tutor's EPG panel.
+  std::vector<std::pair<int, int>> electrode_grid() const;
+  std::vector<bool> contacts(std::span<const double> values);
   /// The views in rows of `columns`, left to right and top to bottom, 8 px apart.
   render::Image draw_tiled(std::span<const double> values, const std::vector<ViewChoice>& views, int columns);
 

@@ -1,0 +1,678 @@
+// vl::tutor::run_tutor_window (tutor_window.hpp): GLFW (render::WindowContext) + Dear ImGui
+// (its GLFW and OpenGL 3 backends, as the session runner uses them), the pictures drawn by
+// tutor::Scene into its frame target in the window's context and shown as one texture.
+#include "visemelab/tutor/tutor_window.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <unistd.h>
+
+#include "caption.hpp"
+#include "visemelab/common/error.hpp"
+#include "visemelab/common/paths.hpp"
+#include "visemelab/media/decoded_clip.hpp"
+#include "visemelab/render/gl_context.hpp"
+#include "visemelab/runner/audio_output.hpp"
+#include "visemelab/runner/event_log.hpp"
+#include "visemelab/tutor/lesson.hpp"
+#include "visemelab/tutor/playback.hpp"
+#include "visemelab/wordlists/lexicon.hpp"
+
+namespace vl::tutor {
+
+namespace {
+
+constexpr const char* kSystemFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr std::array<double, 4> kSpeeds = {1.0, 0.5, 0.25, 0.125};
+constexpr std::array<TutorView, 4> kAllViews = {TutorView::Front, TutorView::Side, TutorView::SideCut, TutorView::Top};
+constexpr int kPanel_px = 420;  ///< the controls' column on the left
+
+enum class Mode { Word, Sound, Compare };
+
+std::string font_path() {
+  const std::filesystem::path bundled = data_path("fonts/DejaVuSans.ttf");
+  return std::filesystem::exists(bundled) ? bundled.string() : std::string(kSystemFont);
+}
+
+/// Every phoneme but silence, in the enum's order, for the sound picker.
+std::vector<Phoneme> all_phonemes() {
+  std::vector<Phoneme> out;
+  for (std::size_t k = 0; k < kPhonemeCount; ++k)
+    if (static_cast<Phoneme>(k) != Phoneme::SIL) out.push_back(static_cast<Phoneme>(k));
+  return out;
+}
+
+std::string speed_name(double speed) { return speed == 1.0 ? "1" : "1/" + std::to_string(static_cast<int>(std::lround(1 / speed))); }
+
+/// Pictures next to each other, 8 px apart, on dark grey (all the same height).
+render::Image beside(const std::vector<render::Image>& images) {
+  int w = -8;
+  for (const render::Image& i : images) w += i.width_px + 8;
+  render::Image out(std::max(w, 1), images.empty() ? 1 : images.front().height_px);
+  std::fill(out.rgb.begin(), out.rgb.end(), std::uint8_t{40});
+  int x0 = 0;
+  for (const render::Image& i : images) {
+    for (int y = 0; y < i.height_px && y < out.height_px; ++y) std::copy_n(i.pixel(0, y), 3 * i.width_px, out.pixel(x0, y));
+    x0 += i.width_px + 8;
+  }
+  return out;
+}
+
+/// The window's whole state and its loop.
+class TutorApp {
+ public:
+  TutorApp(const ParameterSet& set, const TutorWindowOptions& o)
+      : options_(o),
+        set_(set),
+        visemes_(InternalVisemes::load(InternalVisemes::bundled_path())),
+        phonemes_(all_phonemes()),
+        events_(runner::EventLog::for_sink(o.events ? "-" : "")) {
+    speed_ = o.speed;
+    pause_at_peaks_ = o.pause_at_peaks;
+    // Everything named on the command line is checked before the window opens.
+    if (!o.word.empty()) {
+      mode_ = Mode::Word;
+      load_word(o.word);
+    } else if (o.phoneme) {
+      mode_ = Mode::Sound;
+      phoneme_index_ = index_of_phoneme(*o.phoneme);
+    } else if (!o.viseme.empty()) {
+      mode_ = Mode::Sound;
+      phoneme_index_ = index_of_phoneme(viseme_named(o.viseme, "viseme").representative);
+    } else if (!o.compare.empty()) {
+      if (o.compare.size() != 2) throw OptionError("compare", "names two internal visemes, got " + std::to_string(o.compare.size()));
+      mode_ = Mode::Compare;
+      compare_a_ = viseme_index(o.compare[0]);
+      compare_b_ = viseme_index(o.compare[1]);
+      compare_view_ = visemes_.visemes()[static_cast<std::size_t>(compare_a_)].views.front().view;
+    } else {
+      mode_ = Mode::Sound;
+      phoneme_index_ = index_of_phoneme(visemes_.visemes().front().representative);
+    }
+    if (!o.views.empty()) {
+      custom_views_ = true;
+      lips_ = o.views.front().lips;
+      for (const ViewChoice& v : o.views) view_on_[static_cast<std::size_t>(v.view)] = true;
+    }
+    word_text_.fill('\0');
+    std::copy_n(o.word.begin(), std::min<std::size_t>(o.word.size(), word_text_.size() - 1), word_text_.begin());
+  }
+
+  int run() {
+    render::WindowContext window(options_.width_px, options_.height_px, "visemelab tutor");
+    SceneOptions so;
+    so.view_width_px = options_.view_width_px;
+    so.view_height_px = options_.view_height_px;
+    scene_ = std::make_unique<Scene>(set_, so);
+    grid_ = scene_->electrode_grid();
+    if (options_.audio) audio_ = runner::AudioOutput::open(options_.audio_device);
+    setup_imgui(window.window());
+    glGenTextures(1, &texture_);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    int fb_w = 0, fb_h = 0;
+    window.framebuffer_size(fb_w, fb_h);
+    events_->print_only("tutor_ready", {{"window", {fb_w, fb_h}}, {"mode", mode_name()}});
+    if (options_.play && lesson_) start_playing();
+    while (!window.should_close() && !quit_) {
+      wait_for_events();
+      advance_playback();
+      keys();
+      // A frame that could not be on the screen before the lesson's end is not drawn: the end
+      // then comes on time (the picture takes longer than a frame on a software renderer).
+      if (dirty_ && ends_before_drawn()) dirty_ = false;
+      const bool redrawn = dirty_;
+      if (dirty_) {
+        const TimePoint t0 = monotonic_now();
+        redraw();
+        const double took_s = seconds_between(t0, monotonic_now());
+        redraw_s_ = std::max(redraw_s_, took_s);
+        draw_estimate_s_ = 0.7 * draw_estimate_s_ + 0.3 * took_s;
+      }
+      window.bind_default_framebuffer();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      controls(fb_h);
+      picture_window(fb_w, fb_h);
+      ImGui::Render();
+      window.framebuffer_size(fb_w, fb_h);
+      glViewport(0, 0, fb_w, fb_h);
+      glClearColor(0.16f, 0.16f, 0.17f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      window.swap_buffers();
+      if (redrawn) after_present();
+    }
+    if (audio_) audio_->stop();
+    glDeleteTextures(1, &texture_);
+    current_ = nullptr;
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    scene_.reset();
+    return 0;
+  }
+
+ private:
+  // --- what is shown -------------------------------------------------------------------------
+
+  int index_of_phoneme(Phoneme p) const {
+    const auto it = std::find(phonemes_.begin(), phonemes_.end(), p);
+    return it == phonemes_.end() ? 0 : static_cast<int>(it - phonemes_.begin());
+  }
+  const InternalViseme& viseme_named(const std::string& name, const std::string& field) const {
+    const InternalViseme* v = visemes_.named(name);
+    if (!v) {
+      std::string known;
+      for (const InternalViseme& x : visemes_.visemes()) known += (known.empty() ? "" : ", ") + x.name;
+      throw OptionError(field, "'" + name + "' is not an internal viseme (" + known + ")");
+    }
+    return *v;
+  }
+  int viseme_index(const std::string& name) const {
+    const InternalViseme& v = viseme_named(name, "compare");
+    return static_cast<int>(&v - visemes_.visemes().data());
+  }
+  std::string mode_name() const { return mode_ == Mode::Word ? "word" : mode_ == Mode::Sound ? "sound" : "compare"; }
+
+  void load_word(const std::string& word) {
+    LessonOptions lo;
+    lo.speed = speed_;
+    lesson_.emplace(Lesson::of_word(word, set_, visemes_, lo));
+    playback_.emplace(lesson_->frames(), lo.fps, lesson_->peak_frames());
+    playback_->set_pause_at_peaks(pause_at_peaks_);
+    audio_pcm_.clear();
+    dirty_ = true;
+  }
+
+  /// The sound shown in Sound mode: the phoneme, or its viseme's phase.
+  Phoneme sound() const {
+    const Phoneme p = phonemes_[static_cast<std::size_t>(phoneme_index_)];
+    const InternalViseme* v = visemes_.of(p);
+    if (v && phase_ >= 0 && phase_ < static_cast<int>(v->phases.size())) return v->phases[static_cast<std::size_t>(phase_)].phoneme;
+    return p;
+  }
+
+  std::vector<ViewChoice> chosen_views(const std::vector<ViewChoice>& natural) const {
+    if (!custom_views_) return natural;
+    std::vector<ViewChoice> out;
+    for (const TutorView v : kAllViews)
+      if (view_on_[static_cast<std::size_t>(v)]) out.push_back({v, lips_});
+    return out.empty() ? natural : out;
+  }
+
+  /// The values and views of what is shown now, and the label of the segment or sound.
+  void redraw() {
+    dirty_ = false;
+    std::vector<render::Image> pictures;
+    info_viseme_ = nullptr;
+    info_label_.clear();
+    if (mode_ == Mode::Compare) {
+      const InternalViseme& a = visemes_.visemes()[static_cast<std::size_t>(compare_a_)];
+      const InternalViseme& b = visemes_.visemes()[static_cast<std::size_t>(compare_b_)];
+      for (const InternalViseme* v : {&a, &b}) {
+        render::Image img = scene_->draw(set_.targets(v->representative), {compare_view_, v->lips || lips_});
+        draw_label(img, "/" + std::string(arpabet(v->representative)) + "/ " + v->name, 6, img.height_px - 34, 18.0);
+        pictures.push_back(std::move(img));
+      }
+      shown_views_ = {{compare_view_, a.lips || b.lips}};
+      info_label_ = a.name + " against " + b.name;
+      contacts_.clear();
+    } else {
+      std::vector<double> values;
+      std::vector<ViewChoice> natural;
+      if (mode_ == Mode::Word && lesson_) {
+        shown_frame_ = playback_->current();
+        values.assign(lesson_->values(shown_frame_).begin(), lesson_->values(shown_frame_).end());
+        natural = lesson_->views();
+        info_viseme_ = lesson_->viseme_at(shown_frame_);
+        const Phoneme p = lesson_->segments()[lesson_->segment_at(shown_frame_)].phoneme;
+        info_label_ = lesson_->word() + ": /" + std::string(arpabet(p)) + "/";
+      } else {
+        const Phoneme p = sound();
+        values = set_.targets(p);
+        info_viseme_ = visemes_.of(phonemes_[static_cast<std::size_t>(phoneme_index_)]);
+        natural = views_for(info_viseme_);
+        info_label_ = "/" + std::string(arpabet(p)) + "/ at its targets";
+      }
+      shown_views_ = chosen_views(natural);
+      // Two views a row: the window's picture area fits two 480 px views.
+      pictures.push_back(scene_->draw_tiled(values, shown_views_, 2));
+      contacts_ = scene_->contacts(values);
+    }
+    picture_ = beside(pictures);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, picture_.width_px, picture_.height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 picture_.rgb.data());
+  }
+
+  /// Events for the picture just presented.
+  void after_present() {
+    const TimePoint now = monotonic_now();
+    nlohmann::json views = nlohmann::json::array();
+    for (const ViewChoice& v : shown_views_) views.push_back(view_name(v.view));
+    nlohmann::json shown = {{"mode", mode_name()}, {"label", info_label_}, {"views", views},
+                            {"picture_px", {picture_.width_px, picture_.height_px}}};
+    if (mode_ == Mode::Word && lesson_) {
+      shown["frame"] = shown_frame_;
+      shown["frames"] = lesson_->frames();
+      shown["speed"] = speed_;
+    }
+    if (!(playing_run_ && playback_->playing())) events_->print_only("shown", shown, now);
+    if (playing_run_ && !first_shown_) {
+      // The schedule's start, the first frame already on the screen.
+      first_shown_ = playback_->origin();
+      events_->print_only("playback_start", {{"word", lesson_->word()}, {"speed", speed_}, {"frames", lesson_->frames()},
+                                             {"fps", lesson_->options().fps}, {"audio", audio_playing_},
+                                             {"first_frame_shown_early_s", seconds_between(now, *first_shown_)}},
+                          *first_shown_);
+    }
+    if (playing_run_) ++frames_shown_;
+  }
+
+  // --- playback ------------------------------------------------------------------------------
+
+  void start_playing() {
+    if (!lesson_) return;
+    const TimePoint now = monotonic_now();
+    // The schedule starts a little ahead, so that the first frame is on the screen (and the
+    // audio stream armed) when it does: every frame is then late only by its drawing time.
+    const TimePoint start = after_seconds(now, 0.15);
+    if (audio_ && speed_ == 1.0 && (playback_->finished() || playback_->current() == 0)) {
+      if (audio_pcm_.empty()) {
+        // The speech resampled to the device's format by FFmpeg (as the runner's feedback audio).
+        const std::filesystem::path wav =
+            std::filesystem::temp_directory_path() / ("visemelab-tutor-" + std::to_string(::getpid()) + ".wav");
+        write_wav(wav, lesson_->speech());
+        audio_pcm_ = media::decode_audio(wav, audio_->format());
+        std::filesystem::remove(wav);
+      }
+      audio_->play_at(audio_pcm_, start);
+      audio_playing_ = true;
+    }
+    playback_->set_pause_at_peaks(pause_at_peaks_);
+    playback_->play(start);
+    playing_run_ = true;
+    redraw_s_ = 0;
+    first_shown_.reset();
+    frames_shown_ = 0;
+    dirty_ = true;
+  }
+
+  void stop_audio() {
+    if (audio_ && audio_playing_) audio_->stop();
+    audio_playing_ = false;
+  }
+
+  void toggle_play() {
+    if (!lesson_) return;
+    if (playback_->playing()) {
+      playback_->pause();
+      stop_audio();
+      playing_run_ = false;
+      dirty_ = true;
+    } else {
+      start_playing();
+    }
+  }
+
+  void advance_playback() {
+    if (!lesson_ || !playback_->playing()) return;
+    const std::size_t before = shown_frame_;
+    const std::size_t k = playback_->frame_at(monotonic_now());
+    if (k != before) dirty_ = true;
+    if (playback_->stopped_at_peak() < playback_->frames()) {
+      stop_audio();
+      const std::size_t seg = lesson_->segment_at(k);
+      events_->print_only("peak", {{"frame", k}, {"segment", seg}, {"phoneme", arpabet(lesson_->segments()[seg].phoneme)}});
+      playing_run_ = false;
+      dirty_ = true;
+    }
+    if (playback_->finished()) {
+      const TimePoint now = monotonic_now();
+      const double expected_s = static_cast<double>(lesson_->frames()) / lesson_->options().fps;
+      events_->print_only("playback_end", {{"word", lesson_->word()}, {"speed", speed_}, {"frames", lesson_->frames()},
+                                           {"frames_shown", frames_shown_}, {"expected_s", expected_s},
+                                           {"word_duration_s", lesson_->segments().back().end_s},
+                                           {"slowest_picture_s", redraw_s_},
+                                           {"duration_s", first_shown_ ? seconds_between(*first_shown_, now) : 0.0}}, now);
+      if (audio_playing_) audio_->wait_until_done(2.0);
+      audio_playing_ = false;
+      playing_run_ = false;
+      dirty_ = true;
+    }
+  }
+
+  bool ends_before_drawn() const {
+    if (!lesson_ || !playback_->playing()) return false;
+    const TimePoint end = after_seconds(playback_->origin(), static_cast<double>(lesson_->frames()) / lesson_->options().fps);
+    return seconds_between(monotonic_now(), end) < draw_estimate_s_;
+  }
+
+  /// Sleeps until input, or while playing until the next frame is due.
+  void wait_for_events() {
+    if (lesson_ && playback_->playing()) {
+      const double next_s = static_cast<double>(playback_->current() + 1) / lesson_->options().fps;
+      const double wait_s = seconds_between(monotonic_now(), after_seconds(playback_->origin(), next_s));
+      if (wait_s > 0) glfwWaitEventsTimeout(std::min(wait_s, 0.1));
+      else glfwPollEvents();
+    } else {
+      glfwWaitEventsTimeout(0.05);
+    }
+  }
+
+  void set_speed(double speed) {
+    if (speed == speed_) return;
+    speed_ = speed;
+    stop_audio();
+    playing_run_ = false;
+    if (lesson_) load_word(lesson_->word());
+  }
+
+  /// The shortcut keys pressed since the last frame, from GLFW's key callback: ImGui 1.86 sees
+  /// only whether a key is down at each frame, so a press and release between two frames (a
+  /// quick typist, xdotool) would be lost.
+  static void on_key(GLFWwindow*, int key, int, int action, int) {
+    if (current_ && (action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))))
+      current_->pressed_.push_back(key);
+  }
+
+  void keys() {
+    std::vector<int> pressed;
+    pressed.swap(pressed_);
+    // Typing in the word field is not a shortcut.
+    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput) return;
+    const std::array<int, 4> speed_keys = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_4, GLFW_KEY_8};
+    for (const int key : pressed) {
+      if (key == GLFW_KEY_ESCAPE) quit_ = true;
+      if (mode_ != Mode::Word || !lesson_) continue;
+      if (key == GLFW_KEY_SPACE) toggle_play();
+      if (key == GLFW_KEY_RIGHT) step(1);
+      if (key == GLFW_KEY_LEFT) step(-1);
+      if (key == GLFW_KEY_P) {
+        pause_at_peaks_ = !pause_at_peaks_;
+        playback_->set_pause_at_peaks(pause_at_peaks_);
+      }
+      for (std::size_t i = 0; i < kSpeeds.size(); ++i)
+        if (key == speed_keys[i]) set_speed(kSpeeds[i]);
+    }
+  }
+
+  void step(int frames) {
+    stop_audio();
+    playing_run_ = false;
+    playback_->step(frames);
+    dirty_ = true;
+  }
+
+  // --- the window's parts ---------------------------------------------------------------------
+
+  void setup_imgui(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.LogFilename = nullptr;
+    const std::string font = font_path();
+    if (!std::filesystem::exists(font)) throw std::runtime_error("font missing: " + font + " (Debian package fonts-dejavu-core)");
+    io.Fonts->AddFontFromFileTTF(font.c_str(), 17.0f);
+    ImGui::StyleColorsDark();
+    // Ours first: ImGui's backend chains to the callbacks installed before it.
+    current_ = this;
+    glfwSetKeyCallback(window, &TutorApp::on_key);
+    ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+
+  void controls(int fb_h) {
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({static_cast<float>(kPanel_px), static_cast<float>(fb_h)});
+    ImGui::Begin("tutor", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    int mode = static_cast<int>(mode_);
+    ImGui::TextUnformatted("Show");
+    bool changed = ImGui::RadioButton("word", &mode, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("sound", &mode, 1);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("compare", &mode, 2);
+    if (changed) {
+      mode_ = static_cast<Mode>(mode);
+      dirty_ = true;
+    }
+    ImGui::Separator();
+    if (mode_ == Mode::Word) word_controls();
+    if (mode_ == Mode::Sound) sound_controls();
+    if (mode_ == Mode::Compare) compare_controls();
+    ImGui::Separator();
+    if (mode_ != Mode::Compare) view_controls();
+    ImGui::Separator();
+    info_panel();
+    if (mode_ != Mode::Compare) epg_panel();
+    ImGui::End();
+  }
+
+  void word_controls() {
+    ImGui::SetNextItemWidth(200);
+    const bool enter = ImGui::InputText("word", word_text_.data(), word_text_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ImGui::Button("load") || enter) {
+      try {
+        load_word(word_text_.data());
+        word_error_.clear();
+        events_->print_only("word_loaded", {{"word", lesson_->word()}, {"frames", lesson_->frames()}});
+      } catch (const InputError& e) {
+        word_error_ = e.what();
+        events_->print_only("word_refused", {{"entry", std::string(word_text_.data())}, {"message", word_error_}});
+      }
+    }
+    if (!word_error_.empty()) ImGui::TextColored({1.0f, 0.55f, 0.4f, 1.0f}, "%s", word_error_.c_str());
+    if (!lesson_) return;
+    if (ImGui::Button(playback_->playing() ? "pause (space)" : "play (space)")) toggle_play();
+    ImGui::SameLine();
+    if (ImGui::Button("<")) step(-1);
+    ImGui::SameLine();
+    if (ImGui::Button(">")) step(1);
+    ImGui::SameLine();
+    ImGui::Text("frame %zu / %zu", playback_->current() + 1, playback_->frames());
+    ImGui::TextUnformatted("speed");
+    for (const double s : kSpeeds) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton(speed_name(s).c_str(), speed_ == s)) set_speed(s);
+    }
+    if (speed_ != 1.0) ImGui::TextDisabled("slowed: silent (no time-stretching)");
+    if (ImGui::Checkbox("pause at each peak (P)", &pause_at_peaks_)) playback_->set_pause_at_peaks(pause_at_peaks_);
+  }
+
+  void sound_controls() {
+    ImGui::SetNextItemWidth(70);
+    const std::string current(arpabet(phonemes_[static_cast<std::size_t>(phoneme_index_)]));
+    if (ImGui::BeginCombo("sound", current.c_str())) {
+      for (std::size_t i = 0; i < phonemes_.size(); ++i) {
+        const std::string name(arpabet(phonemes_[i]));
+        if (ImGui::Selectable(name.c_str(), static_cast<int>(i) == phoneme_index_)) {
+          phoneme_index_ = static_cast<int>(i);
+          phase_ = -1;
+          dirty_ = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(170);
+    if (ImGui::BeginCombo("viseme", "internal visemes")) {
+      for (const InternalViseme& v : visemes_.visemes())
+        if (ImGui::Selectable(v.name.c_str())) {
+          phoneme_index_ = index_of_phoneme(v.representative);
+          phase_ = -1;
+          dirty_ = true;
+        }
+      ImGui::EndCombo();
+    }
+    const InternalViseme* v = visemes_.of(phonemes_[static_cast<std::size_t>(phoneme_index_)]);
+    if (v && !v->phases.empty()) {
+      ImGui::TextUnformatted("phase");
+      for (std::size_t i = 0; i < v->phases.size(); ++i) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(v->phases[i].name.c_str(), phase_ == static_cast<int>(i) || (phase_ < 0 && i == 0))) {
+          phase_ = static_cast<int>(i);
+          dirty_ = true;
+        }
+      }
+    }
+  }
+
+  void compare_controls() {
+    auto pick = [&](const char* label, int& index) {
+      ImGui::SetNextItemWidth(260);
+      if (ImGui::BeginCombo(label, visemes_.visemes()[static_cast<std::size_t>(index)].name.c_str())) {
+        for (std::size_t i = 0; i < visemes_.visemes().size(); ++i)
+          if (ImGui::Selectable(visemes_.visemes()[i].name.c_str(), static_cast<int>(i) == index)) {
+            index = static_cast<int>(i);
+            dirty_ = true;
+          }
+        ImGui::EndCombo();
+      }
+    };
+    pick("A", compare_a_);
+    pick("B", compare_b_);
+    ImGui::TextUnformatted("in the view");
+    for (const TutorView v : kAllViews) {
+      ImGui::SameLine();
+      if (ImGui::RadioButton(view_name(v).c_str(), compare_view_ == v)) {
+        compare_view_ = v;
+        dirty_ = true;
+      }
+    }
+  }
+
+  void view_controls() {
+    if (ImGui::Checkbox("choose the views", &custom_views_)) dirty_ = true;
+    if (!custom_views_) return;
+    for (const TutorView v : kAllViews) {
+      bool on = view_on_[static_cast<std::size_t>(v)];
+      if (ImGui::Checkbox(view_name(v).c_str(), &on)) {
+        view_on_[static_cast<std::size_t>(v)] = on;
+        dirty_ = true;
+      }
+      ImGui::SameLine();
+    }
+    if (ImGui::Checkbox("lips", &lips_)) dirty_ = true;
+  }
+
+  void info_panel() {
+    ImGui::TextUnformatted(info_label_.c_str());
+    if (!info_viseme_) return;
+    ImGui::Text("%s", info_viseme_->name.c_str());
+    ImGui::TextColored({0.7f, 0.9f, 1.0f, 1.0f}, "for the child");
+    ImGui::TextWrapped("%s", info_viseme_->child.c_str());
+    ImGui::TextColored({0.7f, 0.9f, 1.0f, 1.0f}, "for the therapist");
+    ImGui::TextWrapped("%s", info_viseme_->therapist.c_str());
+  }
+
+  /// The palatogram: the layout's grid, front row at the top, talker's left on the left; a
+  /// touched electrode filled.
+  void epg_panel() {
+    ImGui::Separator();
+    ImGui::TextUnformatted("EPG (touched: filled)");
+    int rows = 1, cols = 1;
+    for (const auto& [r, c] : grid_) rows = std::max(rows, r), cols = std::max(cols, c);
+    const float cell = 22.0f;
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    for (std::size_t i = 0; i < grid_.size(); ++i) {
+      const ImVec2 centre{o.x + (static_cast<float>(grid_[i].second) - 0.5f) * cell, o.y + (static_cast<float>(grid_[i].first) - 0.5f) * cell};
+      const bool on = i < contacts_.size() && contacts_[i];
+      if (on) draw->AddCircleFilled(centre, 0.36f * cell, IM_COL32(250, 210, 0, 255));
+      else draw->AddCircle(centre, 0.36f * cell, IM_COL32(200, 200, 200, 255), 0, 1.5f);
+    }
+    ImGui::Dummy({cell * static_cast<float>(cols), cell * static_cast<float>(rows)});
+  }
+
+  void picture_window(int fb_w, int fb_h) {
+    ImGui::SetNextWindowPos({static_cast<float>(kPanel_px), 0});
+    ImGui::SetNextWindowSize({static_cast<float>(fb_w - kPanel_px), static_cast<float>(fb_h)});
+    ImGui::Begin("views", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                     ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture_)),
+                 {static_cast<float>(picture_.width_px), static_cast<float>(picture_.height_px)});
+    ImGui::End();
+  }
+
+  static inline TutorApp* current_ = nullptr;  ///< the one window's app, for GLFW's callback
+  std::vector<int> pressed_;
+  TutorWindowOptions options_;
+  const ParameterSet& set_;
+  InternalVisemes visemes_;
+  std::vector<Phoneme> phonemes_;
+  std::unique_ptr<runner::EventLog> events_;
+  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<runner::AudioOutput> audio_;
+  std::vector<float> audio_pcm_;
+  bool audio_playing_ = false;
+  std::vector<std::pair<int, int>> grid_;
+  std::vector<bool> contacts_;
+
+  Mode mode_ = Mode::Sound;
+  std::array<char, 64> word_text_{};
+  std::string word_error_;
+  std::optional<Lesson> lesson_;
+  std::optional<Playback> playback_;
+  double speed_ = 1.0;
+  bool pause_at_peaks_ = false;
+  int phoneme_index_ = 0, phase_ = -1;
+  int compare_a_ = 1, compare_b_ = 2;
+  TutorView compare_view_ = TutorView::SideCut;
+  bool custom_views_ = false, lips_ = true;
+  std::array<bool, 4> view_on_{};
+
+  bool dirty_ = true, quit_ = false, playing_run_ = false;
+  double redraw_s_ = 0;  ///< the slowest picture drawn in this playback (reported at its end)
+  double draw_estimate_s_ = 0.03;  ///< how long a picture takes (moving average)
+  std::size_t shown_frame_ = 0, frames_shown_ = 0;
+  std::optional<TimePoint> first_shown_;
+  std::vector<ViewChoice> shown_views_;
+  const InternalViseme* info_viseme_ = nullptr;
+  std::string info_label_;
+  render::Image picture_;
+  GLuint texture_ = 0;
+};
+
+}  // namespace
+
+void TutorWindowOptions::validate() const {
+  if (width_px < 800 || height_px < 500) throw OptionError("width_px", "the window must be at least 800x500");
+  SceneOptions so;
+  so.view_width_px = view_width_px;
+  so.view_height_px = view_height_px;
+  so.validate();
+  LessonOptions lo;
+  lo.speed = speed;
+  lo.validate();
+  const int given = !word.empty() + (phoneme ? 1 : 0) + !viseme.empty() + !compare.empty();
+  if (given > 1) throw OptionError("word", "show one thing at a time: a word, a phoneme, a viseme or a comparison");
+  if (play && word.empty()) throw OptionError("play", "plays a word: name one");
+}
+
+int run_tutor_window(const ParameterSet& set, const TutorWindowOptions& options) {
+  options.validate();
+  TutorApp app(set, options);
+  return app.run();
+}
+
+}  // namespace vl::tutor
