@@ -13,7 +13,9 @@ add_library(vl_head
   src/tongue_collision.cpp
   src/proximity.cpp
   src/triangle_set.cpp
-  src/tongue_model.cpp)
+  src/tongue_model.cpp
+  src/landmarks.cpp
+  src/shape.cpp)
 target_include_directories(vl_head PUBLIC include PRIVATE src)
 target_link_libraries(vl_head PUBLIC vl_common vl_synthesis glm::glm PRIVATE OpenMeshCore)
 
@@ -24,7 +26,7 @@ target_link_libraries(vl_head_dump PRIVATE vl_head)
 
 vl_add_test(NAME head_test
   SOURCES src/head_test.cpp
-  LIBS vl_head OpenMeshCore)
+  LIBS vl_head vl_head_testing OpenMeshCore)
 vl_add_test(NAME head_sides_test
   SOURCES src/head_sides_test.cpp
   LIBS vl_head)
@@ -43,7 +45,7 @@ target_sources(vl_head PRIVATE src/liner.cpp src/voxel_screen.cpp)
 # Test and benchmark support for the liner, not part of vl_head: a synthetic roof, a tongue-like
 # point cloud and the brute-force reference (src/testing/roof_testing.hpp).
 if(VISEMELAB_BUILD_TESTS OR VISEMELAB_BUILD_BENCH)
-  add_library(vl_head_testing STATIC src/testing/roof_testing.cpp)
+  add_library(vl_head_testing STATIC src/testing/roof_testing.cpp src/testing/head_checks.cpp)
   target_include_directories(vl_head_testing PUBLIC src/testing PRIVATE src)
   target_link_libraries(vl_head_testing PUBLIC vl_head glm::glm)
 endif()

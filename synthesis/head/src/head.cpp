@@ -8,6 +8,7 @@
 #include <string>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "builder.hpp"
 #include "palate.hpp"
@@ -73,6 +74,12 @@ void Head::Impl::deform_params(const ParamValues& v, HeadMesh& out) const {
   apply_lip_contact(out);
   const Range tongue = part_vertices[static_cast<std::size_t>(Part::Tongue)];
   apply_tongue_collision(std::span<glm::vec3>(out.positions_mm).subspan(tongue.begin, tongue.size()));
+  if (shape) {
+    // Another talker (shape.cpp): the canonical frame carried over vertex by vertex, then the
+    // lips kept from passing through each other on the talker's own lips.
+    for (std::size_t i = 0; i < n; ++i) dst[i] = carried(i, dst[i]);
+    apply_lip_contact(out);
+  }
   compute_normals(out);
 }
 
@@ -138,27 +145,33 @@ void Head::Impl::apply_lip_contact(HeadMesh& out) const {
 
 namespace {
 
-// Landmarks measured on the neutral mesh (rather than copied from the sculpt's constants).
+// Landmarks measured on the canonical neutral mesh (rather than copied from the sculpt's
+// constants): the vertices are kept, so a talker's landmarks are the same vertices on its mesh.
 void measure_landmarks(Head::Impl& im) {
+  const HeadMesh& m = im.neutral;
+  glm::vec3 chin(0, 0, -1e9f), nose(0, 0, -1e9f), brow(0, 0, -1e9f);
+  const Range skin = im.part_vertices[static_cast<std::size_t>(Part::Skin)];
+  for (std::uint32_t i = skin.begin; i < skin.end; ++i) {
+    if (im.info[i].zone != Zone::Skin) continue;
+    const glm::vec3 p = m.positions_mm[i];
+    if (p.z > nose.z) { nose = p; im.nose_vertex = i; }
+    if (std::abs(p.x) > 1.0f) continue;
+    if (p.y < -20.0f && p.y > -70.0f && p.z > -20.0f && (chin.z < -1e8f || p.y < chin.y)) { chin = p; im.chin_vertex = i; }
+    if (p.y > 65.0f && p.y < 90.0f && p.z > brow.z) { brow = p; im.brow_vertex = i; }
+  }
+}
+
+// The landmarks' positions on the head's final neutral mesh (the talker's, for a shaped head).
+void place_landmarks(Head::Impl& im) {
   const HeadMesh& m = im.neutral;
   const SkinLayout& L = im.skin;
   const glm::vec3 up = m.positions_mm[L.ring_vertex(L.contact_ring, L.columns / 4)];
   const glm::vec3 lo = m.positions_mm[L.ring_vertex(L.contact_ring, 3 * L.columns / 4)];
   Anatomy& a = im.anatomy;
   a.mouth_centre_mm = 0.5f * (up + lo);
-  glm::vec3 chin(0, 0, -1e9f), nose(0, 0, -1e9f), brow(0, 0, -1e9f);
-  const Range skin = im.part_vertices[static_cast<std::size_t>(Part::Skin)];
-  for (std::uint32_t i = skin.begin; i < skin.end; ++i) {
-    if (im.info[i].zone != Zone::Skin) continue;
-    const glm::vec3 p = m.positions_mm[i];
-    if (p.z > nose.z) nose = p;
-    if (std::abs(p.x) > 1.0f) continue;
-    if (p.y < -20.0f && p.y > -70.0f && p.z > -20.0f && (chin.z < -1e8f || p.y < chin.y)) chin = p;
-    if (p.y > 65.0f && p.y < 90.0f && p.z > brow.z) brow = p;
-  }
-  a.chin_mm = chin;
-  a.nose_tip_mm = nose;
-  a.brow_mm = brow;
+  a.chin_mm = m.positions_mm[im.chin_vertex];
+  a.nose_tip_mm = m.positions_mm[im.nose_vertex];
+  a.brow_mm = m.positions_mm[im.brow_vertex];
   a.bounds_min_mm = glm::vec3(1e9f);
   a.bounds_max_mm = glm::vec3(-1e9f);
   for (const glm::vec3& p : m.positions_mm) {
@@ -172,6 +185,7 @@ void measure_landmarks(Head::Impl& im) {
 void HeadOptions::validate() const {
   if (!(midline_blend_mm >= 0.0) || !std::isfinite(midline_blend_mm))
     throw OptionError("midline_blend_mm", "must be a number >= 0, got " + std::to_string(midline_blend_mm));
+  if (shape && shape->positions_mm.empty()) throw OptionError("shape", "has no vertex positions");
 }
 
 Head::Head(const ParameterSet& set, const HeadOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -242,6 +256,13 @@ Head::Head(const ParameterSet& set, const HeadOptions& options) : impl_(std::mak
   im.build_lip_contact();
   im.deform_params(im.to_params(im.neutral_values), im.neutral);
   measure_landmarks(im);
+  im.rest = im.base;
+  build_landmarks(im);
+  if (options.shape) {
+    im.build_shape(options.shape);
+    im.deform_params(im.to_params(im.neutral_values), im.neutral);
+  }
+  place_landmarks(im);
 }
 
 Head::~Head() = default;
@@ -249,32 +270,43 @@ Head::Head(Head&&) noexcept = default;
 Head& Head::operator=(Head&&) noexcept = default;
 
 const HeadMesh& Head::neutral() const { return impl_->neutral; }
+const HeadMesh& Head::rest() const { return impl_->rest; }
 
 void Head::deform(std::span<const double> values, HeadMesh& out) const {
   impl_->deform_params(impl_->to_params(values), out);
 }
 
 glm::vec3 Head::mouth_centre_mm() const { return impl_->anatomy.mouth_centre_mm; }
-glm::vec3 Head::eye_centre_mm(bool right) const { return impl_->anatomy.eye_centre_mm[right ? 0 : 1]; }
+glm::vec3 Head::eye_centre_mm(bool right) const {
+  const Range eye = impl_->part_vertices[static_cast<std::size_t>(right ? Part::EyeRight : Part::EyeLeft)];
+  return impl_->carried(eye.begin, impl_->anatomy.eye_centre_mm[right ? 0 : 1]);
+}
 glm::vec3 Head::chin_mm() const { return impl_->anatomy.chin_mm; }
 glm::vec3 Head::nose_tip_mm() const { return impl_->anatomy.nose_tip_mm; }
 glm::vec3 Head::brow_mm() const { return impl_->anatomy.brow_mm; }
 glm::vec3 Head::upper_incisor_edge_mm() const {
   const glm::dvec3 central = upper_tooth_edge_mm(0);  // the left central incisor's edge centre
-  return glm::vec3(0.0f, static_cast<float>(central.y), static_cast<float>(central.z));
+  return impl_->carried(impl_->skull_anchor(), glm::vec3(0.0f, static_cast<float>(central.y), static_cast<float>(central.z)));
 }
 glm::vec3 Head::upper_first_molar_mm(bool left) const {
   glm::dvec3 m = upper_tooth_edge_mm(5);
   if (!left) m.x = -m.x;
-  return glm::vec3(m);
+  return impl_->carried(impl_->skull_anchor(), glm::vec3(m));
 }
-const TriangleSet& Head::roof_surface() const { return impl_->roof; }
+const TriangleSet& Head::roof_surface() const { return impl_->shape ? impl_->shape->roof : impl_->roof; }
 std::span<const std::uint32_t> Head::tongue_triangle_indices() const {
   const Range r = impl_->part_triangles[static_cast<std::size_t>(Part::Tongue)];
   return std::span<const std::uint32_t>(impl_->base.indices).subspan(3u * r.begin, 3u * r.size());
 }
-glm::vec3 Head::palate_point_mm(double along, double across) const { return glm::vec3(palate_shape().oral(along, across)); }
-glm::vec3 Head::palate_normal(double along, double across) const { return glm::vec3(palate_shape().oral_normal(along, across)); }
+glm::vec3 Head::palate_point_mm(double along, double across) const {
+  return impl_->carried(impl_->skull_anchor(), glm::vec3(palate_shape().oral(along, across)));
+}
+glm::vec3 Head::palate_normal(double along, double across) const {
+  const glm::vec3 n(palate_shape().oral_normal(along, across));
+  if (!impl_->shape) return n;
+  // Normals go through the inverse transpose of the local map (a scaled rotation for the skull).
+  return glm::normalize(glm::transpose(glm::inverse(impl_->shape->jacobian[impl_->skull_anchor()])) * n);
+}
 glm::vec3 Head::bounds_min_mm() const { return impl_->anatomy.bounds_min_mm; }
 glm::vec3 Head::bounds_max_mm() const { return impl_->anatomy.bounds_max_mm; }
 

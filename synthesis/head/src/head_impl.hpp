@@ -6,6 +6,7 @@
 // their ring/column so that the parameter fields (fields.cpp) can tell lips from skin.
 #pragma once
 #include <array>
+#include <memory>
 #include <optional>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "visemelab/head/head.hpp"
@@ -152,6 +154,30 @@ struct Head::Impl {
   /// lip_contact_stride upper-lip points (already deformed; the clamp never moves them).
   glm::vec3 lip_contact_clamped(glm::vec3 p, const glm::vec3* upper, std::size_t col) const;
 
+  /// A talker's shape (HeadOptions::shape), set up by build_shape() (head.cpp): per vertex the
+  /// talker's rest position and the reshape's local linear map, which carries a canonical
+  /// displacement over (carried()). Absent for the canonical head.
+  struct ShapeMap {
+    std::shared_ptr<const HeadShape> shape;
+    std::vector<glm::mat3> jacobian;
+    TriangleSet roof;   ///< the roof carried over (roof_surface() of a shaped head)
+  };
+  std::optional<ShapeMap> shape;
+  /// rest mesh: base, or base with the shape's positions and their normals.
+  HeadMesh rest;
+  std::vector<HeadLandmark> landmarks;
+  /// Skin vertices of the measured landmarks (measure_landmarks, head.cpp).
+  std::uint32_t nose_vertex = 0, chin_vertex = 0, brow_vertex = 0;
+  /// Where canonical point p near vertex i goes on the talker: rest + J (p - base) (p itself for
+  /// the canonical head).
+  glm::vec3 carried(std::size_t i, const glm::vec3& p) const {
+    if (!shape) return p;
+    return shape->shape->positions_mm[i] + shape->jacobian[i] * (p - base.positions_mm[i]);
+  }
+  /// The vertex whose map carries the skull's fixed inner points (teeth, palate landmarks).
+  std::uint32_t skull_anchor() const { return part_vertices[static_cast<std::size_t>(Part::UpperTeeth)].begin; }
+  void build_shape(std::shared_ptr<const HeadShape> s);
+
   /// Deforms with values indexed by Param (not set order).
   void deform_params(const ParamValues& v, HeadMesh& out) const;
   ParamValues to_params(std::span<const double> set_values) const;
@@ -167,6 +193,12 @@ struct Head::Impl {
   /// column, at its z) down onto that surface: the lips press instead of passing through.
   void apply_lip_contact(HeadMesh& out) const;
 };
+
+/// Head::topology_sha256() of a mesh (shape.cpp).
+std::string head_topology_sha256(const HeadMesh& mesh);
+/// The named landmarks on the rest mesh (landmarks.cpp), after measure_landmarks (head.cpp)
+/// found the nose, chin and brow vertices.
+void build_landmarks(Head::Impl& impl);
 
 /// Where the head's liner sits and what it covers (tongue_collision.cpp).
 LinerOptions head_liner_options();

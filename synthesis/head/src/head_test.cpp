@@ -17,6 +17,7 @@
 #include "builder.hpp"
 #include "palate.hpp"
 #include "pharynx.hpp"
+#include "head_checks.hpp"
 #include "visemelab/head/proximity.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
@@ -235,90 +236,19 @@ TEST(head_teeth, arch_widths_are_the_dental_arch_dimensions) {
   EXPECT_LE(lower_intercanine, 28.0f);
 }
 
-/// Is skin vertex i part of one lip (upper or lower side) near the midline? `front_only` keeps
-/// the contact loop and the outer vermilion; otherwise the inner lip and border count too.
-bool is_lip_vertex(const HeadMesh& m, std::uint32_t i, bool upper, float half_width, bool front_only) {
-  const VertexInfo& v = head().impl().info[i];
-  if (v.part != Part::Skin) return false;
-  const bool front = v.zone == Zone::Contact || v.zone == Zone::OuterLip;
-  const bool lip = front || v.zone == Zone::InnerLip || v.zone == Zone::Border;
-  if (!(front_only ? front : lip)) return false;
-  const float s = std::sin(v.phi);
-  if (upper ? s < 0.3f : s > -0.3f) return false;
-  return std::abs(m.positions_mm[i].x) <= half_width;
-}
+// The mouth checks (testing/head_checks.hpp) on the canonical head.
+using testing::LipOverlap;
+using testing::point_triangle_distance;
 std::vector<glm::vec3> lip_points(const HeadMesh& m, bool upper, float half_width, bool front_only) {
-  std::vector<glm::vec3> out;
-  for (std::uint32_t i = part(Part::Skin).begin; i < part(Part::Skin).end; ++i)
-    if (is_lip_vertex(m, i, upper, half_width, front_only)) out.push_back(m.positions_mm[i]);
-  return out;
+  return testing::lip_points(head(), m, upper, half_width, front_only);
 }
-/// Triangles with all three corners on one lip.
 std::vector<std::array<glm::vec3, 3>> lip_triangles(const HeadMesh& m, bool upper, float half_width) {
-  std::vector<std::array<glm::vec3, 3>> out;
-  const Range tr = part_tris(Part::Skin);
-  for (std::uint32_t t = tr.begin; t < tr.end; ++t) {
-    const std::uint32_t* idx = &m.indices[3 * t];
-    if (is_lip_vertex(m, idx[0], upper, half_width, false) && is_lip_vertex(m, idx[1], upper, half_width, false) &&
-        is_lip_vertex(m, idx[2], upper, half_width, false))
-      out.push_back({m.positions_mm[idx[0]], m.positions_mm[idx[1]], m.positions_mm[idx[2]]});
-  }
-  return out;
+  return testing::lip_triangles(head(), m, upper, half_width);
 }
-/// Distance from p to triangle abc (closest point by regions, Ericson 2005, 5.1.5).
-float point_triangle_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
-  const glm::vec3 ab = b - a, ac = c - a, ap = p - a;
-  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return glm::distance(p, a);
-  const glm::vec3 bp = p - b;
-  const float d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return glm::distance(p, b);
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::distance(p, a + ab * (d1 / (d1 - d3)));
-  const glm::vec3 cp = p - c;
-  const float d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return glm::distance(p, c);
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::distance(p, a + ac * (d2 / (d2 - d6)));
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return glm::distance(p, b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
-  const float denom = 1.0f / (va + vb + vc);
-  return glm::distance(p, a + ab * (vb * denom) + ac * (vc * denom));
-}
-
-/// Interpenetration of the lips (mm): the largest height by which a lower-lip front vertex lies
-/// above an upper-lip front vertex at the same (x, z) (within 0.75 mm); negative when apart.
-struct LipOverlap { float worst_mm = -1e9f; glm::vec3 upper{0.0f}, lower{0.0f}; };
-LipOverlap lip_overlap(const HeadMesh& m) {
-  const auto up = lip_points(m, true, 12.0f, true), lo = lip_points(m, false, 12.0f, true);
-  LipOverlap r;
-  for (const auto& b : lo)
-    for (const auto& a : up)
-      if (std::abs(a.x - b.x) < 0.75f && std::abs(a.z - b.z) < 0.75f && b.y - a.y > r.worst_mm) {
-        r.worst_mm = b.y - a.y;
-        r.upper = a;
-        r.lower = b;
-      }
-  return r;
-}
-/// The widest opening between the lips along the midline region (mm): for each lower-lip column
-/// with |x| <= 10 mm, the closest any of its front vertices comes to the upper lip's surface;
-/// the maximum over the columns. 0 when every column touches.
-float max_midline_gap_mm(const HeadMesh& m) {
-  const SkinLayout& L = head().impl().skin;
-  const auto up_tris = lip_triangles(m, true, 13.0f);
-  float worst = 0.0f;
-  for (int j = L.columns / 2 + 1; j < L.columns; ++j) {
-    if (std::abs(m.positions_mm[L.ring_vertex(L.contact_ring, j)].x) > 10.0f) continue;
-    float best = 1e9f;
-    for (int r = L.contact_ring; r < L.border_ring; ++r) {
-      const glm::vec3 b = m.positions_mm[L.ring_vertex(r, j)];
-      for (const auto& t : up_tris) best = std::min(best, point_triangle_distance(b, t[0], t[1], t[2]));
-    }
-    worst = std::max(worst, best);
-  }
-  return worst;
-}
+LipOverlap lip_overlap(const HeadMesh& m) { return testing::lip_overlap(head(), m); }
+float max_midline_gap_mm(const HeadMesh& m) { return testing::max_midline_gap_mm(head(), m); }
+float incisor_gap(const HeadMesh& m) { return testing::incisor_gap(head(), m); }
+std::size_t teeth_inside_skin(const HeadMesh& m, std::string* where) { return testing::teeth_inside_skin(head(), m, where); }
 
 TEST(head_lips, bilabials_close_without_passing_through) {
   for (Phoneme ph : {Phoneme::P, Phoneme::B, Phoneme::M}) {
@@ -381,16 +311,6 @@ TEST(head_lips, neutral_lips_touch_or_part_by_at_most_3mm) {
   std::printf("neutral: max midline gap %.3f mm\n", gap);
 }
 
-/// Vertical distance between the upper central incisors' lowest point and the lower centrals' highest.
-float incisor_gap(const HeadMesh& m) {
-  float upper_edge = 1e9f, lower_edge = -1e9f;
-  for (std::uint32_t i = part(Part::UpperTeeth).begin; i < part(Part::UpperTeeth).end; ++i)
-    if (std::abs(m.positions_mm[i].x) < 8.0f) upper_edge = std::min(upper_edge, m.positions_mm[i].y);
-  for (std::uint32_t i = part(Part::LowerTeeth).begin; i < part(Part::LowerTeeth).end; ++i)
-    if (std::abs(m.positions_mm[i].x) < 6.0f) lower_edge = std::max(lower_edge, m.positions_mm[i].y);
-  return upper_edge - lower_edge;
-}
-
 TEST(head_jaw, full_rotation_separates_incisors_by_10mm) {
   const double max = baseline().parameters()[baseline().index_of("jaw_rotation").value()].max;
   EXPECT_GE(incisor_gap(deformed(neutral_with("jaw_rotation", max))), 10.0f);
@@ -442,55 +362,6 @@ TEST(head_params, no_parameter_moves_the_skull) {
       for (std::uint32_t i : skull) moved += m.positions_mm[i] == n.positions_mm[i] ? 0 : 1;
       EXPECT_EQ(moved, 0u) << spec.name << "=" << value;
     }
-}
-
-/// Number of tooth (and gum) vertices inside the closed skin surface (in the lips' or face's flesh),
-/// by ray parity along +z against the skin triangles.
-std::size_t teeth_inside_skin(const HeadMesh& m, std::string* where) {
-  const Range st = part_tris(Part::Skin);
-  constexpr float cell = 2.0f, x0 = -100.0f, y0 = -130.0f;
-  constexpr int nx = 100, ny = 170;
-  std::vector<std::vector<std::uint32_t>> grid(nx * ny);
-  for (std::uint32_t t = st.begin; t < st.end; ++t) {
-    const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
-    if (std::max({a.z, b.z, c.z}) < -80.0f) continue;
-    const int i0 = std::clamp(static_cast<int>((std::min({a.x, b.x, c.x}) - x0) / cell), 0, nx - 1);
-    const int i1 = std::clamp(static_cast<int>((std::max({a.x, b.x, c.x}) - x0) / cell), 0, nx - 1);
-    const int j0 = std::clamp(static_cast<int>((std::min({a.y, b.y, c.y}) - y0) / cell), 0, ny - 1);
-    const int j1 = std::clamp(static_cast<int>((std::max({a.y, b.y, c.y}) - y0) / cell), 0, ny - 1);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) grid[static_cast<std::size_t>(j * nx + i)].push_back(t);
-  }
-  std::size_t inside = 0;
-  for (Part p : {Part::UpperTeeth, Part::LowerTeeth, Part::UpperGums, Part::LowerGums})
-    for (std::uint32_t v = part(p).begin; v < part(p).end; ++v) {
-      // Gums count only in front (z > -25 mm: behind the lips); further back their roots may
-      // run into the cavity wall, which no camera sees.
-      const bool gum = p == Part::UpperGums || p == Part::LowerGums;
-      if (gum && head().impl().base.positions_mm[v].z < -25.0f) continue;
-      // A tiny irrational offset keeps the ray off mesh edges and vertices.
-      const glm::vec3 o = m.positions_mm[v] + glm::vec3(1.3e-4f, 1.7e-4f, 0.0f);
-      const int i = static_cast<int>((o.x - x0) / cell), j = static_cast<int>((o.y - y0) / cell);
-      if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
-      int crossings = 0;
-      for (std::uint32_t t : grid[static_cast<std::size_t>(j * nx + i)]) {
-        const glm::vec3 a = m.positions_mm[m.indices[3 * t]], b = m.positions_mm[m.indices[3 * t + 1]], c = m.positions_mm[m.indices[3 * t + 2]];
-        const float d = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-        if (d == 0.0f) continue;
-        const float wb = ((o.x - a.x) * (c.y - a.y) - (o.y - a.y) * (c.x - a.x)) / d;
-        const float wc = ((b.x - a.x) * (o.y - a.y) - (b.y - a.y) * (o.x - a.x)) / d;
-        if (wb < 0.0f || wc < 0.0f || wb + wc > 1.0f) continue;
-        if (a.z + wb * (b.z - a.z) + wc * (c.z - a.z) > o.z) ++crossings;
-      }
-      if (crossings % 2 == 1) {
-        if (where && inside == 0) {
-          const glm::vec3 q = m.positions_mm[v];
-          *where = "(" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " + std::to_string(q.z) + ")";
-        }
-        ++inside;
-      }
-    }
-  return inside;
 }
 
 TEST(head_teeth, never_poke_through_the_lips_at_any_target) {

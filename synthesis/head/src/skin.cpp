@@ -56,6 +56,8 @@ struct Chart {
 
 }  // namespace
 
+glm::vec3 Head::skin_centre_mm() const { return impl_->carried(impl_->skull_anchor(), glm::vec3(kCentre)); }
+
 double mouth_arch_z(double x_mm) { return -8.0 * std::pow(std::abs(x_mm) / 25.0, 3.0); }
 
 double lower_side_weight(double phi) { return smoothstep(0.15, -0.15, std::sin(phi)); }

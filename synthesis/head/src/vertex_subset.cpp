@@ -72,12 +72,20 @@ void VertexSubset::deform(std::span<const double> values, SubsetMesh& out) const
     for (std::size_t s = 0; s < support_.size(); ++s) pos[s] = im.deformed_vertex_as<false>(support_[s], f);
   }
   std::vector<glm::vec3>& upper = out.normals;  // scratch until the normals are written
-  for (const ContactColumn& col : contact_) {
-    upper.resize(col.upper.size());
-    for (std::size_t k = 0; k < col.upper.size(); ++k) upper[k] = pos[col.upper[k]];
-    for (std::uint32_t s : col.lower) pos[s] = im.lip_contact_clamped(pos[s], upper.data(), col.column);
-  }
+  auto contact = [&] {
+    for (const ContactColumn& col : contact_) {
+      upper.resize(col.upper.size());
+      for (std::size_t k = 0; k < col.upper.size(); ++k) upper[k] = pos[col.upper[k]];
+      for (std::uint32_t s : col.lower) pos[s] = im.lip_contact_clamped(pos[s], upper.data(), col.column);
+    }
+  };
+  contact();
   for (const std::uint32_t s : tongue_) im.apply_tongue_collision(std::span<glm::vec3>(&pos[s], 1));
+  if (im.shape) {
+    // Another talker's shape: carried over, then the lip contact on its lips (as Head::deform).
+    for (std::size_t s = 0; s < support_.size(); ++s) pos[s] = im.carried(support_[s], pos[s]);
+    contact();
+  }
   out.positions_mm.resize(vertices_.size());
   out.normals.resize(vertices_.size());
   for (std::size_t i = 0; i < vertices_.size(); ++i) {

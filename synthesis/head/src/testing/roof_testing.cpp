@@ -283,7 +283,8 @@ double depth_inside_upper_parts_mm(const Head& head, const glm::vec3& pf) {
   double depth = 0.0;
   for (Part part : {Part::Palate, Part::UpperGums, Part::UpperTeeth}) {
     const Range tr = im.part_triangles[static_cast<std::size_t>(part)];
-    auto corner = [&](std::uint32_t t, int m) { return dvec3(im.base.positions_mm[im.base.indices[3 * t + static_cast<std::uint32_t>(m)]]); };
+    // The head's own rest mesh: the talker's for a reshaped head (these parts never move).
+  auto corner = [&](std::uint32_t t, int m) { return dvec3(im.rest.positions_mm[im.rest.indices[3 * t + static_cast<std::uint32_t>(m)]]); };
     int crossings = 0;
     for (std::uint32_t t = tr.begin; t < tr.end; ++t) crossings += ray_triangle_distance(p, dir, corner(t, 0), corner(t, 1), corner(t, 2)) > 0.0;
     if (crossings % 2 == 0) continue;

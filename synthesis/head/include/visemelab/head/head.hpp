@@ -36,10 +36,17 @@
 //   vl::head::VertexSubset markers(head, {812, 1301});
 //   vl::head::SubsetMesh sub;
 //   markers.deform(values, sub);                   // sub.positions_mm[0] == mesh.positions_mm[812]
+//
+// Another talker (seed section 6): vl_reshape maps the canonical mesh onto a target head and
+// writes a talker file; the head built with that shape speaks with the same mechanisms:
+//   vl::head::HeadOptions options;
+//   options.shape = std::make_shared<vl::head::HeadShape>(vl::reshape::read_talker("ann.json").shape);
+//   vl::head::Head ann(set, options);              // neutral(), deform(), landmarks: Ann's
 #pragma once
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -61,6 +68,16 @@ struct HeadMesh {
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
+/// A talker's own rest geometry (seed section 6, Figure 14): the canonical mesh's vertices moved
+/// onto another head, every parameter at 0, with the canonical connectivity unchanged (made by
+/// vl_reshape, stored in a talker file, docs/formats.md "Talker files").
+struct HeadShape {
+  std::vector<glm::vec3> positions_mm;  ///< one per vertex of the canonical mesh, head frame (formats.md §4)
+  std::string topology_sha256;          ///< Head::topology_sha256() of the canonical head it was made from
+  std::string source;                   ///< where it was read from, for errors ("ann.json")
+  std::string sha256;                   ///< of that file: what clip.json records as head_sha256
+};
+
 /// How the head is built from a set.
 struct HeadOptions {
   /// The midline compromise for parameters a set gives per side (<name>_left, <name>_right; seed
@@ -70,9 +87,31 @@ struct HeadOptions {
   /// (each half moves by its own side's value, and the face tears at the midline). Ignored by a
   /// symmetric set, which deforms exactly as without sides.
   double midline_blend_mm = 8.0;
+  /// Another talker's rest geometry (null: the canonical head). The head then rests in that
+  /// shape and every articulation is the canonical one carried over vertex by vertex: each
+  /// vertex's canonical displacement (jaw rotation, lip terms, tongue, velum, the lip contact
+  /// and the tongue collision included) times the reshape's local linear map at that vertex
+  /// (head.cpp, "Speaking with another talker's shape"), then the lip contact again on the new
+  /// shape. A shape made for another canonical mesh is an InputError naming its source.
+  std::shared_ptr<const HeadShape> shape;
   /// Throws vl::OptionError naming the field (negative or not a number).
   void validate() const;
 };
+
+/// A named landmark of the head (docs/formats.md "Head landmarks"): a fixed weighted sum of mesh
+/// vertices, so that it can be found on any mesh of the same connectivity (a deform() output, a
+/// reshaped talker) as sum weight * positions[vertex].
+struct HeadLandmark {
+  std::string name;                                       ///< "nose_tip", "lip_corner_left", ...
+  std::vector<std::pair<std::uint32_t, float>> anchor;    ///< vertices and weights (summing to 1)
+  glm::vec3 position_mm{0.0f};                            ///< on the head's rest mesh
+  glm::vec3 on(std::span<const glm::vec3> positions_mm) const;
+};
+
+/// What a vertex of the head is, for reshaping it onto another talker (vl_reshape): the face
+/// follows the target's surface; the lips and the mouth's inside follow the mouth; teeth,
+/// tongue, palate, velum and pharynx move with the mouth as one rigid piece; each eye alone.
+enum class Region : std::uint8_t { Face, Lips, MouthCavity, Teeth, Gums, Tongue, EyeRight, EyeLeft, Palate, Velum, Pharynx };
 
 class Head {
  public:
@@ -86,6 +125,28 @@ class Head {
 
   /// Mesh at every parameter's neutral value.
   const HeadMesh& neutral() const;
+  /// Mesh at every parameter 0 (the sculpt, or the talker's shape): what reshaping maps and what
+  /// landmarks are placed on.
+  const HeadMesh& rest() const;
+  /// SHA-256 (hex) of the mesh's connectivity (vertex count, triangle indices): the same for
+  /// every Head of this software, whatever the set or shape. A talker file records it.
+  std::string topology_sha256() const;
+  /// The named landmarks on the rest mesh (docs/formats.md "Head landmarks"): mouth_centre,
+  /// lip_corner_right/left, upper_lip, lower_lip, nose_tip, brow, chin, eye_right/left (pupils),
+  /// ear_right/left, head_top, back_of_head. "right" is the head's own right (x < 0).
+  const std::vector<HeadLandmark>& landmarks() const;
+  /// Per vertex: its Region.
+  std::vector<Region> vertex_regions() const;
+  /// Per vertex of the mouth's pocket (MouthCavity and Lips): how far out along the pocket it
+  /// lies, 0 at the back of the cavity, 1 at the vestibule (where the inner lip starts, in front
+  /// of the teeth), 2 at the vermilion border, in equal steps per ring between; 0 elsewhere.
+  std::vector<float> pocket_depths() const;
+  /// The point inside the head from which the face's skin rings were cast onto the sculpt
+  /// (skin.cpp): every Face vertex of the canonical head is the outermost point of its surface
+  /// along the ray from here, so the face is star-shaped about it. Reshaping projects from it.
+  glm::vec3 skin_centre_mm() const;
+  /// The talker's shape the head was built with (null: canonical).
+  const std::shared_ptr<const HeadShape>& shape() const;
   /// Sets out's positions and normals for `values` (one per set parameter, in set order).
   void deform(std::span<const double> values, HeadMesh& out) const;
 
