@@ -17,7 +17,7 @@
 set(VL_STAGES synthesis alignment articulation experiment analysis training render runner)
 set(VL_STAGE_synthesis phonemes tracks)               # espeak-ng, the lexicon, coarticulation
 set(VL_STAGE_alignment align)                        # the above with FFTW: recordings against espeak-ng
-set(VL_STAGE_articulation epg)                        # the above with the head mesh: tongue against palate
+set(VL_STAGE_articulation epg reshape)                # the above with the head mesh: tongue against palate; reshaping it to a talker
 set(VL_STAGE_experiment plan export simulate export-jspsych import-jatos)  # plans, SQLite stores, simulation, JATOS archives
 set(VL_STAGE_analysis analyze compare epg-indices)    # scoring, statistics, EPG indices, Cairo plots
 set(VL_STAGE_training train fit-markers fit-tongue)   # Ceres; fit-markers and fit-tongue add the head mesh, fit-tongue Cairo

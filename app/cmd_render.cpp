@@ -1,10 +1,11 @@
-// visemelab-requires: vl_render vl_head vl_speech vl_synthesis
+// visemelab-requires: vl_render vl_head vl_speech vl_synthesis vl_reshape
 // `visemelab render`: one word (or a segments file) rendered as PNG frames, speech WAV, H.264+AAC
 // MP4 and clip.json (docs/formats.md §5). Thin glue over vl::render::ClipRenderer.
 #include <iostream>
 #include <memory>
 
 #include "command_registry.hpp"
+#include "head_option.hpp"
 #include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "utterance_options.hpp"
@@ -22,6 +23,7 @@ struct Options {
   std::string view = "front";
   std::vector<std::string> stills;
   double midline_blend_mm = vl::head::HeadOptions{}.midline_blend_mm;
+  std::string head;
   bool no_frames = false;
   std::string output;
 };
@@ -43,6 +45,7 @@ vl::cli::Action setup(CLI::App& cmd) {
                  "For a set that gives lip parameters per side (<name>_left, <name>_right): blend the two sides' "
                  "movements within this many mm of the midline (0: none; the face tears there)")
       ->capture_default_str();
+  vl::cli::add_head_option(cmd, o->head);
   cmd.add_flag("--no-frames", o->no_frames, "Skip DIR/frames/*.png (the MP4 is still written)");
   cmd.add_option("-o,--output", o->output, "Clip folder (created; its clip files are replaced)")->required();
   cmd.footer(
@@ -52,7 +55,8 @@ vl::cli::Action setup(CLI::App& cmd) {
       "Examples:\n"
       "  visemelab render --text bin -o out/bin\n"
       "  visemelab render --text father --still aa --view three-quarter --size 1280x960 -o out/father\n"
-      "  visemelab render --segments stew.csv --params revised.json --fps 60 -o out/stew");
+      "  visemelab render --segments stew.csv --params revised.json --fps 60 -o out/stew\n"
+      "  visemelab render --text bin --head ann.json -o out/ann-bin     # a talker from `visemelab reshape`");
   return [o] {
     const vl::cli::Utterance utterance = o->utterance.load("render");
     vl::render::ClipSettings settings;
@@ -64,6 +68,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     settings.model = o->model;
     settings.write_frames = !o->no_frames;
     settings.head.midline_blend_mm = o->midline_blend_mm;
+    settings.head.shape = vl::cli::load_head_option(o->head);
     vl::cli::with_flags({{"midline_blend_mm", "--midline-blend"}}, [&] { settings.head.validate(); });
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
 

@@ -1,10 +1,11 @@
-// visemelab-requires: vl_stimuli_generator vl_wordlists
+// visemelab-requires: vl_stimuli_generator vl_wordlists vl_reshape
 // `visemelab stimuli`: word list x talker -> a verified stimulus set (clips + manifest.csv).
 // Glue over vl_stimuli_generator (synthetic_set.hpp, video_set.hpp).
 #include <iostream>
 #include <memory>
 
 #include "command_registry.hpp"
+#include "head_option.hpp"
 #include "option_flags.hpp"
 #include "talker_option.hpp"
 #include "visemelab/common/error.hpp"
@@ -29,6 +30,7 @@ struct Options {
   std::string timing_from;
   bool audio_from = false;
   double timing_min_confidence = 0.4;
+  std::string head;
   std::string output;
 };
 
@@ -51,6 +53,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_option("--timing-min-confidence", o->timing_min_confidence,
                  "Synthetic, with --timing-from: refuse alignments whose confidence is below this (0-1)")
       ->capture_default_str();
+  vl::cli::add_head_option(cmd, o->head);
   cmd.add_option("-o,--output", o->output, "Stimulus-set folder (manifest.csv and one subfolder per word)")->required();
   cmd.footer(
       "Examples:\n"
@@ -63,6 +66,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     const std::vector<std::string> words = vl::load_word_lists(o->word_files);
     const vl::TalkerSpec talker = vl::cli::parse_talker(o->talker);
     if (talker.kind == vl::TalkerKind::Video) {
+      if (!o->head.empty()) throw vl::OptionError("--head", "is for a synthetic talker; '" + talker.name + "' is a video talker");
       if (!o->timing_from.empty() || o->audio_from)
         throw vl::OptionError(o->audio_from ? "--audio-from" : "--timing-from",
                               "is for a synthetic talker; '" + talker.name + "' is a video talker");
@@ -88,6 +92,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.timing_from = o->timing_from;
     so.audio_from_recording = o->audio_from;
     so.timing_min_confidence = o->timing_min_confidence;
+    so.head_shape = vl::cli::load_head_option(o->head);
     const vl::cli::FieldFlags flags = {{"width_px", "--size"},        {"height_px", "--size"},
                                        {"fps", "--fps"},              {"view", "--view"},
                                        {"workers", "--workers"},      {"audio_from_recording", "--audio-from"},

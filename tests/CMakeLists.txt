@@ -79,6 +79,12 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
     LIBS vl_render nlohmann_json::nlohmann_json)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
+if(TARGET vl_reshape AND TARGET vl_render)
+  # `visemelab reshape` on known targets and bad input; its talker drawn by `render --head`.
+  vl_add_test(NAME reshape_cli_test TIMEOUT 600 SOURCES src/reshape_cli_test.cpp
+    LIBS vl_reshape vl_reshape_testing vl_test_support nlohmann_json::nlohmann_json)
+  list(APPEND VL_CLI_TESTS reshape_cli_test)
+endif()
 if(TARGET vl_features_extract AND TARGET vl_experiment)
   # observe + the visible observer on small sets rendered by the test (observe_cli_test.cpp).
   vl_add_test(NAME observe_cli_test TIMEOUT 600 RESOURCE_LOCK observe_cli_sets SOURCES src/observe_cli_test.cpp

@@ -47,6 +47,8 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
   }
   // Likewise only a set given per side carries the midline compromise its clip was drawn with.
   if (m.midline_blend_mm) doc["midline_blend_mm"] = *m.midline_blend_mm;
+  // And only a reshaped talker's clip names the talker file it was drawn with.
+  if (m.head_sha256) doc["head_sha256"] = *m.head_sha256;
   return doc;
 }
 
@@ -101,6 +103,8 @@ ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
                             t.at("confidence").get<double>()};
     }
     if (doc.contains("midline_blend_mm")) m.midline_blend_mm = doc.at("midline_blend_mm").get<double>();
+    if (doc.contains("head_sha256") && doc.at("head_sha256").get<std::string>() != "canonical")
+      m.head_sha256 = doc.at("head_sha256").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("mistyped field: ") + e.what());
   }

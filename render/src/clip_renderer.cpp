@@ -208,6 +208,7 @@ ClipMetadata describe_clip(const ClipRenderer::Impl& m, const ClipRequest& reque
   const auto& specs = m.set.parameters();
   if (std::any_of(specs.begin(), specs.end(), [](const ParameterSpec& p) { return match_head_parameter(p.name).side != Side::Both; }))
     meta.midline_blend_mm = m.settings.head.midline_blend_mm;
+  if (m.settings.head.shape) meta.head_sha256 = m.settings.head.shape->sha256;
   meta.audio_source = request.audio_source;
   meta.audio_sample_rate_hz = request.speech.sample_rate_hz;
   meta.speech_sha256 = sha256_file(folder / "speech.wav");

@@ -66,6 +66,8 @@ void StimulusManifest::check_entry(const ManifestEntry& e, const std::string& wh
   if (!(e.fps > 0.0) || !std::isfinite(e.fps)) fail("column 'fps': must be > 0");
   const bool any_timing = !e.timing_set.empty() || !e.timing_talker.empty() || !e.timing_recording_sha256.empty() ||
                           !e.timing_alignment_sha256.empty();
+  if (!e.head_sha256.empty() && !is_sha256_hex(e.head_sha256))
+    fail("column 'head_sha256': '" + e.head_sha256 + "' is not empty or 64 lower-case hex digits");
   if (any_timing) {
     if (e.timing_talker.empty() || e.timing_set.empty())
       fail("columns 'timing_set', 'timing_talker': both must be given for a timed clip, or all timing columns empty");
@@ -84,10 +86,17 @@ StimulusManifest StimulusManifest::load(const std::filesystem::path& path) {
   const std::string text = read_file(file);
   m.sha256_ = sha256_hex(text);
   CsvTable t = parse_csv(text, file.string());
+  // The optional columns come in a fixed order: the timing columns, then head_sha256.
+  const bool has_head = !t.header.empty() && t.header.back() == "head_sha256";
   std::vector<std::string> with_timing = columns();
   with_timing.insert(with_timing.end(), timing_columns().begin(), timing_columns().end());
+  if (has_head) with_timing.push_back("head_sha256");
   const bool has_timing = t.header == with_timing;
-  if (!has_timing) t.require_exact_header(columns());
+  if (!has_timing) {
+    std::vector<std::string> plain = columns();
+    if (has_head) plain.push_back("head_sha256");
+    t.require_exact_header(plain);
+  }
   for (const CsvRow& row : t.rows) {
     ManifestEntry e;
     e.word = t.text(row, "word");
@@ -107,6 +116,7 @@ StimulusManifest StimulusManifest::load(const std::filesystem::path& path) {
       e.timing_recording_sha256 = t.text(row, "timing_recording_sha256");
       e.timing_alignment_sha256 = t.text(row, "timing_alignment_sha256");
     }
+    if (has_head) e.head_sha256 = t.text(row, "head_sha256");
     const std::string where = SourceLocation{file.string(), row.line}.to_string();
     m.check_entry(e, where);
     if (m.find(e.word, e.talker))
@@ -143,6 +153,9 @@ void StimulusManifest::save() const {
   CsvWriter w(out);
   std::vector<std::string> header = columns();
   if (timing) header.insert(header.end(), timing_columns().begin(), timing_columns().end());
+  // Likewise head_sha256 only in a set with a clip of a reshaped talker.
+  const bool head = std::any_of(entries_.begin(), entries_.end(), [](const ManifestEntry& e) { return !e.head_sha256.empty(); });
+  if (head) header.push_back("head_sha256");
   w.row(header);
   for (const ManifestEntry* e : sorted) {
     std::vector<std::string> fields = {e->word, e->talker, e->clip.generic_string(), e->audio.generic_string(),
@@ -152,6 +165,7 @@ void StimulusManifest::save() const {
     if (timing)
       fields.insert(fields.end(), {e->timing_set.generic_string(), e->timing_talker, e->timing_recording_sha256,
                                    e->timing_alignment_sha256});
+    if (head) fields.push_back(e->head_sha256);
     w.row(fields);
   }
   std::filesystem::create_directories(folder_);

@@ -137,6 +137,40 @@ TEST_F(ManifestFixture, TimingColumnsOnlyInASetWithATimedClipAndRefusedHalfFille
   }
 }
 
+// A clip of a reshaped talker adds head_sha256, last, after the timing columns when there are
+// any; a set without one is written as before.
+TEST_F(ManifestFixture, HeadColumnOnlyInASetWithAReshapedTalker) {
+  StimulusManifest m(dir);
+  m.add(entry("dip", "baseline"));
+  ManifestEntry ann = entry("bin", "ann");
+  ann.head_sha256 = std::string(64, 'd');
+  m.add(ann);
+  m.save();
+  std::string text = read_file(dir / "manifest.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version,head_sha256");
+  StimulusManifest back = StimulusManifest::load(dir);
+  EXPECT_EQ(back.find("bin", "ann")->head_sha256, std::string(64, 'd'));
+  EXPECT_EQ(back.find("dip", "baseline")->head_sha256, "");
+  // With a timed clip too: the timing columns, then head_sha256.
+  ManifestEntry timed = entry("dip", "ann");
+  timed.timing_set = "../natural";
+  timed.timing_talker = "natural";
+  timed.timing_recording_sha256 = std::string(64, 'b');
+  timed.timing_alignment_sha256 = std::string(64, 'c');
+  timed.head_sha256 = std::string(64, 'd');
+  back.add(timed);
+  back.save();
+  text = read_file(dir / "manifest.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version,"
+            "timing_set,timing_talker,timing_recording_sha256,timing_alignment_sha256,head_sha256");
+  EXPECT_EQ(StimulusManifest::load(dir).find("dip", "ann")->head_sha256, std::string(64, 'd'));
+  ann.head_sha256 = "not-a-hash";
+  StimulusManifest bad(dir);
+  EXPECT_THROW(bad.add(ann), InputError);
+}
+
 TEST_F(ManifestFixture, BadManifestsAreRefusedWithFileAndLine) {
   write("manifest.csv", "word,talker,clip\nbin,baseline,bin/clip.mp4\n");
   EXPECT_THROW(StimulusManifest::load(dir), InputError);

@@ -32,6 +32,7 @@ render::ClipSettings clip_settings(const SyntheticSetOptions& o) {
   s.fps = o.fps;
   s.view = render::view_from_name(o.view);
   s.write_frames = o.write_frames;
+  s.head.shape = o.head_shape;
   return s;
 }
 
@@ -49,6 +50,7 @@ ManifestEntry entry_for(const render::ClipMetadata& m, const std::string& talker
   e.parameter_set = m.parameter_set;
   e.parameter_set_sha256 = m.parameter_set_sha256;
   e.software_version = m.software_version;
+  if (m.head_sha256) e.head_sha256 = *m.head_sha256;
   if (m.timing) {
     e.timing_set = fs::absolute(m.timing->natural_set).lexically_normal().lexically_relative(
         fs::absolute(out_dir).lexically_normal());
@@ -99,6 +101,7 @@ bool reusable(const fs::path& folder, const std::string& word, const ParameterSe
          out.width_px == s.width_px && out.height_px == s.height_px && out.view == render::view_name(s.view) &&
          out.coarticulation_model == s.model && out.software_version == software_version() &&
          (out.frames_written || !s.write_frames) && out.timing == timing &&
+         out.head_sha256 == (s.head.shape ? std::optional<std::string>(s.head.shape->sha256) : std::nullopt) &&
          (!timing || out.audio_source == audio_source) && sha256_file(folder / "clip.mp4") == out.clip_sha256 &&
          (!timing || (fs::exists(folder / StimulusManifest::kTimingFileName) &&
                       sha256_file(folder / StimulusManifest::kTimingFileName) == timing->alignment_sha256));

@@ -55,6 +55,9 @@ struct ClipMetadata {
   std::optional<ClipTiming> timing;  ///< only for a clip timed to a natural recording
   /// Only for a set that gives parameters per side: the head's midline compromise (HeadOptions).
   std::optional<double> midline_blend_mm;
+  /// Only for a reshaped talker's head (HeadOptions::shape): the SHA-256 of its talker file
+  /// (docs/formats.md §5 "head_sha256"). Absent, or "canonical" in a file, for the built-in head.
+  std::optional<std::string> head_sha256;
 };
 
 nlohmann::ordered_json to_json(const ClipMetadata& m);

@@ -7,6 +7,8 @@
 //   word,talker,clip,audio,sha256,duration_s,frames,fps,parameter_set,parameter_set_sha256,software_version
 // and, in a set holding a clip timed to a natural recording (`stimuli --timing-from`), four more:
 //   timing_set,timing_talker,timing_recording_sha256,timing_alignment_sha256
+// and, last, in a set holding a clip drawn with a reshaped talker's head (`stimuli --head`):
+//   head_sha256
 // `clip` and `audio` are relative to the manifest's folder (`audio` may be empty when the
 // clip's own audio stream is the feedback sound); `sha256` is that of the clip file.
 //
@@ -45,6 +47,8 @@ struct ManifestEntry {
   std::string timing_talker{};         ///< the natural talker whose recording of the word timed the clip
   std::string timing_recording_sha256{};  ///< of that recording (the natural row's sha256 when timed)
   std::string timing_alignment_sha256{};  ///< of the alignment beside the clip (timing_alignment_path)
+  /// Of the talker file whose head drew the clip (clip.json's head_sha256); empty: the canonical head.
+  std::string head_sha256{};
   bool timed() const { return !timing_talker.empty(); }
 };
 

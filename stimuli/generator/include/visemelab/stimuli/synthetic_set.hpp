@@ -25,9 +25,11 @@
 //   r.rendered; r.reused;
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "visemelab/head/head.hpp"
 #include "visemelab/stimuli/talker.hpp"
 
 namespace vl {
@@ -43,6 +45,9 @@ struct SyntheticSetOptions {
   std::filesystem::path timing_from;   ///< a natural stimulus set: time each clip to its recording
   bool audio_from_recording = false;   ///< with timing_from: the clip's sound is that recording's
   double timing_min_confidence = 0.4;  ///< with timing_from: alignments below are refused
+  /// Another talker's head (HeadOptions::shape; null: the canonical head). Its SHA-256 goes into
+  /// every clip.json (head_sha256) and the manifest; a clip drawn with another head is redrawn.
+  std::shared_ptr<const head::HeadShape> head_shape;
 
   /// Throws OptionError naming the field: sides even and within [16, 4096] (H.264 with
   /// yuv420p), fps in (0, 240], a known view, workers 1 to 16, audio_from_recording only with
