@@ -56,3 +56,9 @@ endif()
 vl_add_test(NAME render_window_test RESOURCE_LOCK x11_and_jack
   SOURCES src/render_window_test.cpp src/test_meshes.cpp
   LIBS vl_render)
+
+# The docs' reshape triptych (scripts/make_docs_stills.sh): canonical, target and reshaped heads.
+if(TARGET vl_reshape_testing AND TARGET vl_head)
+  add_executable(vl_reshape_triptych tools/reshape_triptych.cpp)
+  target_link_libraries(vl_reshape_triptych PRIVATE vl_render vl_reshape vl_reshape_testing)
+endif()

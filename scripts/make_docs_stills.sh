@@ -9,6 +9,9 @@
 #   head-cutaway-velum.png           the mid-sagittal cutaway (`--view cutaway`, 800x600, cropped
 #                                    to the mouth) at velum_opening 0, 0.5 and 1, side by side
 #                                    (ImageMagick)
+#   head-reshape-triptych.png        seed Figure 14: the canonical head, a differently
+#                                    proportioned target (555,264 triangles) and the canonical head
+#                                    reshaped to it, three-quarter view (build/render/vl_reshape_triptych)
 #   head-asymmetric-aa.png           /aa/ of the asymmetric example set (lips per side) with and
 #                                    without the midline compromise, mouth crops side by side
 #   articulation-PH.png              for /t k s sh l iy aa/ held 0.4 s: the mid-sagittal cutaway
@@ -79,4 +82,6 @@ for blend in 8 0; do
     -font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf -pointsize 20 -annotate +0+6 "midline blend $blend mm" "$tmp/asym-$blend.png"
 done
 convert "$tmp/asym-8.png" "$tmp/asym-0.png" -background white +append +repage "$here/docs/head-asymmetric-aa.png"
+# Reshaping (seed section 6, Figure 14): canonical, target, reshaped.
+"$here/build/render/vl_reshape_triptych" "$here/docs/head-reshape-triptych.png" 2>/dev/null
 echo "stills written to $here/docs/head-*.png and docs/articulation-*.png"

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "visemelab/common/atomic_file.hpp"
@@ -69,6 +70,7 @@ void write_target_mesh(const std::filesystem::path& path, const TargetMesh& targ
       path.parent_path() / (path.stem().string() + ".partial-" + std::to_string(::getpid()) + path.extension().string());
   OpenMesh::IO::Options opt;
   if (extension_of(path) == ".ply") opt += OpenMesh::IO::Options::Binary;
+  omlog().disable();  // its writers announce every file on stdout
   if (!OpenMesh::IO::write_mesh(mesh, temp.string(), opt, 17)) {
     std::error_code ec;
     std::filesystem::remove(temp, ec);
