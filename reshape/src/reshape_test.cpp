@@ -152,6 +152,28 @@ TEST(Reshape, ADifferentlyProportionedHeadAtScanResolution) {
   EXPECT_NEAR(r.size_ratio, 1.12, 0.04);
 }
 
+// The seed's ears: where rays from the head's centre cross the target more than once (here a
+// ball beside the left ear, as a folded helix would), those face vertices are not projected but
+// stretched over from around them, and the region is reported; the rest of the face still lies
+// on the target.
+TEST(Reshape, AFoldedEarIsStretchedOverAndReported) {
+  testing::Target t = testing::deformed_target(canonical(), testing::gentle_deformation(), 0);
+  const dvec3 ear = std::find_if(t.landmarks.begin(), t.landmarks.end(), [](const Landmark& l) { return l.name == "ear_left"; })->position;
+  const dvec3 outward = glm::normalize(ear - std::find_if(t.landmarks.begin(), t.landmarks.end(), [](const Landmark& l) {
+                                               return l.name == "ear_right";
+                                             })->position);
+  testing::add_ball(t.mesh, ear + 14.0 * outward, 9.0);
+  const ReshapeResult r = reshape(canonical(), t.mesh, t.landmarks, {"ear.obj", "ear.json"});
+  ASSERT_FALSE(r.not_star_shaped.empty());
+  EXPECT_EQ(r.not_star_shaped.front().landmark, "ear_left");
+  EXPECT_GT(r.not_star_shaped.front().folded, 10u);
+  const Measured m = measure(r, t, testing::gentle_deformation());
+  std::printf("folded ear: %zu face vertices near ear_left stretched over; face %.3f mm mean from the target (max %.3f), landmarks within %.3f mm\n",
+              r.not_star_shaped.front().folded, m.face_mean_mm, m.face_max_mm, m.landmark_max_mm);
+  EXPECT_LE(m.face_mean_mm, 1.0);
+  EXPECT_EQ(m.flipped, 0u);
+}
+
 /// The InputError's message when reshaping `t` (its landmarks as given), or "" if none.
 std::string refusal(const TargetMesh& mesh, const Landmarks& landmarks) {
   try {

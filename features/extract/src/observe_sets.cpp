@@ -144,6 +144,12 @@ Observation observe_sets(const std::vector<fs::path>& set_dirs, const ObserveOpt
       if (synthetic) {
         item.folder = item.clip.parent_path();
         const render::ClipMetadata m = render::read_clip_metadata(json);
+        // The mouth region and lip geometry come from the canonical head; a clip drawn with a
+        // reshaped talker's head (formats.md §15) would be measured on the wrong face.
+        if (m.head_sha256)
+          throw InputError(json.string(), "was drawn with a reshaped talker's head (head_sha256 " + *m.head_sha256 +
+                                              "): its mouth region and lip geometry are not the canonical head's, which is "
+                                              "all this measures synthetic clips with");
         if (!t.set) {
           t.set = find_parameter_set(m, e, json, dir);
           t.view = render::view_from_name(m.view);

@@ -29,8 +29,11 @@
 #include <string>
 #include <vector>
 
-#include "visemelab/head/head.hpp"
 #include "visemelab/stimuli/talker.hpp"
+
+namespace vl::head {
+struct HeadShape;  // visemelab/head/head.hpp: a reshaped talker's rest geometry
+}  // namespace vl::head
 
 namespace vl {
 

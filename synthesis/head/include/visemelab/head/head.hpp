@@ -150,7 +150,8 @@ class Head {
   /// Sets out's positions and normals for `values` (one per set parameter, in set order).
   void deform(std::span<const double> values, HeadMesh& out) const;
 
-  /// Landmarks for framing and for tests (neutral positions, measured on the built mesh).
+  /// Landmarks for framing and for tests (neutral positions, measured on the built mesh; for a
+  /// head built with a talker's shape, the talker's).
   /// mouth_centre: midway between the upper and lower lip edges at the midline.
   glm::vec3 mouth_centre_mm() const;
   /// Eyeball centre; `right` is the head's own right eye, on the viewer's left (x < 0).
