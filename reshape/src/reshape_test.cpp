@@ -197,6 +197,49 @@ TEST(ReshapeInput, AMissingOrUnknownLandmarkIsNamed) {
   EXPECT_NE(refusal(t.mesh, unknown).find("'left_pinky' is not one of the head's landmarks"), std::string::npos);
 }
 
+TEST(ReshapeInput, BadLandmarksAndTalkerFilesAreNamed) {
+  test::TempDir dir("reshape-files");
+  auto landmarks_error = [&](const std::string& text) {
+    try {
+      read_landmarks(dir.write("l.json", text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(landmarks_error("{\"format\": \"visemelab.landmarks.v2\", \"landmarks\": {}}").find("is not visemelab.landmarks.v1"), std::string::npos);
+  EXPECT_NE(landmarks_error("{\"format\": \"visemelab.landmarks.v1\", \"landmarks\": {\"chin\": [1, 2]}}").find("landmarks.chin: must be [x, y, z]"),
+            std::string::npos);
+  EXPECT_NE(landmarks_error("{\"format\": \"visemelab.landmarks.v1\", \"landmarks\": {\"chin\": [1, \"a\", 3]}}").find("landmarks.chin"),
+            std::string::npos);
+  EXPECT_NE(landmarks_error("not json").find("not valid JSON"), std::string::npos);
+  auto talker_error = [&](const std::string& text) {
+    try {
+      read_talker(dir.write("t.json", text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string head = "{\"format\": \"visemelab.talker.v1\", \"canonical\": {\"vertices\": 2, \"topology_sha256\": \"x\"}, ";
+  EXPECT_NE(talker_error(head + "\"landmarks\": {}, \"positions_mm\": [1, 2, 3]}").find("positions_mm: must hold 3 numbers per vertex (6"),
+            std::string::npos);
+  EXPECT_NE(talker_error(head + "\"landmarks\": {}, \"positions_mm\": [1, 2, 3, 4, \"x\", 6]}").find("positions_mm[4] (vertex 1)"),
+            std::string::npos);
+  EXPECT_NE(talker_error(head + "\"positions_mm\": [1, 2, 3, 4, 5, 6]}").find("landmarks: missing"), std::string::npos);
+  EXPECT_NE(talker_error(head + "\"landmarks\": {}, \"positions_mm\": [1, 2, 3, 4, 5, 6], \"target\": {\"mesh\": 7}}").find("mistyped"),
+            std::string::npos);
+  EXPECT_NE(talker_error("{\"format\": \"visemelab.clip.v1\"}").find("format: expected \"visemelab.talker.v1\""), std::string::npos);
+  // A mesh file of an unknown kind, or none.
+  try {
+    read_target_mesh(dir / "head.stl");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(.obj, .ply or .off)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_target_mesh(dir / "absent.obj"), InputError);
+}
+
 TEST(ReshapeInput, UnitsOffByTenAreNamed) {
   for (const double scale : {0.1, 10.0}) {
     testing::Target t = testing::deformed_target(canonical(), [scale](const dvec3& p) { return scale * p; }, 0);

@@ -141,15 +141,20 @@ TalkerFile read_talker(const std::filesystem::path& path) {
       throw InputError(src, "landmarks." + it.key() + ": must be [x, y, z]");
     t.landmarks.push_back({it.key(), glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>())});
   }
-  if (const auto tg = j.find("target"); tg != j.end() && tg->is_object()) {
-    t.target_mesh = tg->value("mesh", "");
-    t.target_mesh_sha256 = tg->value("mesh_sha256", "");
-    t.target_landmarks = tg->value("landmarks", "");
-    t.target_landmarks_sha256 = tg->value("landmarks_sha256", "");
-    t.target_triangles = tg->value("triangles", std::size_t{0});
+  // How it was made: informative, but a mistyped value is still named.
+  try {
+    if (const auto tg = j.find("target"); tg != j.end() && tg->is_object()) {
+      t.target_mesh = tg->value("mesh", "");
+      t.target_mesh_sha256 = tg->value("mesh_sha256", "");
+      t.target_landmarks = tg->value("landmarks", "");
+      t.target_landmarks_sha256 = tg->value("landmarks_sha256", "");
+      t.target_triangles = tg->value("triangles", std::size_t{0});
+    }
+    if (const auto fit = j.find("size_ratio"); fit != j.end() && fit->is_number()) t.fit.size_ratio = fit->get<double>();
+    t.software_version = j.value("software_version", "");
+  } catch (const json::exception& e) {
+    throw InputError(src, std::string("target or software_version: mistyped field: ") + e.what());
   }
-  if (const auto fit = j.find("size_ratio"); fit != j.end() && fit->is_number()) t.fit.size_ratio = fit->get<double>();
-  t.software_version = j.value("software_version", "");
   t.shape.source = src;
   t.shape.sha256 = sha256_hex(text);
   return t;
