@@ -100,9 +100,10 @@ void ReshapeOptions::validate() const {
   if (!(max_landmark_residual_mm > 0.0)) throw OptionError("max_landmark_residual_mm", "must be > 0");
   if (!(max_landmark_off_surface_mm > 0.0)) throw OptionError("max_landmark_off_surface_mm", "must be > 0");
   if (!(shepard_power > 0.0) || !std::isfinite(shepard_power)) throw OptionError("shepard_power", "must be a number > 0");
-  if (!(max_unprojected_share >= 0.0 && max_unprojected_share <= 1.0)) throw OptionError("max_unprojected_share", "must be in [0, 1]");
-  if (!(max_region_unprojected_share >= 0.0 && max_region_unprojected_share <= 1.0))
-    throw OptionError("max_region_unprojected_share", "must be in [0, 1]");
+  if (!(max_folded_share >= 0.0 && max_folded_share <= 1.0)) throw OptionError("max_folded_share", "must be in [0, 1]");
+  if (!(max_region_folded_share >= 0.0 && max_region_folded_share <= 1.0))
+    throw OptionError("max_region_folded_share", "must be in [0, 1]");
+  if (!(min_projected_share >= 0.0 && min_projected_share <= 1.0)) throw OptionError("min_projected_share", "must be in [0, 1]");
 }
 
 ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, const Landmarks& marked, const ReshapeSources& sources,
@@ -212,15 +213,21 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
     return "near '" + r.landmark + "' " + fixed(100.0 * share, 0) + "% of the rays from the head's centre (" + std::to_string(r.folded) +
            " crossing the target more than once, " + std::to_string(r.missed) + " through a hole)";
   };
-  for (const RegionReport& r : out.not_star_shaped)
-    if (r.face_vertices >= 20 &&
-        static_cast<double>(r.folded + r.missed) > options.max_region_unprojected_share * static_cast<double>(r.face_vertices))
+  // Folds are what make a target not star-shaped; holes are only missing surface.
+  std::vector<RegionReport> by_folds = out.not_star_shaped;
+  std::sort(by_folds.begin(), by_folds.end(), [](const RegionReport& a, const RegionReport& b) { return a.folded > b.folded; });
+  for (const RegionReport& r : by_folds)
+    if (r.face_vertices >= 20 && static_cast<double>(r.folded) > options.max_region_folded_share * static_cast<double>(r.face_vertices))
       throw InputError(sources.target, "is not star-shaped about the head's centre " + describe(r) +
                                            ": smooth or cut away that part, or check the landmarks there");
-  if (static_cast<double>(out.folded + out.missed) > options.max_unprojected_share * static_cast<double>(out.face_vertices))
-    throw InputError(sources.target, "is far from star-shaped about the head's centre: " +
-                                         fixed(100.0 * static_cast<double>(out.folded + out.missed) / static_cast<double>(out.face_vertices), 0) +
-                                         "% of the face's rays do not cross it exactly once, most " + describe(out.not_star_shaped.front()));
+  const auto face = static_cast<double>(out.face_vertices);
+  if (static_cast<double>(out.folded) > options.max_folded_share * face)
+    throw InputError(sources.target, "is far from star-shaped about the head's centre: " + fixed(100.0 * static_cast<double>(out.folded) / face, 0) +
+                                         "% of the face's rays cross it more than once, most " + describe(by_folds.front()));
+  if (static_cast<double>(out.projected) < options.min_projected_share * face)
+    throw InputError(sources.target, "covers only " + fixed(100.0 * static_cast<double>(out.projected) / face, 0) +
+                                         "% of the face's rays from the head's centre (" + std::to_string(out.missed) +
+                                         " pass through holes): is the whole head there, and are the landmarks on it?");
   // Unprojected patches stretched over from their projected surroundings.
   {
     std::vector<std::vector<std::uint32_t>> nbrs(n);

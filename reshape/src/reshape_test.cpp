@@ -174,6 +174,44 @@ TEST(Reshape, AFoldedEarIsStretchedOverAndReported) {
   EXPECT_EQ(m.flipped, 0u);
 }
 
+// A scan without its crown (hair) and open at the neck: the rays through the holes are
+// stretched over from around them and reported, not refused; a target covering too little of
+// the face is.
+TEST(Reshape, HolesAreStretchedOverAndReported) {
+  testing::Target t = testing::deformed_target(canonical(), [](const dvec3& p) { return p; }, 0);
+  const double crown_y = testing::under_the_crown(canonical(), 35.0).y;
+  TargetMesh cut;
+  cut.positions = t.mesh.positions;
+  for (std::size_t k = 0; k + 2 < t.mesh.indices.size(); k += 3) {
+    bool keep = true;
+    for (int c = 0; c < 3; ++c) keep = keep && t.mesh.positions[t.mesh.indices[k + static_cast<std::size_t>(c)]].y < crown_y;
+    if (keep) cut.indices.insert(cut.indices.end(), t.mesh.indices.begin() + static_cast<long>(k), t.mesh.indices.begin() + static_cast<long>(k + 3));
+  }
+  const ReshapeResult r = reshape(canonical(), cut, t.landmarks, {"cut.obj", "cut.json"});
+  std::printf("crown cut off: %zu of %zu face rays through the hole, most near '%s'\n", r.missed, r.face_vertices,
+              r.not_star_shaped.front().landmark.c_str());
+  EXPECT_GT(r.missed, 300u);
+  EXPECT_EQ(r.not_star_shaped.front().landmark, "head_top");
+  // The hole is filled from its rim: here the canonical crown, whose offsets are all 0.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.positions_mm.size(); ++i)
+    worst = std::max(worst, static_cast<double>(glm::distance(r.positions_mm[i], canonical().rest().positions_mm[i])));
+  EXPECT_LT(worst, 0.01);
+  // Only the face's lower half left: refused.
+  TargetMesh half;
+  half.positions = t.mesh.positions;
+  for (std::size_t k = 0; k + 2 < t.mesh.indices.size(); k += 3)
+    if (t.mesh.positions[t.mesh.indices[k]].y < 20.0 && t.mesh.positions[t.mesh.indices[k]].z > -60.0)
+      half.indices.insert(half.indices.end(), t.mesh.indices.begin() + static_cast<long>(k), t.mesh.indices.begin() + static_cast<long>(k + 3));
+  try {
+    reshape(canonical(), half, t.landmarks, {"half.obj", "half.json"});
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    std::printf("refused: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("half.obj: covers only"), std::string::npos) << e.what();
+  }
+}
+
 /// The InputError's message when reshaping `t` (its landmarks as given), or "" if none.
 std::string refusal(const TargetMesh& mesh, const Landmarks& landmarks) {
   try {

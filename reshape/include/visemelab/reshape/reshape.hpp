@@ -19,8 +19,8 @@
 //     barycentric coordinates on that triangle). The same rays are the visibility test: a ray
 //     that crosses the target more than once (a fold: an ear) or not at all (a hole) leaves its
 //     vertex unprojected, and such patches are stretched over from their projected
-//     surroundings (a harmonic fill of the projection's offsets); too many of them in one place is
-//     an error naming the landmark nearest.
+//     surroundings (a harmonic fill of the projection's offsets); too many folds in one place is
+//     an error naming the landmark nearest, and so is a target that covers too little of the face.
 //  4. The parts handled apart: the lips follow the registered mouth with the face's fit at the
 //     vermilion border carried inwards (so upper and lower lip, a slit apart, move alike and stay
 //     closed); the teeth, gums, tongue, palate, velum, pharynx and the back of the cavity move as
@@ -52,11 +52,15 @@ struct ReshapeOptions {
   double max_landmark_off_surface_mm = 2.0;
   /// Shepard's inverse-distance power (2: Shepard's own choice).
   double shepard_power = 2.0;
-  /// The share of the face's vertices whose rays do not cross the target exactly once, over the
-  /// whole face and within the region of one landmark (its nearest face vertices), above which
-  /// the target is refused as not star-shaped.
-  double max_unprojected_share = 0.10;
-  double max_region_unprojected_share = 0.5;
+  /// The share of the face's vertices whose rays cross the target more than once (folds), over
+  /// the whole face and within the region of one landmark (its nearest face vertices), above
+  /// which the target is refused as not star-shaped.
+  double max_folded_share = 0.10;
+  double max_region_folded_share = 0.5;
+  /// Rays through holes (a scan's missing crown, the open neck) are stretched over like folds
+  /// but are no sign of a bad shape; the face's rays must still meet the target at least this
+  /// often (of all face vertices), or it is refused as not covering the head.
+  double min_projected_share = 0.5;
   /// Throws vl::OptionError naming the field.
   void validate() const;
 };
