@@ -85,6 +85,11 @@ TEST_F(ReshapeCli, WritesATalkerThatRenderDraws) {
   EXPECT_THAT(manifest.substr(0, manifest.find('\n')), ::testing::EndsWith(",software_version,head_sha256"));
   EXPECT_THAT(manifest, HasSubstr("," + sha256_file(dir / "talker.json") + "\n"));
   EXPECT_EQ(nlohmann::json::parse(read_file(dir / "stim/bin/clip.json"))["head_sha256"], sha256_file(dir / "talker.json"));
+  // observe measures synthetic clips with the canonical head: it refuses this set.
+  const auto o = test::run_command("env -u DISPLAY " + std::string(VISEMELAB_CLI) + " observe --stimuli " + (dir / "stim").string() +
+                                   " -o " + (dir / "features").string());
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_THAT(o.err, HasSubstr("was drawn with a reshaped talker's head"));
   // A talker file for another head: refused, naming it.
   std::string text = read_file(dir / "talker.json");
   text.replace(text.find(canonical().topology_sha256()), 64, std::string(64, '0'));
