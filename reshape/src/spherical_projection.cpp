@@ -13,28 +13,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "visemelab/head/triangle_set.hpp"
+
 namespace vl::reshape {
 namespace {
 
 constexpr double kCos30 = 0.8660254037844387;
-
-/// Moller-Trumbore with the barycentric bounds widened by 1e-9, so a ray through an edge shared
-/// by two triangles cannot slip between them. Returns t (< 0: no hit) and the weights of b and c.
-double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                    double& u, double& v) {
-  const glm::dvec3 e1 = b - a, e2 = c - a;
-  const glm::dvec3 p = glm::cross(d, e2);
-  const double det = glm::dot(e1, p);
-  if (std::abs(det) < 1e-300) return -1.0;
-  const double inv = 1.0 / det;
-  const glm::dvec3 s = o - a;
-  u = glm::dot(s, p) * inv;
-  if (u < -1e-9 || u > 1.0 + 1e-9) return -1.0;
-  const glm::dvec3 q = glm::cross(s, e1);
-  v = glm::dot(d, q) * inv;
-  if (v < -1e-9 || u + v > 1.0 + 1e-9) return -1.0;
-  return glm::dot(e2, q) * inv;
-}
 
 }  // namespace
 
@@ -109,9 +93,11 @@ RayCrossings SphericalProjection::cast(const glm::dvec3& direction) const {
     const glm::dvec3& a = mesh_.positions[mesh_.indices[3 * t]];
     const glm::dvec3& b = mesh_.positions[mesh_.indices[3 * t + 1]];
     const glm::dvec3& c = mesh_.positions[mesh_.indices[3 * t + 2]];
-    double u = 0.0, v = 0.0;
-    const double dist = ray_triangle(centre_, d, a, b, c, u, v);
-    if (dist <= 0.0) return;
+    // Moller-Trumbore with the barycentric bounds widened by 1e-9, so a ray through an edge
+    // shared by two triangles cannot slip between them (vl::head::ray_triangle_hit).
+    const std::optional<head::RayTriangleHit> hit = head::ray_triangle_hit(centre_, d, a, b, c);
+    if (!hit) return;
+    const double dist = hit->distance, u = hit->u, v = hit->v;
     ts.push_back(dist);
     if (!out.outermost || dist > out.outermost->distance) {
       const double cu = std::clamp(u, 0.0, 1.0), cv = std::clamp(v, 0.0, 1.0 - std::clamp(u, 0.0, 1.0));

@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "visemelab/head/proximity.hpp"
+
 namespace vl::reshape::testing {
 namespace {
 
@@ -123,31 +125,6 @@ dvec3 under_the_crown(const head::Head& head, double below_mm) {
   return dvec3(0.0);
 }
 
-namespace {
-
-/// Distance from p to triangle abc (closest point by regions, Ericson 2005, 5.1.5).
-double point_triangle(const dvec3& p, const dvec3& a, const dvec3& b, const dvec3& c) {
-  const dvec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return glm::distance(p, a);
-  const dvec3 bp = p - b;
-  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return glm::distance(p, b);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::distance(p, a + ab * (d1 / (d1 - d3)));
-  const dvec3 cp = p - c;
-  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return glm::distance(p, c);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::distance(p, a + ac * (d2 / (d2 - d6)));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return glm::distance(p, b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
-  const double denom = 1.0 / (va + vb + vc);
-  return glm::distance(p, a + ab * (vb * denom) + ac * (vc * denom));
-}
-
-}  // namespace
-
 SurfaceDistance::SurfaceDistance(const TargetMesh& mesh, double max_mm) : mesh_(mesh), cell_mm_(max_mm), max_mm_(max_mm) {
   dvec3 lo(1e300), hi(-1e300);
   for (const dvec3& p : mesh.positions) {
@@ -194,7 +171,7 @@ double SurfaceDistance::operator()(const dvec3& p) const {
                                  static_cast<std::size_t>(x);
         for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) {
           const std::uint32_t t = tris_[k];
-          best = std::min(best, point_triangle(p, mesh_.positions[mesh_.indices[3 * t]], mesh_.positions[mesh_.indices[3 * t + 1]],
+          best = std::min(best, head::point_triangle_distance_mm(p, mesh_.positions[mesh_.indices[3 * t]], mesh_.positions[mesh_.indices[3 * t + 1]],
                                                mesh_.positions[mesh_.indices[3 * t + 2]]));
         }
       }

@@ -24,6 +24,14 @@ struct TriangleSet {
 double ray_triangle_distance(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
                              const glm::dvec3& c);
 
+/// The same test, with where the ray meets the triangle: the distance and the barycentric
+/// weights u of b and v of c (a's is 1 - u - v; each may be off [0, 1] by the 1e-9 slack).
+struct RayTriangleHit {
+  double distance = 0.0, u = 0.0, v = 0.0;
+};
+std::optional<RayTriangleHit> ray_triangle_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
+                                               const glm::dvec3& c);
+
 struct RayHit {
   double distance = 0.0;        ///< along the ray, in units of |d|
   std::size_t triangle = 0;     ///< index of the triangle hit (indices[3 * triangle ...])
