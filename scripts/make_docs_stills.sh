@@ -12,6 +12,9 @@
 #   tutor-PH-views.png, tutor-ch-phases.png
 #                                    the tutor's four views inside the mouth at /s sh t l/'s
 #                                    targets; /ch/'s closure and its release into /sh/
+#   head-reshape-triptych.png        seed Figure 14: the canonical head, a differently
+#                                    proportioned target (555,264 triangles) and the canonical head
+#                                    reshaped to it, three-quarter view (build/render/vl_reshape_triptych)
 #   head-asymmetric-aa.png           /aa/ of the asymmetric example set (lips per side) with and
 #                                    without the midline compromise, mouth crops side by side
 #   articulation-PH.png              for /t k s sh l iy aa/ held 0.4 s: the mid-sagittal cutaway
@@ -88,4 +91,6 @@ convert "$tmp/asym-8.png" "$tmp/asym-0.png" -background white +append +repage "$
   --size 320x240 >/dev/null 2>&1
 for ph in s sh t l; do cp "$tmp/tutor/$ph-views.png" "$here/docs/tutor-$ph-views.png"; done
 cp "$tmp/tutor/ch-phases.png" "$here/docs/tutor-ch-phases.png"
+# Reshaping (seed section 6, Figure 14): canonical, target, reshaped.
+"$here/build/render/vl_reshape_triptych" "$here/docs/head-reshape-triptych.png" 2>/dev/null
 echo "stills written to $here/docs/head-*.png, docs/articulation-*.png and docs/tutor-*.png"

@@ -49,6 +49,8 @@ nlohmann::ordered_json to_json(const ClipMetadata& m) {
   if (m.midline_blend_mm) doc["midline_blend_mm"] = *m.midline_blend_mm;
   if (m.lips) doc["lips"] = *m.lips;
   if (m.electrodes) doc["electrodes"] = *m.electrodes;
+  // And only a reshaped talker's clip names the talker file it was drawn with.
+  if (m.head_sha256) doc["head_sha256"] = *m.head_sha256;
   return doc;
 }
 
@@ -105,6 +107,8 @@ ClipMetadata read_clip_metadata(const std::filesystem::path& path) {
     if (doc.contains("midline_blend_mm")) m.midline_blend_mm = doc.at("midline_blend_mm").get<double>();
     if (doc.contains("lips")) m.lips = doc.at("lips").get<bool>();
     if (doc.contains("electrodes")) m.electrodes = doc.at("electrodes").get<std::size_t>();
+    if (doc.contains("head_sha256") && doc.at("head_sha256").get<std::string>() != "canonical")
+      m.head_sha256 = doc.at("head_sha256").get<std::string>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(source, std::string("mistyped field: ") + e.what());
   }

@@ -59,6 +59,9 @@ struct ClipMetadata {
   /// the top view showed.
   std::optional<bool> lips;
   std::optional<std::size_t> electrodes;
+  /// Only for a reshaped talker's head (HeadOptions::shape): the SHA-256 of its talker file
+  /// (docs/formats.md §5 "head_sha256"). Absent, or "canonical" in a file, for the built-in head.
+  std::optional<std::string> head_sha256;
 };
 
 nlohmann::ordered_json to_json(const ClipMetadata& m);
