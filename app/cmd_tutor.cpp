@@ -1,4 +1,4 @@
-// visemelab-requires: vl_tutor vl_tutor_window vl_render vl_wordlists
+// visemelab-requires: vl_tutor vl_tutor_window vl_render vl_wordlists vl_reshape
 // `visemelab tutor`: the speech tutor (seed section 9). Without --pictures or --export, its window
 // (vl::tutor::run_tutor_window); --pictures writes every view inside the mouth of chosen phonemes
 // at their targets (vl::tutor::write_pictures); --export writes a lesson clip per word
@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "head_option.hpp"
 #include "option_flags.hpp"
 #include "parameter_set_option.hpp"
 #include "visemelab/common/error.hpp"
@@ -28,7 +29,7 @@ struct Options {
   double speed = 1.0;
   double fps = 30.0;
   // The window.
-  std::string word, phoneme, viseme, views, window = "1440x820", audio_device, events;
+  std::string word, phoneme, viseme, views, window = "1440x820", audio_device, events, head;
   std::vector<std::string> compare;
   bool no_lips = false, play = false, pause_at_peaks = false, no_audio = false;
 };
@@ -61,6 +62,7 @@ int open_window(const Options& o, const vl::ParameterSet& set, const vl::tutor::
   w.audio_device = o.audio_device;
   if (!o.events.empty() && o.events != "-") throw vl::OptionError("--events", "the tutor writes its events to stdout: give -");
   w.events = o.events == "-";
+  w.head_shape = so.head_shape;
   vl::cli::validated(w, {{"width_px", "--window"}, {"height_px", "--window"}, {"view_width_px", "--size"},
                          {"view_height_px", "--size"}, {"speed", "--speed"}, {"word", "--word"}, {"play", "--play"},
                          {"compare", "--compare"}, {"viseme", "--viseme"}});
@@ -112,6 +114,7 @@ vl::cli::Action setup(CLI::App& cmd) {
   cmd.add_flag("--pause-at-peaks", o->pause_at_peaks, "The window: stop at each segment's peak while playing");
   cmd.add_option("--audio-device", o->audio_device, "The window: PortAudio output device (default: the system's)");
   cmd.add_flag("--no-audio", o->no_audio, "The window: no sound");
+  vl::cli::add_head_option(cmd, o->head);
   cmd.add_option("--window", o->window, "The window's size WIDTHxHEIGHT")->capture_default_str();
   cmd.add_option("--events", o->events, "The window: - writes what it shows as JSON lines on stdout (for tests)");
   cmd.add_option("--size", o->size, "Each view's size WIDTHxHEIGHT")->capture_default_str();
@@ -143,6 +146,7 @@ vl::cli::Action setup(CLI::App& cmd) {
     so.view_width_px = size.width_px;
     so.view_height_px = size.height_px;
     vl::cli::validated(so, {{"view_width_px", "--size"}, {"view_height_px", "--size"}});
+    so.head_shape = vl::cli::load_head_option(o->head);
     const vl::ParameterSet set = vl::cli::load_parameter_set_option(o->params_path);
     if (window) return open_window(*o, set, so);
     if (!o->export_dir.empty()) return export_lessons(*o, visemes, set, so);

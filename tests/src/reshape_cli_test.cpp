@@ -90,6 +90,22 @@ TEST_F(ReshapeCli, WritesATalkerThatRenderDraws) {
                                    " -o " + (dir / "features").string());
   EXPECT_EQ(o.exit_code, 2) << o.err;
   EXPECT_THAT(o.err, HasSubstr("was drawn with a reshaped talker's head"));
+  // The tutor draws the talker too: its views inside the mouth at /t/ show the contact (the
+  // contact test carried through the talker's mouth similarity), at /aa/ none.
+  const auto tp = test::run_command("env -u DISPLAY " + std::string(VISEMELAB_CLI) + " tutor --pictures " + (dir / "tutor").string() +
+                                    " --phoneme t --phoneme aa --size 240x180 --head " + (dir / "talker.json").string());
+  ASSERT_EQ(tp.exit_code, 0) << tp.err;
+  auto yellow_pixels = [](const fs::path& png) {
+    const std::string rgb = test::run_command("convert " + png.string() + " -depth 8 rgb:-").out;
+    int n = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+      const auto r = static_cast<unsigned char>(rgb[i]), g = static_cast<unsigned char>(rgb[i + 1]), b = static_cast<unsigned char>(rgb[i + 2]);
+      n += r > 200 && g > 170 && b < 60;
+    }
+    return n;
+  };
+  EXPECT_GT(yellow_pixels(dir / "tutor/t-top.png"), 1000) << "the talker's tongue against its palate at /t/";
+  EXPECT_EQ(yellow_pixels(dir / "tutor/aa-top.png"), 0);
   // A talker file for another head: refused, naming it.
   std::string text = read_file(dir / "talker.json");
   text.replace(text.find(canonical().topology_sha256()), 64, std::string(64, '0'));

@@ -20,6 +20,11 @@ namespace vl::tutor {
 
 namespace {
 constexpr int kGap_px = 8;
+head::HeadOptions head_options(const SceneOptions& o) {
+  head::HeadOptions h;
+  h.shape = o.head_shape;
+  return h;
+}
 }  // namespace
 
 void SceneOptions::validate() const {
@@ -43,7 +48,7 @@ struct Scene::Impl {
   Impl(const ParameterSet& s, const SceneOptions& o)
       : options((o.validate(), o)),
         set(s),
-        head(set),
+        head(set, head_options(o)),
         mesh(head.neutral()),
         renderer(mesh),
         target(o.view_width_px, o.view_height_px, o.msaa_samples),

@@ -115,6 +115,7 @@ class TutorApp {
     SceneOptions so;
     so.view_width_px = options_.view_width_px;
     so.view_height_px = options_.view_height_px;
+    so.head_shape = options_.head_shape;
     scene_ = std::make_unique<Scene>(set_, so);
     grid_ = scene_->electrode_grid();
     if (options_.audio) audio_ = runner::AudioOutput::open(options_.audio_device);

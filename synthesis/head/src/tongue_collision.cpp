@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include "head_impl.hpp"
 #include "palate.hpp"
@@ -60,12 +61,22 @@ std::size_t Head::Impl::apply_tongue_collision(std::span<glm::vec3> tongue_posit
 }
 
 std::optional<double> Head::roof_gap_mm(const glm::vec3& point_mm) const {
+  // A talker's mouth is the canonical one moved by one similarity (shape.cpp): the point is taken
+  // back into the canonical head, where the liner is, and the gap scaled by the similarity's size.
+  glm::vec3 q = point_mm;
+  double scale = 1.0;
+  if (impl_->shape) {
+    const std::size_t i = impl_->skull_anchor();
+    const glm::mat3& J = impl_->shape->jacobian[i];
+    q = impl_->base.positions_mm[i] + glm::inverse(J) * (point_mm - impl_->shape->shape->positions_mm[i]);
+    scale = std::cbrt(std::abs(static_cast<double>(glm::determinant(J))));
+  }
   // The liner covers the head's left half (x >= 0); the roof is symmetric, so a right-half point
   // asks about its mirror image, as correct_mirrored() does.
-  const glm::vec3 p(std::abs(point_mm.x), point_mm.y, point_mm.z);
+  const glm::vec3 p(std::abs(q.x), q.y, q.z);
   const std::optional<double> roof_mm = impl_->liner->radius_mm(p);
   if (!roof_mm) return std::nullopt;
-  return *roof_mm - glm::length(glm::dvec3(p) - glm::dvec3(impl_->liner->options().origin_mm));
+  return scale * (*roof_mm - glm::length(glm::dvec3(p) - glm::dvec3(impl_->liner->options().origin_mm)));
 }
 
 }  // namespace vl::head

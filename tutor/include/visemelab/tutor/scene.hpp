@@ -23,6 +23,7 @@
 
 namespace vl::head {
 class Head;
+struct HeadShape;
 }
 
 namespace vl::tutor {
@@ -39,6 +40,8 @@ struct SceneOptions {
   int msaa_samples = 4;
   std::string epg_layout = "reading62";  ///< the electrodes the top view shows
   bool labels = true;                    ///< each view's name in its top-left corner
+  /// A reshaped talker's head (`visemelab reshape`, HeadOptions::shape); null: the canonical one.
+  std::shared_ptr<const head::HeadShape> head_shape;
   /// Throws vl::OptionError naming the field: sides even, 64..2048; samples 1..16.
   void validate() const;
 };

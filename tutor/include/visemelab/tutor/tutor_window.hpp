@@ -18,6 +18,7 @@
 //   o.word = "sash";
 //   return vl::tutor::run_tutor_window(set, o);
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,7 @@ struct TutorWindowOptions {
   std::string audio_device;                 ///< PortAudio output ("" the default)
   bool audio = true;                        ///< false: no sound, no device opened
   bool events = false;                      ///< JSON lines on stdout
+  std::shared_ptr<const head::HeadShape> head_shape;  ///< a reshaped talker (null: the canonical head)
   /// Throws vl::OptionError naming the field.
   void validate() const;
 };
