@@ -108,8 +108,10 @@ TEST(TutorCli, BadInputExitsTwoNamingItAndWritesNothing) {
   const test::CommandResult bad_speed = test::run_command(tutor("--export " + out.string() + " --words " + words.string() + " --speed 0.3"));
   EXPECT_EQ(bad_speed.exit_code, 2);
   EXPECT_NE(bad_speed.err.find("--speed"), std::string::npos) << bad_speed.err;
+  // Neither: the window, which needs a display.
   const test::CommandResult neither = test::run_command(tutor(""));
   EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("DISPLAY"), std::string::npos) << neither.err;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
+#include "visemelab/runner/window.hpp"
 #include "visemelab/tutor/lesson.hpp"
 #include "visemelab/tutor/playback.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
@@ -34,17 +36,11 @@ namespace vl::tutor {
 
 namespace {
 
-constexpr const char* kSystemFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr std::array<double, 4> kSpeeds = {1.0, 0.5, 0.25, 0.125};
 constexpr std::array<TutorView, 4> kAllViews = {TutorView::Front, TutorView::Side, TutorView::SideCut, TutorView::Top};
 constexpr int kPanel_px = 420;  ///< the controls' column on the left
 
 enum class Mode { Word, Sound, Compare };
-
-std::string font_path() {
-  const std::filesystem::path bundled = data_path("fonts/DejaVuSans.ttf");
-  return std::filesystem::exists(bundled) ? bundled.string() : std::string(kSystemFont);
-}
 
 /// Every phoneme but silence, in the enum's order, for the sound picker.
 std::vector<Phoneme> all_phonemes() {
@@ -429,9 +425,7 @@ class TutorApp {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.LogFilename = nullptr;
-    const std::string font = font_path();
-    if (!std::filesystem::exists(font)) throw std::runtime_error("font missing: " + font + " (Debian package fonts-dejavu-core)");
-    io.Fonts->AddFontFromFileTTF(font.c_str(), 17.0f);
+    io.Fonts->AddFontFromFileTTF(runner::ui_font_path().c_str(), 17.0f);
     ImGui::StyleColorsDark();
     // Ours first: ImGui's backend chains to the callbacks installed before it.
     current_ = this;
@@ -672,6 +666,9 @@ void TutorWindowOptions::validate() const {
 
 int run_tutor_window(const ParameterSet& set, const TutorWindowOptions& options) {
   options.validate();
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0')
+    throw InputError("DISPLAY", "is not set: the tutor's window needs a display (--pictures and --export need none)");
   TutorApp app(set, options);
   return app.run();
 }

@@ -28,10 +28,16 @@ namespace {
 // The installed copy carries its font (data_root()/fonts, README "Installing"); a build folder
 // uses Debian's fonts-dejavu-core, the same file.
 constexpr const char* kSystemFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-std::string font_path() {
+}  // namespace
+
+std::string ui_font_path() {
   const std::filesystem::path bundled = data_path("fonts/DejaVuSans.ttf");
-  return std::filesystem::exists(bundled) ? bundled.string() : std::string(kSystemFontPath);
+  const std::string font = std::filesystem::exists(bundled) ? bundled.string() : std::string(kSystemFontPath);
+  if (!std::filesystem::exists(font)) throw std::runtime_error("font missing: " + font + " (Debian package fonts-dejavu-core)");
+  return font;
 }
+
+namespace {
 // Pixel heights in a 1280x720 window; scaled with the window (see the constructor).
 constexpr float kFontPx720[] = {26.0f, 38.0f, 54.0f, 104.0f};
 // Neutral mid-grey background, near-white text (a common psychophysics screen).
@@ -113,10 +119,7 @@ class GlfwWindow final : public Window {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.LogFilename = nullptr;
-    const std::string font = font_path();
-    if (!std::filesystem::exists(font)) {
-      throw std::runtime_error("font missing: " + font + " (Debian package fonts-dejavu-core)");
-    }
+    const std::string font = ui_font_path();
     // Designed for 1280x720: scale by the tighter dimension so 4:3 and 5:4 screens fit too.
     const float scale = std::min(static_cast<float>(fb_h_) / 720.0f, static_cast<float>(fb_w_) / 1280.0f);
     for (int i = 0; i < 4; ++i) {

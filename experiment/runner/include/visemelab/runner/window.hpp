@@ -23,6 +23,10 @@
 
 namespace vl::runner {
 
+/// The user-interface font (DejaVu Sans): the installed copy's (data_root()/fonts) or Debian's
+/// fonts-dejavu-core file. Throws std::runtime_error naming the file and the package if missing.
+std::string ui_font_path();
+
 struct WindowOptions {
   std::string title = "visemelab run";
   bool fullscreen = false;
