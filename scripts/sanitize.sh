@@ -33,6 +33,8 @@ asan_excluded=(
   # ASan it would approach its 600 s timeout. The code it drives runs under ASan in features_test
   # (the features folder, the DTW model) and features_extract_test (DCT, mouth region, geometry).
   'observe_cli_test\.'
+  # the tutor's window playing a word at 1 and 1/4 speed, timed to within a frame (see below)
+  'tutor_window_test\.TutorWindow\.AQuarterSpeed'
 )
 # Tests run under ASan + UBSan with LeakSanitizer off, each with its reason (memory errors and
 # undefined behaviour are still fatal there):
@@ -43,6 +45,13 @@ asan_without_leak_check=(
   # appears only on this GLX path: the runner's own tests (audio, clips, store, options) and
   # every EGL rendering test are leak-checked and clean.
   'runner_window_test\.'
+  # the same GLX path: the view comparison runs `visemelab run` in a window, and the tutor's
+  # window is a GLFW window too (its pictures, lessons and playback clock are leak-checked in
+  # tutor_scene_test, tutor_lesson_test and tutor_playback_test). The tutor's timing case
+  # measures real time, which the sanitizer's slowdown would make a test of the machine: it runs
+  # in the normal build only.
+  'view_comparison_test\.'
+  'tutor_window_test\.TutorWindow\.(Top|Transparent|SideCut)'
 )
 tsan_tests=(
   # training: the trainer's worker threads (vl::parallel_for over parameters). Only the trainer's
