@@ -1,5 +1,8 @@
 #include "visemelab/common/csv.hpp"
 
+#include <locale>
+#include <sstream>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -172,6 +175,15 @@ std::string format_number(double value) {
     std::from_chars(buf, end, back);
     if (back == value || precision >= 17 || !std::isfinite(value)) return std::string(buf, end);
   }
+}
+
+std::string format_fixed(double value, int digits) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << value;
+  return s.str();
 }
 
 }  // namespace vl

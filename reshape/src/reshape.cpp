@@ -37,6 +37,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "visemelab/common/csv.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/reshape/shepard.hpp"
 #include "visemelab/reshape/spherical_projection.hpp"
@@ -46,14 +47,6 @@ namespace {
 
 using glm::dvec3;
 using head::Region;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 std::size_t index_of(const Landmarks& l, const std::string& name) {
   for (std::size_t k = 0; k < l.size(); ++k)
@@ -130,9 +123,9 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
   ReshapeResult out;
   out.size_ratio = 1.0 / align.scale;
   if (out.size_ratio < options.min_size_ratio || out.size_ratio > options.max_size_ratio)
-    throw InputError(lsrc, "the landmarks make the target head " + fixed(out.size_ratio, out.size_ratio < 0.1 ? 4 : 2) +
-                               " times the size of the canonical head in millimetres (a head is " + fixed(options.min_size_ratio, 1) +
-                               " to " + fixed(options.max_size_ratio, 1) + " times it)" + units_hint(out.size_ratio));
+    throw InputError(lsrc, "the landmarks make the target head " + format_fixed(out.size_ratio, out.size_ratio < 0.1 ? 4 : 2) +
+                               " times the size of the canonical head in millimetres (a head is " + format_fixed(options.min_size_ratio, 1) +
+                               " to " + format_fixed(options.max_size_ratio, 1) + " times it)" + units_hint(out.size_ratio));
   std::vector<dvec3> residual(nl);
   double sum2 = 0.0;
   for (std::size_t k = 0; k < nl; ++k) {
@@ -141,7 +134,7 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
   }
   for (std::size_t k = 0; k < nl; ++k)
     if (glm::length(residual[k]) > options.max_landmark_residual_mm)
-      throw InputError(lsrc, "landmark '" + given[k].name + "' lies " + fixed(glm::length(residual[k]) * out.size_ratio, 1) +
+      throw InputError(lsrc, "landmark '" + given[k].name + "' lies " + format_fixed(glm::length(residual[k]) * out.size_ratio, 1) +
                                  " mm from where the other landmarks put it: is it marked on the right point (left and right are the "
                                  "head's own, the viewer's right and left)?");
   out.similarity_rms_mm = std::sqrt(sum2 / static_cast<double>(nl)) * out.size_ratio;
@@ -210,7 +203,7 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
             [](const RegionReport& a, const RegionReport& b) { return a.folded + a.missed > b.folded + b.missed; });
   auto describe = [](const RegionReport& r) {
     const double share = static_cast<double>(r.folded + r.missed) / static_cast<double>(std::max<std::size_t>(r.face_vertices, 1));
-    return "near '" + r.landmark + "' " + fixed(100.0 * share, 0) + "% of the rays from the head's centre (" + std::to_string(r.folded) +
+    return "near '" + r.landmark + "' " + format_fixed(100.0 * share, 0) + "% of the rays from the head's centre (" + std::to_string(r.folded) +
            " crossing the target more than once, " + std::to_string(r.missed) + " through a hole)";
   };
   // Folds are what make a target not star-shaped; holes are only missing surface.
@@ -222,10 +215,10 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
                                            ": smooth or cut away that part, or check the landmarks there");
   const auto face = static_cast<double>(out.face_vertices);
   if (static_cast<double>(out.folded) > options.max_folded_share * face)
-    throw InputError(sources.target, "is far from star-shaped about the head's centre: " + fixed(100.0 * static_cast<double>(out.folded) / face, 0) +
+    throw InputError(sources.target, "is far from star-shaped about the head's centre: " + format_fixed(100.0 * static_cast<double>(out.folded) / face, 0) +
                                          "% of the face's rays cross it more than once, most " + describe(by_folds.front()));
   if (static_cast<double>(out.projected) < options.min_projected_share * face)
-    throw InputError(sources.target, "covers only " + fixed(100.0 * static_cast<double>(out.projected) / face, 0) +
+    throw InputError(sources.target, "covers only " + format_fixed(100.0 * static_cast<double>(out.projected) / face, 0) +
                                          "% of the face's rays from the head's centre (" + std::to_string(out.missed) +
                                          " pass through holes): is the whole head there, and are the landmarks on it?");
   // Unprojected patches stretched over from their projected surroundings.
@@ -281,7 +274,7 @@ ReshapeResult reshape(const head::Head& canonical, const TargetMesh& target, con
     // A landmark the face's projection places ends on the target where its ray meets it: far
     // from the marked point, the point is not on this surface.
     if (e > options.max_landmark_off_surface_mm)
-      throw InputError(lsrc, "landmark '" + heads[k].name + "' lies " + fixed(e, 1) + " mm from the target's surface (" + sources.target +
+      throw InputError(lsrc, "landmark '" + heads[k].name + "' lies " + format_fixed(e, 1) + " mm from the target's surface (" + sources.target +
                                  ") along its ray from the head's centre: is it marked on this mesh?");
   }
   for (std::size_t t = 0; t + 2 < rest.indices.size(); t += 3) {

@@ -35,14 +35,6 @@ constexpr double kMaxMedianDistance_mm = 15.0;
 // The data's extent (bounding-box diagonal over all phonemes) against the neutral tongue's.
 constexpr double kMinExtentRatio = 0.25, kMaxExtentRatio = 2.0;
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
 struct LandmarkRow {
   std::string name;
   glm::dvec3 data{0.0};  ///< the file's (x, y[, z])
@@ -130,20 +122,20 @@ DataRegistration fit_registration(const fs::path& path, const std::vector<Landma
 void check_transform(const fs::path& path, DataRegistration& r, bool planar, bool data_in_mm) {
   const std::string where = "landmark transform (" + path.string() + ")";
   if (r.landmark_rms_mm > kMaxLandmarkRms_mm)
-    throw InputError(path.string(), "the landmarks disagree with the head's by " + fixed(r.landmark_rms_mm, 1) +
+    throw InputError(path.string(), "the landmarks disagree with the head's by " + format_fixed(r.landmark_rms_mm, 1) +
                                         " mm RMS after the best similarity transform: is a landmark misplaced, misnamed or swapped?");
-  if (r.landmark_rms_mm > kWarnLandmarkRms_mm) r.warnings.push_back(where + ": landmark residual " + fixed(r.landmark_rms_mm, 2) + " mm RMS");
+  if (r.landmark_rms_mm > kWarnLandmarkRms_mm) r.warnings.push_back(where + ": landmark residual " + format_fixed(r.landmark_rms_mm, 2) + " mm RMS");
   if (planar && std::abs(r.rotation_deg) > kMaxContourRotation_deg)
-    throw InputError(path.string(), "the landmark transform rotates the contours by " + fixed(std::abs(r.rotation_deg), 0) +
-                                        " degrees (an upright image needs at most " + fixed(kMaxContourRotation_deg, 0) +
+    throw InputError(path.string(), "the landmark transform rotates the contours by " + format_fixed(std::abs(r.rotation_deg), 0) +
+                                        " degrees (an upright image needs at most " + format_fixed(kMaxContourRotation_deg, 0) +
                                         "): are two landmarks swapped?");
   if (planar && std::abs(r.rotation_deg) > kWarnContourRotation_deg)
-    r.warnings.push_back(where + ": rotates the contours by " + fixed(r.rotation_deg, 1) + " degrees");
+    r.warnings.push_back(where + ": rotates the contours by " + format_fixed(r.rotation_deg, 1) + " degrees");
   if (data_in_mm && (r.scale < kMinMmScale || r.scale > kMaxMmScale))
-    throw InputError(path.string(), "the landmark transform scales the data by " + fixed(r.scale, 2) +
+    throw InputError(path.string(), "the landmark transform scales the data by " + format_fixed(r.scale, 2) +
                                         " (head mm per data unit) but they are said to be in millimetres: are they in " +
                                         (r.scale > 1.0 ? "centimetres" : "another unit") + ", or is a landmark wrong?");
-  if (data_in_mm && std::abs(r.scale - 1.0) > kWarnMmScale) r.warnings.push_back(where + ": scales the data by " + fixed(r.scale, 3));
+  if (data_in_mm && std::abs(r.scale - 1.0) > kWarnMmScale) r.warnings.push_back(where + ": scales the data by " + format_fixed(r.scale, 3));
 }
 
 std::vector<glm::dvec3> neutral_tongue(const head::Head& head) {
@@ -171,8 +163,8 @@ void check_placement(const TongueData& d, const head::Head& head, const std::str
   for (const TongueObservation& o : d.observations) all.insert(all.end(), o.points_mm.begin(), o.points_mm.end());
   const double ratio = bbox_diagonal(all) / bbox_diagonal(tongue);
   if (ratio < kMinExtentRatio || ratio > kMaxExtentRatio)
-    throw InputError(source, "the points span " + fixed(bbox_diagonal(all), 1) + " mm (bounding-box diagonal), the head's tongue " +
-                                 fixed(bbox_diagonal(tongue), 1) + " mm: " +
+    throw InputError(source, "the points span " + format_fixed(bbox_diagonal(all), 1) + " mm (bounding-box diagonal), the head's tongue " +
+                                 format_fixed(bbox_diagonal(tongue), 1) + " mm: " +
                                  (ratio < 1.0 ? "are they in centimetres, or" : "are they in another unit, or") +
                                  " registered wrongly?");
   for (const TongueObservation& o : d.observations) {
@@ -185,8 +177,8 @@ void check_placement(const TongueData& d, const head::Head& head, const std::str
     std::nth_element(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(dist.size() / 2), dist.end());
     const double median = dist[dist.size() / 2];
     if (median > kMaxMedianDistance_mm)
-      throw InputError(o.source, "the points of /" + std::string(arpabet(o.phoneme)) + "/ lie a median " + fixed(median, 1) +
-                                     " mm from the head's neutral tongue (a tongue moves at most ~" + fixed(kMaxMedianDistance_mm, 0) +
+      throw InputError(o.source, "the points of /" + std::string(arpabet(o.phoneme)) + "/ lie a median " + format_fixed(median, 1) +
+                                     " mm from the head's neutral tongue (a tongue moves at most ~" + format_fixed(kMaxMedianDistance_mm, 0) +
                                      " mm): are they in the head's frame, or is the registration wrong?");
   }
 }

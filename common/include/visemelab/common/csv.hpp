@@ -60,4 +60,8 @@ void write_csv(const std::filesystem::path& path, const std::vector<std::string>
 /// digits (0.1 -> "0.1", 100000 -> "100000", 1.0/3 -> "0.3333333333333333"). Locale-independent.
 std::string format_number(double value);
 
+/// `value` with exactly `digits` decimals ("%.*f" style, through an ostream in the classic
+/// locale), for messages and reports that show measurements at a fixed precision.
+std::string format_fixed(double value, int digits);
+
 }  // namespace vl
