@@ -35,6 +35,22 @@ asan_excluded=(
   'observe_cli_test\.'
   # the tutor's window playing a word at 1 and 1/4 speed, timed to within a frame (see below)
   'tutor_window_test\.TutorWindow\.AQuarterSpeed'
+  # The large numerical cases below measure how well a solver recovers what it should; memory
+  # errors and undefined behaviour in the same code are found by smaller cases that run here.
+  # Together they took 810 of the suite's 2040 CPU seconds under ASan (CI ran over its hour).
+  # - the EPG fit of three perturbed phonemes (380 s) and `fit-tongue --epg` of a word (230 s):
+  #   the fit's whole path runs in TongueEpgFit.OneLoweredTongueTipRisesTowardsItsPattern and the
+  #   command's in TongueFitCli's contour and surface cases
+  'training_test\.TongueEpgFit\.PerturbedTKSAreFittedBackToTheirPatterns'
+  'tongue_fit_cli_test\.TongueFitCli\.EpgOfAWordFittedFromAPerturbedSet'
+  # - espeak-ng over the whole lexicon (85 s): the same synthesis and mapping run over varied
+  #   words and the test word list in the other SpeechSynthesis cases
+  'speech_test\.SpeechSynthesis\.WholeLexiconMapsAndAligns'
+  # - the trainer's recovery at noise level (62 s) and the marker fit on every vertex (56 s): the
+  #   trainer runs in five other cases (diphthongs, context pairs, held-out data, robust loss, stop
+  #   flag), the marker fit in four
+  'training_test\.TrainingTrainer\.RecoversTargetsAndReachesNoiseLevelOnHeldOutData'
+  'training_test\.TrainingMarkerFit\.MarkerVerticesOnlyGiveTheWholeMeshTracks'
 )
 # Tests run under ASan + UBSan with LeakSanitizer off, each with its reason (memory errors and
 # undefined behaviour are still fatal there):

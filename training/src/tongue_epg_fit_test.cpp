@@ -112,5 +112,30 @@ TEST(TongueEpgFit, PerturbedTKSAreFittedBackToTheirPatterns) {
   }
 }
 
+// The fit's whole path (first search, the surrogate's solve, the collision pass, the Dice scores) on
+// one phoneme and a few iterations: small enough for the sanitizer builds, which leave out the
+// three-phoneme case above (scripts/sanitize.sh).
+TEST(TongueEpgFit, OneLoweredTongueTipRisesTowardsItsPattern) {
+  ParameterSet start = baseline();
+  const std::size_t k = start.index_of("tongue_tip_height").value();
+  for (const Phoneme q : all_phonemes()) {
+    Definition d = start.definition(q, k);
+    d.target = std::max(d.target - 0.3 * start.parameters()[k].range(), start.parameters()[k].min);
+    start.set_definition(q, k, d);
+  }
+  EpgFitOptions options;
+  options.parameters = {"tongue_tip_height"};
+  options.max_iterations = 8;
+  options.first_search_starts = 1;
+  const EpgFitResult r = fit_tongue_to_epg(synthetic(), start, {{ph("t"), contacts_at(baseline().targets(ph("t"))), 1, "synthetic /t/"}}, options);
+  ASSERT_EQ(r.phonemes.size(), 1u);
+  const PhonemeEpgFit& f = r.phonemes[0];
+  std::printf("/t/ tip lowered: Dice %.3f -> %.3f in %d iterations; tip %.3f -> %.3f (baseline %.3f)\n", f.dice_before, f.dice_after,
+              f.iterations, f.before[0], f.after[0], baseline().definition(ph("t"), k).target);
+  EXPECT_LT(f.dice_before, 0.9);
+  EXPECT_GT(f.dice_after, f.dice_before);
+  EXPECT_GT(f.after[0], f.before[0]);
+}
+
 }  // namespace
 }  // namespace vl::training
