@@ -37,7 +37,7 @@ endif()
 # VISEMELAB_PARTS limits the build to some folders (e.g. "common;wordlists;synthesis") while
 # others are being written; the default builds everything. media (FFmpeg decode and encode)
 # comes with any part that reads or writes clips.
-set(VISEMELAB_ALL_PARTS common wordlists synthesis reshape media render stimuli features alignment experiment tutor analysis training app tests)
+set(VISEMELAB_ALL_PARTS common wordlists synthesis reshape media render stimuli features alignment experiment tutor analysis training workbench app tests)
 set(VISEMELAB_PARTS "${VISEMELAB_ALL_PARTS}" CACHE STRING "Folders to build")
 set(vl_parts ${VISEMELAB_PARTS})
 foreach(part render stimuli experiment)
@@ -60,6 +60,11 @@ endif()
 # its cached VISEMELAB_PARTS.
 if(("render" IN_LIST vl_parts OR "app" IN_LIST vl_parts) AND "synthesis" IN_LIST vl_parts AND NOT "reshape" IN_LIST vl_parts)
   list(APPEND vl_parts reshape)
+endif()
+# The articulation workbench (workbench/) came after training; a build folder configured before it
+# existed has it missing from its cached VISEMELAB_PARTS.
+if("tutor" IN_LIST vl_parts AND "training" IN_LIST vl_parts AND NOT "workbench" IN_LIST vl_parts)
+  list(APPEND vl_parts workbench)
 endif()
 # Test support (temporary folders, running programs, test clips) for every part's tests.
 if(VISEMELAB_BUILD_TESTS)
