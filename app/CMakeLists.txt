@@ -22,7 +22,7 @@ set(VL_STAGE_experiment plan export simulate export-jspsych import-jatos)  # pla
 set(VL_STAGE_analysis analyze compare epg-indices)    # scoring, statistics, EPG indices, Cairo plots
 set(VL_STAGE_training train fit-markers fit-tongue)   # Ceres; fit-markers and fit-tongue add the head mesh, fit-tongue Cairo
 set(VL_STAGE_render render stimuli observe)           # OpenGL/EGL, OpenImageIO, FFmpeg
-set(VL_STAGE_runner run station tutor)                    # GLFW window, ImGui, PortAudio, FFmpeg; ZeroMQ (stations)
+set(VL_STAGE_runner run station tutor workbench)                   # GLFW window, ImGui, PortAudio, FFmpeg; ZeroMQ (stations)
 # Stages that must stay free of the render, media and window stacks (checked by a test).
 set(VL_LIGHT_STAGES synthesis alignment articulation experiment analysis training)
 

@@ -68,6 +68,9 @@ asan_without_leak_check=(
   # in the normal build only.
   'view_comparison_test\.'
   'tutor_window_test\.TutorWindow\.(Top|Transparent|SideCut)'
+  # the workbench's window, a GLFW window on the same path (its editing, saving and fits are
+  # leak-checked in workbench_test, and its refusals of bad input in WorkbenchCli)
+  'workbench_window_test\.WorkbenchWindow\.'
 )
 tsan_tests=(
   # training: the trainer's worker threads (vl::parallel_for over parameters). Only the trainer's

@@ -90,6 +90,12 @@ if(TARGET vl_tutor_window)
     SOURCES src/tutor_window_test.cpp LIBS vl_render vl_test_support)
   list(APPEND VL_CLI_TESTS tutor_window_test)
 endif()
+if(TARGET vl_workbench_window)
+  # The workbench's window under Xvfb: sliders clicked and saves checked, fits from the panel.
+  vl_add_test(NAME workbench_window_test TIMEOUT 900 RESOURCE_LOCK x11_and_jack
+    SOURCES src/workbench_window_test.cpp LIBS vl_render vl_head vl_training vl_synthesis vl_test_support)
+  list(APPEND VL_CLI_TESTS workbench_window_test)
+endif()
 if(TARGET vl_tutor)
   # `visemelab tutor --pictures`: the views inside the mouth as files (tutor_cli_test.cpp).
   vl_add_test(NAME tutor_cli_test TIMEOUT 600 SOURCES src/tutor_cli_test.cpp LIBS vl_render vl_media vl_test_support)

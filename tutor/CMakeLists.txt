@@ -15,7 +15,7 @@ vl_add_test(NAME tutor_lesson_test SOURCES src/lesson_test.cpp LIBS vl_tutor vl_
 # The tutor's window (tutor_window.hpp): GLFW, Dear ImGui and the session runner's PortAudio output,
 # so only where the runner is built (after experiment/ in the parts' order).
 if(TARGET vl_runner)
-  add_library(vl_tutor_window src/tutor_window.cpp)
+  add_library(vl_tutor_window src/tutor_window.cpp src/imgui_shell.cpp)
   target_include_directories(vl_tutor_window PUBLIC include PRIVATE src)
   target_link_libraries(vl_tutor_window PUBLIC vl_tutor
     PRIVATE vl_runner vl_render vl_media vl_speech vl_wordlists PkgConfig::IMGUI glfw OpenGL::GL)

@@ -13,7 +13,7 @@ target_link_libraries(vl_workbench PUBLIC vl_synthesis vl_training vl_epg_synthe
 
 vl_add_test(NAME workbench_test SOURCES src/edit_session_test.cpp src/natural_data_test.cpp LIBS vl_workbench vl_head vl_test_support)
 
-if(TARGET vl_tutor_window AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/workbench_window.cpp AND FALSE)
+if(TARGET vl_tutor_window)
   add_library(vl_workbench_window src/workbench_window.cpp)
   target_include_directories(vl_workbench_window PUBLIC include)
   target_link_libraries(vl_workbench_window PUBLIC vl_workbench

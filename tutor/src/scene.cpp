@@ -73,11 +73,18 @@ struct Scene::Impl {
     renderer.update(mesh);
   }
 
-  render::Image draw_posed(const ViewChoice& v) {
+  render::Image draw_posed(const ViewChoice& v, const std::vector<render::PointMark>& overlay = {}) {
     render::InsideDrawing& d = drawing(v);
     target.bind();
-    renderer.draw(d.camera(double(target.width_px()) / target.height_px()), target.width_px(), target.height_px(),
-                  d.prepare(renderer, mesh));
+    const render::DrawStyle& style = d.prepare(renderer, mesh);
+    const render::Camera camera = d.camera(double(target.width_px()) / target.height_px());
+    if (overlay.empty()) {
+      renderer.draw(camera, target.width_px(), target.height_px(), style);
+    } else {
+      render::DrawStyle with = style;
+      with.marks.insert(with.marks.end(), overlay.begin(), overlay.end());
+      renderer.draw(camera, target.width_px(), target.height_px(), with);
+    }
     render::Image img = target.read();
     if (options.labels) {
       const std::string label = view_name(v.view) + (v.lips ? "" : ", no lips");
@@ -117,7 +124,8 @@ render::Image Scene::draw_side_by_side(std::span<const double> values, const std
   return draw_tiled(values, views, std::max<int>(1, static_cast<int>(views.size())));
 }
 
-render::Image Scene::draw_tiled(std::span<const double> values, const std::vector<ViewChoice>& views, int columns) {
+render::Image Scene::draw_tiled(std::span<const double> values, const std::vector<ViewChoice>& views, int columns,
+                               const std::vector<render::PointMark>& overlay) {
   if (columns < 1) throw std::invalid_argument("tutor::Scene::draw_tiled: columns must be at least 1");
   impl_->pose(values);
   const int w = impl_->options.view_width_px, h = impl_->options.view_height_px;
@@ -126,7 +134,7 @@ render::Image Scene::draw_tiled(std::span<const double> values, const std::vecto
   render::Image out(cols * w + (cols - 1) * kGap_px, rows * h + (rows - 1) * kGap_px);
   std::fill(out.rgb.begin(), out.rgb.end(), std::uint8_t{40});
   for (int k = 0; k < n; ++k) {
-    const render::Image one = impl_->draw_posed(views[static_cast<std::size_t>(k)]);
+    const render::Image one = impl_->draw_posed(views[static_cast<std::size_t>(k)], overlay);
     const int x0 = (k % cols) * (w + kGap_px), y0 = (k / cols) * (h + kGap_px);
     for (int y = 0; y < h; ++y) std::copy_n(one.pixel(0, y), 3 * w, out.pixel(x0, y0 + y));
   }

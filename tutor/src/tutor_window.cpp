@@ -6,8 +6,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -28,6 +26,7 @@
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
 #include "visemelab/runner/window.hpp"
+#include "visemelab/tutor/imgui_shell.hpp"
 #include "visemelab/tutor/lesson.hpp"
 #include "visemelab/tutor/playback.hpp"
 #include "visemelab/wordlists/lexicon.hpp"
@@ -51,20 +50,6 @@ std::vector<Phoneme> all_phonemes() {
 }
 
 std::string speed_name(double speed) { return speed == 1.0 ? "1" : "1/" + std::to_string(static_cast<int>(std::lround(1 / speed))); }
-
-/// Pictures next to each other, 8 px apart, on dark grey (all the same height).
-render::Image beside(const std::vector<render::Image>& images) {
-  int w = -8;
-  for (const render::Image& i : images) w += i.width_px + 8;
-  render::Image out(std::max(w, 1), images.empty() ? 1 : images.front().height_px);
-  std::fill(out.rgb.begin(), out.rgb.end(), std::uint8_t{40});
-  int x0 = 0;
-  for (const render::Image& i : images) {
-    for (int y = 0; y < i.height_px && y < out.height_px; ++y) std::copy_n(i.pixel(0, y), 3 * i.width_px, out.pixel(x0, y));
-    x0 += i.width_px + 8;
-  }
-  return out;
-}
 
 /// The window's whole state and its loop.
 class TutorApp {
@@ -115,11 +100,8 @@ class TutorApp {
     scene_ = std::make_unique<Scene>(set_, so);
     grid_ = scene_->electrode_grid();
     if (options_.audio) audio_ = runner::AudioOutput::open(options_.audio_device);
-    setup_imgui(window.window());
-    glGenTextures(1, &texture_);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    ImGuiShell ui(window.window());
+    picture_texture_.emplace();
     int fb_w = 0, fb_h = 0;
     window.framebuffer_size(fb_w, fb_h);
     events_->print_only("tutor_ready", {{"window", {fb_w, fb_h}}, {"mode", mode_name()}});
@@ -127,7 +109,7 @@ class TutorApp {
     while (!window.should_close() && !quit_) {
       wait_for_events();
       advance_playback();
-      keys();
+      keys(ui.take_keys());
       // A frame that could not be on the screen before the lesson's end is not drawn: the end
       // then comes on time (the picture takes longer than a frame on a software renderer).
       if (dirty_ && ends_before_drawn()) dirty_ = false;
@@ -140,26 +122,16 @@ class TutorApp {
         draw_estimate_s_ = 0.7 * draw_estimate_s_ + 0.3 * took_s;
       }
       window.bind_default_framebuffer();
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
+      ui.new_frame();
       controls(fb_h);
       picture_window(fb_w, fb_h);
-      ImGui::Render();
       window.framebuffer_size(fb_w, fb_h);
-      glViewport(0, 0, fb_w, fb_h);
-      glClearColor(0.16f, 0.16f, 0.17f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ui.render(fb_w, fb_h);
       window.swap_buffers();
       if (redrawn) after_present();
     }
     if (audio_) audio_->stop();
-    glDeleteTextures(1, &texture_);
-    current_ = nullptr;
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
+    picture_texture_.reset();
     scene_.reset();
     return 0;
   }
@@ -252,10 +224,7 @@ class TutorApp {
       contacts_ = scene_->contacts(values);
     }
     picture_ = beside(pictures);
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, picture_.width_px, picture_.height_px, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 picture_.rgb.data());
+    picture_texture_->upload(picture_);
   }
 
   /// Events for the picture just presented.
@@ -381,21 +350,10 @@ class TutorApp {
     if (lesson_) load_word(lesson_->word());
   }
 
-  /// The shortcut keys pressed since the last frame, from GLFW's key callback: ImGui 1.86 sees
-  /// only whether a key is down at each frame, so a press and release between two frames (a
-  /// quick typist, xdotool) would be lost.
-  static void on_key(GLFWwindow*, int key, int, int action, int) {
-    if (current_ && (action == GLFW_PRESS || (action == GLFW_REPEAT && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))))
-      current_->pressed_.push_back(key);
-  }
-
-  void keys() {
-    std::vector<int> pressed;
-    pressed.swap(pressed_);
-    // Typing in the word field is not a shortcut.
-    if (ImGui::GetCurrentContext() && ImGui::GetIO().WantTextInput) return;
+  void keys(const std::vector<KeyPress>& pressed) {
     const std::array<int, 4> speed_keys = {GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_4, GLFW_KEY_8};
-    for (const int key : pressed) {
+    for (const KeyPress& press : pressed) {
+      const int key = press.key;
       if (key == GLFW_KEY_ESCAPE) quit_ = true;
       if (mode_ != Mode::Word || !lesson_) continue;
       if (key == GLFW_KEY_SPACE) toggle_play();
@@ -418,21 +376,6 @@ class TutorApp {
   }
 
   // --- the window's parts ---------------------------------------------------------------------
-
-  void setup_imgui(GLFWwindow* window) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.LogFilename = nullptr;
-    io.Fonts->AddFontFromFileTTF(runner::ui_font_path().c_str(), 17.0f);
-    ImGui::StyleColorsDark();
-    // Ours first: ImGui's backend chains to the callbacks installed before it.
-    current_ = this;
-    glfwSetKeyCallback(window, &TutorApp::on_key);
-    ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
 
   void controls(int fb_h) {
     ImGui::SetNextWindowPos({0, 0});
@@ -579,23 +522,10 @@ class TutorApp {
     ImGui::TextWrapped("%s", info_viseme_->therapist.c_str());
   }
 
-  /// The palatogram: the layout's grid, front row at the top, talker's left on the left; a
-  /// touched electrode filled.
   void epg_panel() {
     ImGui::Separator();
     ImGui::TextUnformatted("EPG (touched: filled)");
-    int rows = 1, cols = 1;
-    for (const auto& [r, c] : grid_) rows = std::max(rows, r), cols = std::max(cols, c);
-    const float cell = 22.0f;
-    const ImVec2 o = ImGui::GetCursorScreenPos();
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    for (std::size_t i = 0; i < grid_.size(); ++i) {
-      const ImVec2 centre{o.x + (static_cast<float>(grid_[i].second) - 0.5f) * cell, o.y + (static_cast<float>(grid_[i].first) - 0.5f) * cell};
-      const bool on = i < contacts_.size() && contacts_[i];
-      if (on) draw->AddCircleFilled(centre, 0.36f * cell, IM_COL32(250, 210, 0, 255));
-      else draw->AddCircle(centre, 0.36f * cell, IM_COL32(200, 200, 200, 255), 0, 1.5f);
-    }
-    ImGui::Dummy({cell * static_cast<float>(cols), cell * static_cast<float>(rows)});
+    palatogram(grid_, contacts_);
   }
 
   void picture_window(int fb_w, int fb_h) {
@@ -604,13 +534,10 @@ class TutorApp {
     ImGui::Begin("views", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
                      ImGuiWindowFlags_HorizontalScrollbar);
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture_)),
-                 {static_cast<float>(picture_.width_px), static_cast<float>(picture_.height_px)});
+    picture_texture_->show();
     ImGui::End();
   }
 
-  static inline TutorApp* current_ = nullptr;  ///< the one window's app, for GLFW's callback
-  std::vector<int> pressed_;
   TutorWindowOptions options_;
   const ParameterSet& set_;
   InternalVisemes visemes_;
@@ -645,7 +572,7 @@ class TutorApp {
   const InternalViseme* info_viseme_ = nullptr;
   std::string info_label_;
   render::Image picture_;
-  GLuint texture_ = 0;
+  std::optional<PictureTexture> picture_texture_;
 };
 
 }  // namespace

@@ -273,6 +273,10 @@ void Typist::type(const std::string& text) { send({"xdotool", "type", "--window"
 
 void Typist::key(const std::string& keysym) { send({"xdotool", "key", "--window"}, {keysym}, "key"); }
 
+void Typist::click(int x_px, int y_px) {
+  send({"xdotool", "mousemove", "--window"}, {std::to_string(x_px), std::to_string(y_px), "click", "1"}, "click");
+}
+
 void screenshot(const std::string& display, const std::string& window, const std::filesystem::path& png) {
   RunResult r = run_program({"import", "-display", display, "-window", window, png.string()}, {{"DISPLAY", display}}, 60);
   if (r.exit_code != 0) throw std::runtime_error("import failed: " + r.output);

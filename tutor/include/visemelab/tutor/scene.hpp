@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "visemelab/render/draw_style.hpp"
 #include "visemelab/render/image.hpp"
 #include "visemelab/synthesis/parameter_set.hpp"
 #include "visemelab/tutor/internal_visemes.hpp"
@@ -68,8 +69,10 @@ class Scene {
   /// tongue's surface within 0.5 mm), for the tutor's EPG panel.
   std::vector<std::pair<int, int>> electrode_grid() const;
   std::vector<bool> contacts(std::span<const double> values);
-  /// The views in rows of `columns`, left to right and top to bottom, 8 px apart.
-  render::Image draw_tiled(std::span<const double> values, const std::vector<ViewChoice>& views, int columns);
+  /// The views in rows of `columns`, left to right and top to bottom, 8 px apart. `overlay`: dots
+  /// drawn over every view at head positions (the workbench's measured tongue points).
+  render::Image draw_tiled(std::span<const double> values, const std::vector<ViewChoice>& views, int columns,
+                           const std::vector<render::PointMark>& overlay = {});
 
  private:
   struct Impl;

@@ -104,7 +104,9 @@ class Typist {
   /// (the test passes the program's exit status, events and stderr).
   Typist(std::string display, const std::string& window_name, std::function<std::string()> explain = {});
   void type(const std::string& text);
-  void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape"
+  void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape", "ctrl+s"
+  /// Moves the pointer to (x, y) in the window's pixels and clicks the left button.
+  void click(int x_px, int y_px);
   const std::string& window_id() const { return wid_; }
  private:
   /// Finds the newest window named like `name_` within `timeout_s`; false if there is none.
