@@ -27,6 +27,8 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# The tutor's slowed speech (media/time_stretch.hpp): Rubber Band's offline time-stretcher.
+pkg_check_modules(RUBBERBAND REQUIRED IMPORTED_TARGET rubberband)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 # Synchronised stations (experiment/stations): ZeroMQ through its C++ binding (header-only; pulls libzmq).

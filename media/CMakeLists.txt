@@ -13,3 +13,14 @@ target_link_libraries(vl_media PUBLIC vl_common PRIVATE PkgConfig::FFMPEG)
 vl_add_test(NAME media_test
   SOURCES src/decoded_clip_test.cpp
   LIBS vl_media vl_test_support)
+
+# vl_time_stretch: PCM slowed (or sped up) at its pitch by Rubber Band (time_stretch.hpp), for the
+# tutor's slowed playback. A library of its own, so only what stretches loads librubberband.
+add_library(vl_time_stretch src/time_stretch.cpp)
+target_include_directories(vl_time_stretch PUBLIC include)
+target_link_libraries(vl_time_stretch PUBLIC vl_common PRIVATE PkgConfig::RUBBERBAND)
+
+# Sines whose length, pitch and level are measured, and espeak-ng's words.
+vl_add_test(NAME time_stretch_test
+  SOURCES src/time_stretch_test.cpp
+  LIBS vl_time_stretch vl_speech vl_test_support)
