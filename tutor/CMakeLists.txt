@@ -12,11 +12,12 @@ vl_add_test(NAME tutor_scene_test SOURCES src/scene_test.cpp LIBS vl_tutor vl_he
 vl_add_test(NAME tutor_playback_test SOURCES src/playback_test.cpp LIBS vl_tutor)
 vl_add_test(NAME tutor_lesson_test SOURCES src/lesson_test.cpp LIBS vl_tutor vl_media vl_test_support)
 
-# The tutor's window (tutor_window.hpp): GLFW, Dear ImGui and the session runner's PortAudio output,
+# The tutor's window (tutor_window.hpp): GLFW, Dear ImGui and the session runner's PortAudio output
+# (slowed speech time-stretched by vl_time_stretch),
 # so only where the runner is built (after experiment/ in the parts' order).
 if(TARGET vl_runner)
   add_library(vl_tutor_window src/tutor_window.cpp)
   target_include_directories(vl_tutor_window PUBLIC include PRIVATE src)
   target_link_libraries(vl_tutor_window PUBLIC vl_tutor
-    PRIVATE vl_runner vl_render vl_media vl_speech vl_wordlists PkgConfig::IMGUI glfw OpenGL::GL)
+    PRIVATE vl_runner vl_render vl_media vl_time_stretch vl_speech vl_wordlists PkgConfig::IMGUI glfw OpenGL::GL)
 endif()

@@ -6,7 +6,9 @@
 //   - the side cut at /k/: the contact (yellow) on the back of the palate, the dorsum's; at /aa/
 //     none;
 //   - a word at speed 1 (Space) lasts its duration, and at 1/4 (keys 4 then Space) four times
-//     the word's duration, within a frame.
+//     the word's duration, within a frame;
+//   - with audio (a JACK dummy server), the word at 1/4 sounds its speech time-stretched by 4:
+//     starting with the frames' schedule and lasting four times the word.
 // Each screenshot is written to the test's folder to be looked at.
 #include <gtest/gtest.h>
 
@@ -66,6 +68,18 @@ class TutorWindow : public ::testing::Test {
   static bool yellow(const std::uint8_t* p) { return p[0] > 200 && p[1] > 170 && p[2] < 60; }
   static bool pink_red(const std::uint8_t* p) { return p[0] > 120 && p[0] > p[1] + 50 && p[0] > p[2] + 40; }
 
+  /// Chooses the speed (a key, unless it is "") and plays the word (Space); returns the
+  /// playback_start and playback_end events.
+  static std::pair<json, json> play(Typist& kb, EventFollower& ev, const std::string& speed_key, double speed) {
+    if (!speed_key.empty()) {
+      kb.key(speed_key);
+      ev.wait_for("shown", 30, [&](const json& j) { return j["speed"] == speed; });
+    }
+    kb.key("space");
+    const json start = ev.wait_for("playback_start", 30);
+    return {start, ev.wait_for("playback_end", 60)};
+  }
+
   fs::path dir_;
   std::unique_ptr<VirtualDisplay> display_;
 };
@@ -111,17 +125,8 @@ TEST_F(TutorWindow, AQuarterSpeedWordLastsFourTimesItsDurationWithinAFrame) {
   const json first = ev.wait_for("shown", 30);
   Typist kb(display_->name(), "visemelab tutor");
   EXPECT_EQ(first["speed"], 1.0);
-  auto play = [&](const std::string& speed_key, double speed) {
-    if (!speed_key.empty()) {
-      kb.key(speed_key);
-      ev.wait_for("shown", 30, [&](const json& j) { return j["speed"] == speed; });
-    }
-    kb.key("space");
-    ev.wait_for("playback_start", 30);
-    return ev.wait_for("playback_end", 60);
-  };
-  const json normal = play("", 1.0);
-  const json quarter = play("4", 0.25);
+  const json normal = play(kb, ev, "", 1.0).second;
+  const json quarter = play(kb, ev, "4", 0.25).second;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   screenshot(display_->name(), kb.window_id(), dir_ / "word-tie.png");
   kb.key("Escape");
@@ -144,6 +149,53 @@ TEST_F(TutorWindow, AQuarterSpeedWordLastsFourTimesItsDurationWithinAFrame) {
   EXPECT_GT(quarter["duration_s"].get<double>(), 4 * word_s) << "never shorter: every frame had its time";
   EXPECT_NEAR(quarter["frames"].get<double>(), 4.0 * (normal["frames"].get<double>() - 1) + 1, 4.0);
   EXPECT_GT(first["frames"].get<int>(), 10);
+}
+
+TEST_F(TutorWindow, AQuarterSpeedWordSoundsItsSpeechStretchedFourTimesInStepWithItsFrames) {
+  // Through a JACK dummy server (real-time paced, no sound card): at 1/4 the speech is
+  // time-stretched by 4 (media/time_stretch.hpp), so it plays, starts with the frames' schedule
+  // and lasts as long as they do; the frame clock still keeps its schedule.
+  JackDummy jack(dir_);
+  Env env = jack.env();
+  env["DISPLAY"] = display_->name();
+  Process tutor({kCli, "tutor", "--audio-device", "jack", "--events", "-", "--window", "1200x700", "--size", "320x240", "--word",
+                 "tie"},
+                env, /*capture_stdout=*/true, dir_ / "word.stderr");
+  EventFollower ev(tutor);
+  ev.wait_for("tutor_ready", 60);
+  ev.wait_for("shown", 30);
+  Typist kb(display_->name(), "visemelab tutor");
+  const auto [normal_start, normal] = play(kb, ev, "", 1.0);
+  const auto [quarter_start, quarter] = play(kb, ev, "4", 0.25);
+  kb.key("Escape");
+  ASSERT_EQ(tutor.wait(10), 0);
+  const double word_s = normal["word_duration_s"].get<double>();
+  const double frame_s = 1.0 / 30;
+  for (const auto& [start, end] : {std::pair{normal_start, normal}, std::pair{quarter_start, quarter}}) {
+    std::printf("tie at %s: audio %s, starting %+.1f ms from the frames' schedule, lasting %.3f s (the word %.3f s x %g); "
+                "frames %.3f s (expected %.3f s)\n",
+                end["speed"].dump().c_str(), start["audio"].dump().c_str(), end.value("audio_start_offset_s", 0.0) * 1e3,
+                end.value("audio_duration_s", 0.0), word_s, 1 / end["speed"].get<double>(), end["duration_s"].get<double>(),
+                end["expected_s"].get<double>());
+  }
+  ASSERT_TRUE(normal_start["audio"].get<bool>());
+  ASSERT_TRUE(quarter_start["audio"].get<bool>()) << "slowed playback is no longer silent";
+  ASSERT_TRUE(quarter.contains("audio_duration_s")) << quarter.dump();
+  EXPECT_TRUE(quarter["audio_complete"].get<bool>());
+  // The sound lasts four times the word (the speech's length, which the word's segments end
+  // at; unstretched it would last the word's 0.61 s), to within about a JACK period (1024
+  // frames, 46 ms: the DAC times are estimated at callbacks; measured within 5 ms).
+  EXPECT_NEAR(quarter["audio_duration_s"].get<double>(), 4 * word_s, 0.046) << quarter.dump();
+  EXPECT_NEAR(normal["audio_duration_s"].get<double>(), word_s, 0.046) << normal.dump();
+  // It starts with the frames' schedule, sample 0 with frame 0 (the stream starts at the exact
+  // sample; measured 0.0 ms): a stretch done after the start was chosen would make it late.
+  EXPECT_NEAR(quarter["audio_start_offset_s"].get<double>(), 0.0, 0.005) << quarter.dump();
+  EXPECT_NEAR(normal["audio_start_offset_s"].get<double>(), 0.0, 0.005) << normal.dump();
+  // And the frame clock, not the audio, still paces the frames: the schedule kept as without
+  // audio, here to within a frame (the loop notices the end up to a picture's drawing late on
+  // a loaded machine: measured 0-26 ms, with or without audio).
+  EXPECT_NEAR(quarter["duration_s"].get<double>(), quarter["expected_s"].get<double>(), frame_s);
+  EXPECT_GT(quarter["duration_s"].get<double>(), 4 * word_s) << "never shorter: every frame had its time";
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/paths.hpp"
 #include "visemelab/media/decoded_clip.hpp"
+#include "visemelab/media/time_stretch.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
@@ -48,6 +49,18 @@ std::vector<Phoneme> all_phonemes() {
   for (std::size_t k = 0; k < kPhonemeCount; ++k)
     if (static_cast<Phoneme>(k) != Phoneme::SIL) out.push_back(static_cast<Phoneme>(k));
   return out;
+}
+
+/// The speech's samples `factor` times as long at the same pitch (media::time_stretch), back in
+/// 16-bit PCM for write_wav.
+std::vector<std::int16_t> stretched(const Speech& speech, double factor) {
+  std::vector<float> pcm(speech.samples.size());
+  std::transform(speech.samples.begin(), speech.samples.end(), pcm.begin(), [](std::int16_t v) { return v / 32768.0f; });
+  const std::vector<float> out = media::time_stretch(pcm, {.factor = factor, .sample_rate_hz = speech.sample_rate_hz, .channels = 1});
+  std::vector<std::int16_t> samples(out.size());
+  std::transform(out.begin(), out.end(), samples.begin(),
+                 [](float v) { return static_cast<std::int16_t>(std::lround(std::clamp(v * 32768.0f, -32768.0f, 32767.0f))); });
+  return samples;
 }
 
 std::string speed_name(double speed) { return speed == 1.0 ? "1" : "1/" + std::to_string(static_cast<int>(std::lround(1 / speed))); }
@@ -286,19 +299,26 @@ class TutorApp {
 
   void start_playing() {
     if (!lesson_) return;
+    const bool with_audio = audio_ && (playback_->finished() || playback_->current() == 0);
+    if (with_audio && audio_pcm_.empty()) {
+      // The speech resampled to the device's format by FFmpeg (as the runner's feedback audio);
+      // slowed, first stretched by 1 / speed at its pitch, so that it lasts as long as the
+      // slowed frames and each sound plays while its frames are shown (frame k shows utterance
+      // time k / fps x speed, and the stretched speech sounds it at k / fps). Done before the
+      // schedule's start is chosen: stretching a word by 8 takes a noticeable moment.
+      Speech spoken = lesson_->speech();
+      if (speed_ != 1.0) spoken.samples = stretched(spoken, 1.0 / speed_);
+      const std::filesystem::path wav =
+          std::filesystem::temp_directory_path() / ("visemelab-tutor-" + std::to_string(::getpid()) + ".wav");
+      write_wav(wav, spoken);
+      audio_pcm_ = media::decode_audio(wav, audio_->format());
+      std::filesystem::remove(wav);
+    }
     const TimePoint now = monotonic_now();
     // The schedule starts a little ahead, so that the first frame is on the screen (and the
     // audio stream armed) when it does: every frame is then late only by its drawing time.
     const TimePoint start = after_seconds(now, 0.15);
-    if (audio_ && speed_ == 1.0 && (playback_->finished() || playback_->current() == 0)) {
-      if (audio_pcm_.empty()) {
-        // The speech resampled to the device's format by FFmpeg (as the runner's feedback audio).
-        const std::filesystem::path wav =
-            std::filesystem::temp_directory_path() / ("visemelab-tutor-" + std::to_string(::getpid()) + ".wav");
-        write_wav(wav, lesson_->speech());
-        audio_pcm_ = media::decode_audio(wav, audio_->format());
-        std::filesystem::remove(wav);
-      }
+    if (with_audio) {
       audio_->play_at(audio_pcm_, start);
       audio_playing_ = true;
     }
@@ -343,12 +363,20 @@ class TutorApp {
     if (playback_->finished()) {
       const TimePoint now = monotonic_now();
       const double expected_s = static_cast<double>(lesson_->frames()) / lesson_->options().fps;
-      events_->print_only("playback_end", {{"word", lesson_->word()}, {"speed", speed_}, {"frames", lesson_->frames()},
-                                           {"frames_shown", frames_shown_}, {"expected_s", expected_s},
-                                           {"word_duration_s", lesson_->segments().back().end_s},
-                                           {"slowest_picture_s", redraw_s_},
-                                           {"duration_s", first_shown_ ? seconds_between(*first_shown_, now) : 0.0}}, now);
-      if (audio_playing_) audio_->wait_until_done(2.0);
+      nlohmann::json end = {{"word", lesson_->word()}, {"speed", speed_}, {"frames", lesson_->frames()},
+                            {"frames_shown", frames_shown_}, {"expected_s", expected_s},
+                            {"word_duration_s", lesson_->segments().back().end_s},
+                            {"slowest_picture_s", redraw_s_},
+                            {"duration_s", first_shown_ ? seconds_between(*first_shown_, now) : 0.0}};
+      if (audio_playing_) {
+        // When the sound reached the DAC against the frames' schedule, and how long it lasted
+        // (the runner's PlaybackReport): the speech, stretched when slowed, in step with the frames.
+        const runner::PlaybackReport r = audio_->wait_until_done(2.0);
+        end["audio_start_offset_s"] = seconds_between(playback_->origin(), r.first_sample_dac);
+        end["audio_duration_s"] = r.duration_s();
+        end["audio_complete"] = r.completed;
+      }
+      events_->print_only("playback_end", end, now);
       audio_playing_ = false;
       playing_run_ = false;
       dirty_ = true;
@@ -489,7 +517,7 @@ class TutorApp {
       ImGui::SameLine();
       if (ImGui::RadioButton(speed_name(s).c_str(), speed_ == s)) set_speed(s);
     }
-    if (speed_ != 1.0) ImGui::TextDisabled("slowed: silent (no time-stretching)");
+    if (speed_ != 1.0) ImGui::TextDisabled("slowed: audio time-stretched (Rubber Band)");
     if (ImGui::Checkbox("pause at each peak (P)", &pause_at_peaks_)) playback_->set_pause_at_peaks(pause_at_peaks_);
   }
 

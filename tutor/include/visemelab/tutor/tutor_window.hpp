@@ -2,7 +2,8 @@
 // inside the mouth. A GLFW window with Dear ImGui controls, drawing with tutor::Scene in the
 // window's own OpenGL context:
 //   - show a word (any lexicon word: played at speed 1 with its espeak-ng speech, or slowed to
-//     1/2, 1/4, 1/8, silent; stepped frame by frame; optionally pausing at each segment's peak),
+//     1/2, 1/4, 1/8 with the speech time-stretched to match at its pitch, media/time_stretch.hpp;
+//     stepped frame by frame; optionally pausing at each segment's peak),
 //     a sound at its targets (any phoneme; an internal viseme's phases), or a pair of internal
 //     visemes side by side in the view that shows the difference (Table 3: /s/ against /sh/);
 //   - the chosen views side by side; the current segment's internal viseme and its instructions
