@@ -100,7 +100,9 @@ vl::cli::Action setup(CLI::App& cmd) {
                                  "show the word's sounds side by side, each segment's instruction as a caption");
   pictures->excludes(lessons);
   cmd.add_option("--words", o->word_files, "--export: word list file(s), lexicon words, one per line");
-  cmd.add_option("--speed", o->speed, "--export: playback speed 1, 0.5, 0.25 or 0.125 (slowed clips are silent)")
+  cmd.add_option("--speed", o->speed,
+                 "Playback speed 1, 0.5, 0.25 or 0.125 (the window's first; --export's clips); slowed, the speech is "
+                 "time-stretched to match, its pitch kept")
       ->capture_default_str();
   cmd.add_option("--fps", o->fps, "--export: frames per second of the clips")->capture_default_str();
   cmd.add_option("--word", o->word, "The window: show this lexicon word (play it with Space or --play)");

@@ -5,7 +5,7 @@
 add_library(vl_tutor src/internal_visemes.cpp src/scene.cpp src/caption.cpp src/pictures.cpp src/lesson.cpp src/playback.cpp)
 target_include_directories(vl_tutor PUBLIC include)
 target_link_libraries(vl_tutor PUBLIC vl_common vl_render vl_synthesis vl_speech
-  PRIVATE vl_head vl_epg_synthetic vl_media vl_wordlists nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE vl_head vl_epg_synthetic vl_media vl_time_stretch vl_wordlists nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 
 vl_add_test(NAME tutor_test SOURCES src/internal_visemes_test.cpp LIBS vl_tutor vl_test_support)
 vl_add_test(NAME tutor_scene_test SOURCES src/scene_test.cpp LIBS vl_tutor vl_head vl_test_support)

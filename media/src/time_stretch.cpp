@@ -84,4 +84,15 @@ std::vector<float> time_stretch(std::span<const float> pcm, const TimeStretchOpt
   return out;
 }
 
+std::vector<std::int16_t> time_stretch(std::span<const std::int16_t> pcm, const TimeStretchOptions& options) {
+  std::vector<float> in(pcm.size());
+  std::transform(pcm.begin(), pcm.end(), in.begin(), [](std::int16_t v) { return static_cast<float>(v) / 32768.0f; });
+  const std::vector<float> stretched = time_stretch(in, options);
+  std::vector<std::int16_t> out(stretched.size());
+  std::transform(stretched.begin(), stretched.end(), out.begin(), [](float v) {
+    return static_cast<std::int16_t>(std::lround(std::clamp(v * 32768.0f, -32768.0f, 32767.0f)));
+  });
+  return out;
+}
+
 }  // namespace vl::media

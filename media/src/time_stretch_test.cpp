@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -158,7 +159,33 @@ TEST(TimeStretch, AToneBurstStartsAndEndsFactorTimesLater) {
 TEST(TimeStretch, FactorOneReturnsTheInputAndNoInputGivesNoOutput) {
   const std::vector<float> in = sine(440.0, 0.1, 22050);
   EXPECT_EQ(time_stretch(in, {.factor = 1.0, .sample_rate_hz = 22050}), in);
-  EXPECT_TRUE(time_stretch({}, {.factor = 4.0, .sample_rate_hz = 22050}).empty());
+  EXPECT_TRUE(time_stretch(std::span<const float>{}, {.factor = 4.0, .sample_rate_hz = 22050}).empty());
+}
+
+TEST(TimeStretch, SixteenBitPcmIsStretchedAsFloatAndClippedToItsRange) {
+  // A full-scale 16-bit sine: the float path's result, rounded, and never wrapped around.
+  const int rate = 22050;
+  const std::vector<float> f = sine(440.0, 0.3, rate, 1, 32767.0f / 32768.0f);
+  std::vector<std::int16_t> pcm(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) pcm[i] = static_cast<std::int16_t>(std::lround(f[i] * 32768.0f));
+  const TimeStretchOptions o{.factor = 2.0, .sample_rate_hz = rate};
+  const std::vector<std::int16_t> out = time_stretch(pcm, o);
+  std::vector<float> as_float(pcm.size());
+  for (std::size_t i = 0; i < pcm.size(); ++i) as_float[i] = static_cast<float>(pcm[i]) / 32768.0f;
+  const std::vector<float> reference = time_stretch(as_float, o);
+  ASSERT_EQ(out.size(), reference.size());
+  ASSERT_EQ(out.size(), 13230u);  // 0.3 s x 2 at 22050 Hz
+  long worst = 0;
+  int peak = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const long expected = std::lround(std::clamp(reference[i] * 32768.0f, -32768.0f, 32767.0f));
+    worst = std::max(worst, std::abs(expected - out[i]));
+    peak = std::max(peak, std::abs(static_cast<int>(out[i])));
+  }
+  std::printf("16-bit full-scale sine x2: peak %d, largest difference from the float path %ld\n", peak, worst);
+  EXPECT_EQ(worst, 0);
+  EXPECT_GT(peak, 25000) << "the level kept";
+  EXPECT_EQ(time_stretch(pcm, {.factor = 1.0, .sample_rate_hz = rate}), pcm);
 }
 
 TEST(TimeStretch, BadOptionsAreRefusedNamingTheField) {
@@ -192,7 +219,10 @@ TEST(TimeStretch, EspeakWordsLastFactorTimesAsLongWithTheVoicesPitchKept) {
     const double f0_in = f0_hz(span_of(pcm, rate, 1, vowel_mid_s - 0.02, vowel_mid_s + 0.02), rate);
     const auto [on_in, off_in] = loud_between_s(pcm, rate, 0.02);
     for (const double factor : {2.0, 4.0, 8.0}) {
-      const std::vector<float> out = time_stretch(pcm, {.factor = factor, .sample_rate_hz = rate});
+      // The 16-bit path, as the tutor stretches Speech::samples.
+      const std::vector<std::int16_t> out16 = time_stretch(s.samples, {.factor = factor, .sample_rate_hz = rate});
+      std::vector<float> out(out16.size());
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(out16[i]) / 32768.0f;
       const double f0_out =
           f0_hz(span_of(out, rate, 1, factor * vowel_mid_s - 0.02, factor * vowel_mid_s + 0.02), rate);
       const auto [on_out, off_out] = loud_between_s(out, rate, 0.02);

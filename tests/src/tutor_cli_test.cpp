@@ -3,6 +3,7 @@
 // at /aa/, /ch/'s two phases; --export's lesson clips; bad input exits 2, names the flag, the
 // phoneme or the word, and writes nothing.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -58,7 +59,8 @@ TEST(TutorCli, PicturesShowEachViewAndTheContact) {
 }
 
 // --export: lesson clips that decode with FFmpeg to the frames lessons.csv states, a quarter-speed
-// clip of a word with four times the frames of the normal one (and no sound), both listed.
+// clip of a word with four times the frames of the normal one and its sound four times as long
+// (the speech time-stretched), both listed.
 TEST(TutorCli, ExportedLessonClipsDecodeToTheirFrames) {
   const test::TempDir dir("tutor_cli_export");
   const auto words = dir.write("words.txt", "tie\nsash\n");
@@ -71,6 +73,7 @@ TEST(TutorCli, ExportedLessonClipsDecodeToTheirFrames) {
   const CsvTable index = read_csv(out / "lessons.csv");
   ASSERT_EQ(index.rows.size(), 4u);
   std::map<std::string, std::size_t> frames;
+  std::map<std::string, double> duration_s;  // lessons.csv: the word's duration / speed
   for (const auto& row : index.rows) {
     const std::string clip = index.text(row, "clip");
     const media::DecodedClip d = media::decode_clip(out / clip, nullptr);
@@ -78,6 +81,7 @@ TEST(TutorCli, ExportedLessonClipsDecodeToTheirFrames) {
     EXPECT_EQ(d.width, 2 * 240 + 8) << clip;
     EXPECT_EQ(index.text(row, "sha256"), sha256_file(out / clip)) << clip;
     frames[clip] = d.frames.size();
+    duration_s[clip] = index.number(row, "duration_s");
   }
   for (const char* w : {"tie", "sash"}) {
     const std::size_t n = frames.at(std::string(w) + ".mp4"), q = frames.at(std::string(w) + "-slow4.mp4");
@@ -85,8 +89,17 @@ TEST(TutorCli, ExportedLessonClipsDecodeToTheirFrames) {
     EXPECT_NEAR(double(q), 4.0 * double(n - 1) + 1.0, 4.0) << w;
   }
   const media::AudioFormat mono{22050, 1};
-  EXPECT_GT(media::decode_clip(out / "tie.mp4", &mono).audio.size(), 10000u) << "the speech at speed 1";
-  EXPECT_THROW(media::decode_clip(out / "tie-slow4.mp4", &mono), InputError) << "slowed clips have no sound";
+  const media::DecodedClip normal = media::decode_clip(out / "tie.mp4", &mono);
+  const media::DecodedClip quarter = media::decode_clip(out / "tie-slow4.mp4", &mono);
+  EXPECT_GT(normal.audio.size(), 10000u) << "the speech at speed 1";
+  std::printf("tie: sound %.3f s at speed 1 (the word %.3f s), %.3f s at 1/4 (the word x 4 %.3f s)\n",
+              normal.audio_source_duration_s, duration_s.at("tie.mp4"), quarter.audio_source_duration_s,
+              duration_s.at("tie-slow4.mp4"));
+  // The slowed clip's sound is the speech stretched by 4: four times the word, as the speed-1
+  // clip's is the word, to within an AAC frame (1024 samples, 46 ms: the encoder pads the last
+  // one; measured +40 ms at speed 1, +21 ms at 1/4). Unstretched it would last 0.61 s.
+  EXPECT_NEAR(normal.audio_source_duration_s, duration_s.at("tie.mp4"), 0.046);
+  EXPECT_NEAR(quarter.audio_source_duration_s, duration_s.at("tie-slow4.mp4"), 0.046);
 }
 
 TEST(TutorCli, BadInputExitsTwoNamingItAndWritesNothing) {

@@ -10,6 +10,7 @@
 #include "visemelab/common/csv.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/media/time_stretch.hpp"
 #include "visemelab/media/video_writer.hpp"
 #include "visemelab/render/clip_renderer.hpp"
 #include "visemelab/synthesis/coarticulation.hpp"
@@ -104,9 +105,14 @@ std::size_t write_lesson_clip(Scene& scene, const Lesson& lesson, const std::fil
   vs.width_px = w;
   vs.height_px = h;
   vs.fps = lesson.options().fps;
-  const bool with_audio = lesson.options().speed == 1.0;
-  media::VideoWriter out(path, vs, with_audio ? std::span<const std::int16_t>(lesson.speech().samples) : std::span<const std::int16_t>(),
-                         lesson.speech().sample_rate_hz);
+  // Slowed, the speech time-stretched by 1 / speed at its pitch, as the window plays it: the
+  // clip's sound then lasts as long as its frames, each sound with the frames that show it.
+  const Speech& speech = lesson.speech();
+  const double speed = lesson.options().speed;
+  const std::vector<std::int16_t> samples =
+      speed == 1.0 ? speech.samples
+                   : media::time_stretch(speech.samples, {.factor = 1.0 / speed, .sample_rate_hz = speech.sample_rate_hz});
+  media::VideoWriter out(path, vs, samples, speech.sample_rate_hz);
   render::Image frame(w, h);
   for (std::size_t k = 0; k < lesson.frames(); ++k) {
     const render::Image views = scene.draw_side_by_side(lesson.values(k), lesson.views());

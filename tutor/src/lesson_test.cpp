@@ -1,7 +1,11 @@
 // Lessons (lesson.hpp): "sash" carries /s/'s instruction, then the vowel's (none), then /sh/'s;
 // slowed to 1/4 it has four times the frames; the peaks are in their segments; the lesson clip
-// decodes with FFmpeg to the lesson's frame count, with the speech at speed 1 and silent slowed;
+// decodes with FFmpeg to the lesson's frame count, with the speech at speed 1 and slowed (time-
+// stretched: twice as long at 1/2, at the same level);
 // a word outside the lexicon and a speed the tutor does not offer are refused by name.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -84,8 +88,21 @@ TEST(Lesson, TheClipDecodesToItsFramesWithTheSpeechAtSpeedOne) {
   EXPECT_EQ(write_lesson_clip(scene, slow, dir / "tie-half.mp4"), slow.frames());
   const media::AudioFormat mono{22050, 1};
   const media::DecodedClip a = media::decode_clip(dir / "tie.mp4", &mono);
-  const media::DecodedClip b = media::decode_clip(dir / "tie-half.mp4", nullptr);
-  EXPECT_THROW(media::decode_clip(dir / "tie-half.mp4", &mono), InputError) << "slowed: no audio stream (the speech is not time-stretched)";
+  const media::DecodedClip b = media::decode_clip(dir / "tie-half.mp4", &mono);
+  // Slowed, the speech time-stretched by 2: twice as long (to within an AAC frame, 1024 samples),
+  // at its level (RMS over the clip: the silences are stretched too).
+  auto rms = [](const std::vector<float>& x) {
+    double s = 0;
+    for (const float v : x) s += double(v) * v;
+    return std::sqrt(s / double(std::max<std::size_t>(x.size(), 1)));
+  };
+  std::printf("tie: sound %.3f s, RMS %.4f at speed 1; %.3f s, RMS %.4f at 1/2\n", a.audio_source_duration_s, rms(a.audio),
+              b.audio_source_duration_s, rms(b.audio));
+  // (The decoded sound is longer than the speech by the AAC encoder's padding, under a frame:
+  // measured +40 ms at speed 1, +34 ms at 1/2.)
+  EXPECT_NEAR(b.audio_source_duration_s, 2 * normal.speech().audio_duration_s(), 0.046);
+  EXPECT_NEAR(a.audio_source_duration_s, normal.speech().audio_duration_s(), 0.046);
+  EXPECT_NEAR(rms(b.audio), rms(a.audio), 0.3 * rms(a.audio));
   EXPECT_EQ(a.frames.size(), normal.frames());
   EXPECT_EQ(b.frames.size(), slow.frames());
   EXPECT_EQ(a.width, 2 * 240 + 8);

@@ -51,18 +51,6 @@ std::vector<Phoneme> all_phonemes() {
   return out;
 }
 
-/// The speech's samples `factor` times as long at the same pitch (media::time_stretch), back in
-/// 16-bit PCM for write_wav.
-std::vector<std::int16_t> stretched(const Speech& speech, double factor) {
-  std::vector<float> pcm(speech.samples.size());
-  std::transform(speech.samples.begin(), speech.samples.end(), pcm.begin(), [](std::int16_t v) { return v / 32768.0f; });
-  const std::vector<float> out = media::time_stretch(pcm, {.factor = factor, .sample_rate_hz = speech.sample_rate_hz, .channels = 1});
-  std::vector<std::int16_t> samples(out.size());
-  std::transform(out.begin(), out.end(), samples.begin(),
-                 [](float v) { return static_cast<std::int16_t>(std::lround(std::clamp(v * 32768.0f, -32768.0f, 32767.0f))); });
-  return samples;
-}
-
 std::string speed_name(double speed) { return speed == 1.0 ? "1" : "1/" + std::to_string(static_cast<int>(std::lround(1 / speed))); }
 
 /// Pictures next to each other, 8 px apart, on dark grey (all the same height).
@@ -307,7 +295,8 @@ class TutorApp {
       // time k / fps x speed, and the stretched speech sounds it at k / fps). Done before the
       // schedule's start is chosen: stretching a word by 8 takes a noticeable moment.
       Speech spoken = lesson_->speech();
-      if (speed_ != 1.0) spoken.samples = stretched(spoken, 1.0 / speed_);
+      if (speed_ != 1.0)
+        spoken.samples = media::time_stretch(spoken.samples, {.factor = 1.0 / speed_, .sample_rate_hz = spoken.sample_rate_hz});
       const std::filesystem::path wav =
           std::filesystem::temp_directory_path() / ("visemelab-tutor-" + std::to_string(::getpid()) + ".wav");
       write_wav(wav, spoken);

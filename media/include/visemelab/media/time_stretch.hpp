@@ -7,7 +7,9 @@
 //
 //   vl::media::TimeStretchOptions o{.factor = 4.0, .sample_rate_hz = 22050, .channels = 1};
 //   std::vector<float> slow = vl::media::time_stretch(pcm, o);   // 4x the frames, same pitch
+//   speech.samples = vl::media::time_stretch(speech.samples, {.factor = 2.0, .sample_rate_hz = speech.sample_rate_hz});
 #pragma once
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -31,5 +33,9 @@ struct TimeStretchOptions {
 /// no input, no output. Throws vl::OptionError for bad options, and naming `pcm` when its size
 /// is not a whole number of frames.
 std::vector<float> time_stretch(std::span<const float> pcm, const TimeStretchOptions& options);
+
+/// The same for 16-bit PCM (espeak-ng's speech, vl::Speech::samples): scaled to [-1, 1) and
+/// back, rounded, and clipped to the 16-bit range (the stretcher may overshoot a full-scale peak).
+std::vector<std::int16_t> time_stretch(std::span<const std::int16_t> pcm, const TimeStretchOptions& options);
 
 }  // namespace vl::media

@@ -25,8 +25,8 @@ namespace vl::tutor {
 
 struct LessonOptions {
   double fps = 30.0;
-  /// Playback speed: 1 (with the speech), 0.5, 0.25 or 0.125 (silent: the speech is not
-  /// time-stretched); a lesson at speed s lasts the word's duration / s.
+  /// Playback speed: 1, 0.5, 0.25 or 0.125; a lesson at speed s lasts the word's duration / s,
+  /// and its speech is played (and put in its clip) time-stretched by 1 / s at its pitch.
   double speed = 1.0;
   std::string model = "cohen-massaro";
   /// Throws vl::OptionError naming the field.
@@ -75,7 +75,8 @@ class Lesson {
 };
 
 /// The lesson as a clip a teacher can share: its views side by side over a caption band (the
-/// current segment's instruction), H.264 + AAC (the speech at speed 1; silent when slowed), at
+/// current segment's instruction), H.264 + AAC (the speech; slowed, time-stretched to match by
+/// media::time_stretch), at
 /// the lesson's fps, written through a temporary (complete or absent). Returns the frames written.
 std::size_t write_lesson_clip(Scene& scene, const Lesson& lesson, const std::filesystem::path& path);
 
