@@ -33,7 +33,8 @@ asan_excluded=(
   # ASan it would approach its 600 s timeout. The code it drives runs under ASan in features_test
   # (the features folder, the DTW model) and features_extract_test (DCT, mouth region, geometry).
   'observe_cli_test\.'
-  # the tutor's window playing a word at 1 and 1/4 speed, timed to within a frame (see below)
+  # the tutor's window playing a word at 1 and 1/4 speed, timed to within a frame, silent and
+  # with its (time-stretched) speech through a JACK dummy: both cases start AQuarterSpeed (see below)
   'tutor_window_test\.TutorWindow\.AQuarterSpeed'
 )
 # Tests run under ASan + UBSan with LeakSanitizer off, each with its reason (memory errors and
