@@ -33,9 +33,9 @@ std::vector<float> time_stretch(std::span<const float> pcm, const TimeStretchOpt
   // its length (setExpectedInputDuration), so the output is aligned with the input and as long as
   // asked. The finer engine (R3), not R2: stretched by 8, R2 smeared a tone burst (and
   // espeak's words) about 0.8 s before its onset and after its end, where R3 keeps both edges
-  // within 70 ms (time_stretch_test.cpp), and R2 was no faster here. One thread: the tutor
-  // stretches while its window waits, and the result does not depend on scheduling. Channels
-  // together: one phase for all of them, so they stay aligned.
+  // within 70 ms (time_stretch_test.cpp); R2 is faster by 2 and 4 but took 5x R3's time by 8
+  // (bench/README.md). One thread: the tutor stretches while its window waits, and the result
+  // does not depend on scheduling. Channels together: one phase for all, so they stay aligned.
   using RB = RubberBand::RubberBandStretcher;
   RB::Options rb_options = RB::OptionProcessOffline | RB::OptionEngineFiner | RB::OptionThreadingNever;
   if (channels > 1) rb_options |= RB::OptionChannelsTogether;
