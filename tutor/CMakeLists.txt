@@ -19,5 +19,5 @@ if(TARGET vl_runner)
   add_library(vl_tutor_window src/tutor_window.cpp src/imgui_shell.cpp)
   target_include_directories(vl_tutor_window PUBLIC include PRIVATE src)
   target_link_libraries(vl_tutor_window PUBLIC vl_tutor
-    PRIVATE vl_runner vl_render vl_media vl_time_stretch vl_speech vl_wordlists PkgConfig::IMGUI glfw OpenGL::GL)
+    PRIVATE vl_runner vl_render vl_media vl_speech vl_wordlists PkgConfig::IMGUI glfw OpenGL::GL)
 endif()

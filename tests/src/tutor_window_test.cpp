@@ -136,10 +136,11 @@ TEST_F(TutorWindow, AQuarterSpeedWordLastsFourTimesItsDurationWithinAFrame) {
   std::printf("tie: %s frames in %.3f s at speed 1 (expected %.3f s); %s frames in %.3f s at 1/4 (expected %.3f s)\n",
               normal["frames"].dump().c_str(), normal["duration_s"].get<double>(), normal["expected_s"].get<double>(),
               quarter["frames"].dump().c_str(), quarter["duration_s"].get<double>(), quarter["expected_s"].get<double>());
-  // The schedule kept to within half a frame (frame k is due k / fps after the start; the end
-  // comes after the last frame's 1 / fps) ...
-  EXPECT_NEAR(normal["duration_s"].get<double>(), normal["expected_s"].get<double>(), frame_s / 2);
-  EXPECT_NEAR(quarter["duration_s"].get<double>(), quarter["expected_s"].get<double>(), frame_s / 2);
+  // The schedule kept to within a frame (frame k is due k / fps after the start; the end comes
+  // after the last frame's 1 / fps; measured 0-11 ms late alone, up to 17 ms beside other tests
+  // on two cores) ...
+  EXPECT_NEAR(normal["duration_s"].get<double>(), normal["expected_s"].get<double>(), frame_s);
+  EXPECT_NEAR(quarter["duration_s"].get<double>(), quarter["expected_s"].get<double>(), frame_s);
   // ... and that is the word's duration, and four times it, to within a frame: the lesson ends
   // when its last frame has had its 1 / fps, which rounds the word's duration up by less than a
   // frame; 15 ms more for the window's loop to notice (measured 5-15 ms on a loaded 2-core

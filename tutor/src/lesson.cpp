@@ -5,11 +5,13 @@
 #include <cmath>
 
 #include <map>
+#include <unistd.h>
 
 #include "caption.hpp"
 #include "visemelab/common/csv.hpp"
 #include "visemelab/common/sha256.hpp"
 #include "visemelab/common/error.hpp"
+#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/media/time_stretch.hpp"
 #include "visemelab/media/video_writer.hpp"
 #include "visemelab/render/clip_renderer.hpp"
@@ -98,6 +100,28 @@ std::string Lesson::caption(std::size_t k) const {
   return word_ + ": /" + std::string(arpabet(segments_[segment_at(k)].phoneme)) + "/, " + v->name + ". " + v->child;
 }
 
+std::vector<std::int16_t> Lesson::played_samples() const {
+  if (options_.speed == 1.0) return speech_.samples;
+  return media::time_stretch(speech_.samples, {.factor = 1.0 / options_.speed, .sample_rate_hz = speech_.sample_rate_hz});
+}
+
+std::vector<float> played_pcm(const Lesson& lesson, const media::AudioFormat& format) {
+  Speech played = lesson.speech();
+  played.samples = lesson.played_samples();
+  const std::filesystem::path wav =
+      std::filesystem::temp_directory_path() / ("visemelab-lesson-" + std::to_string(::getpid()) + ".wav");
+  write_wav(wav, played);
+  std::vector<float> pcm;
+  try {
+    pcm = media::decode_audio(wav, format);
+  } catch (...) {
+    std::filesystem::remove(wav);
+    throw;
+  }
+  std::filesystem::remove(wav);
+  return pcm;
+}
+
 std::size_t write_lesson_clip(Scene& scene, const Lesson& lesson, const std::filesystem::path& path) {
   const int w = static_cast<int>(lesson.views().size()) * (scene.options().view_width_px + 8) - 8;
   const int h = scene.options().view_height_px + kCaptionBand_px;
@@ -105,14 +129,9 @@ std::size_t write_lesson_clip(Scene& scene, const Lesson& lesson, const std::fil
   vs.width_px = w;
   vs.height_px = h;
   vs.fps = lesson.options().fps;
-  // Slowed, the speech time-stretched by 1 / speed at its pitch, as the window plays it: the
-  // clip's sound then lasts as long as its frames, each sound with the frames that show it.
-  const Speech& speech = lesson.speech();
-  const double speed = lesson.options().speed;
-  const std::vector<std::int16_t> samples =
-      speed == 1.0 ? speech.samples
-                   : media::time_stretch(speech.samples, {.factor = 1.0 / speed, .sample_rate_hz = speech.sample_rate_hz});
-  media::VideoWriter out(path, vs, samples, speech.sample_rate_hz);
+  // Slowed, the speech time-stretched as the window plays it: the clip's sound then lasts as long
+  // as its frames, each sound with the frames that show it.
+  media::VideoWriter out(path, vs, lesson.played_samples(), lesson.speech().sample_rate_hz);
   render::Image frame(w, h);
   for (std::size_t k = 0; k < lesson.frames(); ++k) {
     const render::Image views = scene.draw_side_by_side(lesson.values(k), lesson.views());

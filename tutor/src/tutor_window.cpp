@@ -16,13 +16,10 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
-#include <unistd.h>
 
 #include "caption.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/paths.hpp"
-#include "visemelab/media/decoded_clip.hpp"
-#include "visemelab/media/time_stretch.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
@@ -120,7 +117,7 @@ class TutorApp {
         redraw();
         const double took_s = seconds_between(t0, monotonic_now());
         redraw_s_ = std::max(redraw_s_, took_s);
-        draw_estimate_s_ = 0.7 * draw_estimate_s_ + 0.3 * took_s;
+        recent_draws_s_[draws_++ % recent_draws_s_.size()] = took_s;
       }
       window.bind_default_framebuffer();
       ui.new_frame();
@@ -258,19 +255,10 @@ class TutorApp {
     if (!lesson_) return;
     const bool with_audio = audio_ && (playback_->finished() || playback_->current() == 0);
     if (with_audio && audio_pcm_.empty()) {
-      // The speech resampled to the device's format by FFmpeg (as the runner's feedback audio);
-      // slowed, first stretched by 1 / speed at its pitch, so that it lasts as long as the
-      // slowed frames and each sound plays while its frames are shown (frame k shows utterance
-      // time k / fps x speed, and the stretched speech sounds it at k / fps). Done before the
-      // schedule's start is chosen: stretching a word by 8 takes a noticeable moment.
-      Speech spoken = lesson_->speech();
-      if (speed_ != 1.0)
-        spoken.samples = media::time_stretch(spoken.samples, {.factor = 1.0 / speed_, .sample_rate_hz = spoken.sample_rate_hz});
-      const std::filesystem::path wav =
-          std::filesystem::temp_directory_path() / ("visemelab-tutor-" + std::to_string(::getpid()) + ".wav");
-      write_wav(wav, spoken);
-      audio_pcm_ = media::decode_audio(wav, audio_->format());
-      std::filesystem::remove(wav);
+      // The speech as the lesson plays it (slowed: time-stretched to last as long as the frames),
+      // in the device's format. Done before the schedule's start is chosen: stretching a word by
+      // 8 takes a noticeable moment.
+      audio_pcm_ = played_pcm(*lesson_, audio_->format());
     }
     const TimePoint now = monotonic_now();
     // The schedule starts a little ahead, so that the first frame is on the screen (and the
@@ -344,7 +332,10 @@ class TutorApp {
   bool ends_before_drawn() const {
     if (!lesson_ || !playback_->playing()) return false;
     const TimePoint end = after_seconds(playback_->origin(), static_cast<double>(lesson_->frames()) / lesson_->options().fps);
-    return seconds_between(monotonic_now(), end) < draw_estimate_s_;
+    // The slowest of the last pictures, not their average: a picture that takes longer than the
+    // estimate would delay the end by the difference (a loaded machine's 20-80 ms pictures).
+    const double estimate_s = std::max(0.03, *std::max_element(recent_draws_s_.begin(), recent_draws_s_.end()));
+    return seconds_between(monotonic_now(), end) < estimate_s;
   }
 
   /// Sleeps until input, or while playing until the next frame is due.
@@ -582,7 +573,8 @@ class TutorApp {
 
   bool dirty_ = true, quit_ = false, playing_run_ = false;
   double redraw_s_ = 0;  ///< the slowest picture drawn in this playback (reported at its end)
-  double draw_estimate_s_ = 0.03;  ///< how long a picture takes (moving average)
+  std::array<double, 6> recent_draws_s_{};  ///< how long the last pictures took
+  std::size_t draws_ = 0;
   std::size_t shown_frame_ = 0, frames_shown_ = 0;
   std::optional<TimePoint> first_shown_;
   std::vector<ViewChoice> shown_views_;

@@ -14,17 +14,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <future>
-#include <unistd.h>
 
 #include "visemelab/common/clock.hpp"
 #include "visemelab/common/error.hpp"
 #include "visemelab/common/paths.hpp"
 #include "visemelab/epg/layout.hpp"
-#include "visemelab/media/decoded_clip.hpp"
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
-#include "visemelab/speech/speech.hpp"
 #include "visemelab/tutor/imgui_shell.hpp"
 #include "visemelab/tutor/internal_visemes.hpp"
 #include "visemelab/tutor/lesson.hpp"
@@ -250,13 +247,7 @@ class WorkbenchApp {
     playback_.emplace(lesson_->frames(), lesson_->options().fps, lesson_->peak_frames());
     const TimePoint start = after_seconds(monotonic_now(), 0.15);
     if (audio_) {
-      if (audio_pcm_.empty()) {
-        // The speech resampled to the device's format by FFmpeg (as the runner's feedback audio).
-        const std::filesystem::path wav = std::filesystem::temp_directory_path() / ("visemelab-workbench-" + std::to_string(::getpid()) + ".wav");
-        write_wav(wav, lesson_->speech());
-        audio_pcm_ = media::decode_audio(wav, audio_->format());
-        std::filesystem::remove(wav);
-      }
+      if (audio_pcm_.empty()) audio_pcm_ = tutor::played_pcm(*lesson_, audio_->format());
       audio_->stop();
       audio_->play_at(audio_pcm_, start);
     }

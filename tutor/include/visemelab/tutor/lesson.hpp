@@ -11,6 +11,7 @@
 //   }
 //   vl::tutor::write_lesson_clip(scene, lesson, "lessons/sash.mp4");   // H.264 + AAC, captioned
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -20,6 +21,10 @@
 #include "visemelab/synthesis/segments.hpp"
 #include "visemelab/synthesis/tracks.hpp"
 #include "visemelab/tutor/scene.hpp"
+
+namespace vl::media {
+struct AudioFormat;
+}
 
 namespace vl::tutor {
 
@@ -43,6 +48,11 @@ class Lesson {
   const std::string& word() const { return word_; }
   const Segments& segments() const { return segments_; }
   const Speech& speech() const { return speech_; }
+  /// The speech as the lesson plays it: slowed, time-stretched by 1 / speed at its pitch
+  /// (media::time_stretch), so that it lasts as long as the frames and each sound is heard while
+  /// its frames are shown (frame k shows utterance time k / fps x speed, the stretched speech
+  /// sounds it at k / fps).
+  std::vector<std::int16_t> played_samples() const;
   const LessonOptions& options() const { return options_; }
   /// The views that show this word's sounds: its internal visemes' views in order (the
   /// preferred first), at most two, filled up with the side cut and the top view; the lips
@@ -86,5 +96,9 @@ std::size_t write_lesson_clip(Scene& scene, const Lesson& lesson, const std::fil
 /// earlier and not made again are kept, so a folder can hold several speeds. Returns the clips.
 std::vector<std::filesystem::path> export_lessons(Scene& scene, const std::vector<Lesson>& lessons,
                                                   const std::filesystem::path& dir);
+
+/// played_samples() resampled by FFmpeg to an audio device's format (interleaved float PCM), as
+/// the tutor's and the workbench's windows give it to the runner's PortAudio output.
+std::vector<float> played_pcm(const Lesson& lesson, const media::AudioFormat& format);
 
 }  // namespace vl::tutor
