@@ -117,6 +117,45 @@ TEST_F(TutorWindow, SideCutShowsTheDorsumAgainstTheBackOfThePalateAtK) {
   EXPECT_EQ(count_in_view(aa, yellow), 0);
 }
 
+// The word field as a therapist uses it: click into it, replace the word, Return. A word outside
+// the lexicon is refused in the window (its message shown, the lesson kept), and the next one loads.
+TEST_F(TutorWindow, ATypedWordIsLoadedAndOneOutsideTheLexiconRefused) {
+  Process tutor({kCli, "tutor", "--no-audio", "--events", "-", "--window", "1200x700", "--size", "320x240", "--word", "tie"},
+                {{"DISPLAY", display_->name()}}, /*capture_stdout=*/true, dir_ / "typing.stderr");
+  EventFollower ev(tutor);
+  ev.wait_for("tutor_ready", 60);
+  const json first = ev.wait_for("shown", 30);
+  EXPECT_EQ(first["label"], "tie: /sil/");
+  ASSERT_TRUE(first.contains("word_field"));
+  const int x = int(first["word_field"][0]) + int(first["word_field"][2]) / 2, y = int(first["word_field"][1]) + int(first["word_field"][3]) / 2;
+  Typist kb(display_->name(), "visemelab tutor");
+  auto replace_word = [&](const std::string& word) {
+    kb.click(x, y);
+    kb.press("ctrl+a");
+    kb.type(word);
+    kb.press("Return");
+  };
+  replace_word("qzxv");
+  const json refused = ev.wait_for("word_refused", 30);
+  EXPECT_EQ(refused["entry"], "qzxv");
+  EXPECT_NE(refused["message"].get<std::string>().find("qzxv"), std::string::npos) << refused.dump();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  screenshot(display_->name(), kb.window_id(), dir_ / "word-refused.png");
+  replace_word("sash");
+  const json loaded = ev.wait_for("word_loaded", 30);
+  EXPECT_EQ(loaded["word"], "sash");
+  ev.wait_for("shown", 30, [](const json& j) { return j["label"].get<std::string>().rfind("sash: ", 0) == 0; });
+  // Typing in the field is not a shortcut: the space and the digits typed there did not play or
+  // change the speed; Space outside it plays the new word.
+  EXPECT_TRUE(ev.of_type("playback_start").empty());
+  kb.click(700, 650);  // the picture, off the field
+  kb.key("space");
+  EXPECT_EQ(ev.wait_for("playback_start", 30)["word"], "sash");
+  ev.wait_for("playback_end", 60);
+  kb.key("Escape");
+  ASSERT_EQ(tutor.wait(10), 0);
+}
+
 TEST_F(TutorWindow, AQuarterSpeedWordLastsFourTimesItsDurationWithinAFrame) {
   Process tutor({kCli, "tutor", "--no-audio", "--events", "-", "--window", "1200x700", "--size", "320x240", "--word", "tie"},
                 {{"DISPLAY", display_->name()}}, /*capture_stdout=*/true, dir_ / "word.stderr");

@@ -232,6 +232,7 @@ class TutorApp {
     for (const ViewChoice& v : shown_views_) views.push_back(view_name(v.view));
     nlohmann::json shown = {{"mode", mode_name()}, {"label", info_label_}, {"views", views},
                             {"picture_px", {picture_.width_px, picture_.height_px}}};
+    if (mode_ == Mode::Word) shown["word_field"] = word_field_px_;
     if (mode_ == Mode::Word && lesson_) {
       shown["frame"] = shown_frame_;
       shown["frames"] = lesson_->frames();
@@ -414,7 +415,10 @@ class TutorApp {
 
   void word_controls() {
     ImGui::SetNextItemWidth(200);
-    const bool enter = ImGui::InputText("word", word_text_.data(), word_text_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    // "##entry": the mode button above is "word" too, and one ID for two widgets breaks both.
+    const bool enter = ImGui::InputText("word##entry", word_text_.data(), word_text_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
+    // Where the field is, in window pixels ("shown" events), so that a test can click into it.
+    word_field_px_ = {ImGui::GetItemRectMin().x, ImGui::GetItemRectMin().y, ImGui::GetItemRectSize().x, ImGui::GetItemRectSize().y};
     ImGui::SameLine();
     if (ImGui::Button("load") || enter) {
       try {
@@ -426,7 +430,11 @@ class TutorApp {
         events_->print_only("word_refused", {{"entry", std::string(word_text_.data())}, {"message", word_error_}});
       }
     }
-    if (!word_error_.empty()) ImGui::TextColored({1.0f, 0.55f, 0.4f, 1.0f}, "%s", word_error_.c_str());
+    if (!word_error_.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, {1.0f, 0.55f, 0.4f, 1.0f});
+      ImGui::TextWrapped("%s", word_error_.c_str());
+      ImGui::PopStyleColor();
+    }
     if (!lesson_) return;
     if (ImGui::Button(playback_->playing() ? "pause (space)" : "play (space)")) toggle_play();
     ImGui::SameLine();
@@ -561,6 +569,7 @@ class TutorApp {
   Mode mode_ = Mode::Sound;
   std::array<char, 64> word_text_{};
   std::string word_error_;
+  std::array<float, 4> word_field_px_{};  ///< x, y, width, height
   std::optional<Lesson> lesson_;
   std::optional<Playback> playback_;
   double speed_ = 1.0;

@@ -341,7 +341,11 @@ class WorkbenchApp {
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::TextDisabled("%s", session_.can_undo() ? ("undo: " + session_.undo_label()).c_str() : "nothing to undo");
-    if (!status_.empty()) ImGui::TextColored({1.0f, 0.8f, 0.45f, 1.0f}, "%s", status_.c_str());
+    if (!status_.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, {1.0f, 0.8f, 0.45f, 1.0f});
+      ImGui::TextWrapped("%s", status_.c_str());
+      ImGui::PopStyleColor();
+    }
     ImGui::Separator();
     phoneme_picker();
     ImGui::Separator();

@@ -273,6 +273,12 @@ void Typist::type(const std::string& text) { send({"xdotool", "type", "--window"
 
 void Typist::key(const std::string& keysym) { send({"xdotool", "key", "--window"}, {keysym}, "key"); }
 
+void Typist::press(const std::string& keysym, int hold_ms) {
+  send({"xdotool", "keydown", "--window"}, {keysym}, "keydown");
+  std::this_thread::sleep_for(std::chrono::milliseconds(hold_ms));
+  send({"xdotool", "keyup", "--window"}, {keysym}, "keyup");
+}
+
 void Typist::click(int x_px, int y_px) {
   send({"xdotool", "mousemove", "--window"}, {std::to_string(x_px), std::to_string(y_px), "click", "1"}, "click");
 }

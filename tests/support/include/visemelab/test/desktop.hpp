@@ -105,6 +105,10 @@ class Typist {
   Typist(std::string display, const std::string& window_name, std::function<std::string()> explain = {});
   void type(const std::string& text);
   void key(const std::string& keysym);   ///< "Return", "BackSpace", "Escape", "ctrl+s"
+  /// Presses `keysym` (with its modifiers, "ctrl+a"), holds it `hold_ms` and releases it, as a
+  /// hand does: a program that looks at which keys are down once a frame (Dear ImGui 1.86's text
+  /// fields) misses a press and release that both fall between two frames.
+  void press(const std::string& keysym, int hold_ms = 120);
   /// Moves the pointer to (x, y) in the window's pixels and clicks the left button.
   void click(int x_px, int y_px);
   const std::string& window_id() const { return wid_; }
