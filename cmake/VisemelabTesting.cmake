@@ -12,7 +12,9 @@ function(vl_add_test)
   if(NOT VISEMELAB_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(T "" "NAME;TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
+  # SERIAL: the tests measure real time (a window keeping a frame schedule) and run with no
+  # other test beside them, as the two cores would otherwise make them a test of the load.
+  cmake_parse_arguments(T "SERIAL" "NAME;TIMEOUT;RESOURCE_LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
@@ -31,6 +33,9 @@ function(vl_add_test)
   endif()
   if(T_RESOURCE_LOCK)
     list(APPEND extra RESOURCE_LOCK ${T_RESOURCE_LOCK})
+  endif()
+  if(T_SERIAL)
+    list(APPEND extra RUN_SERIAL TRUE)
   endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${T_NAME}."
     PROPERTIES TIMEOUT ${T_TIMEOUT} ${extra})

@@ -85,8 +85,9 @@ if(TARGET vl_render AND TARGET vl_head AND TARGET vl_speech)
   list(APPEND VL_CLI_TESTS render_cli_test)
 endif()
 if(TARGET vl_tutor_window)
-  # The tutor's window under Xvfb, keys by xdotool, screenshots judged (tutor_window_test.cpp).
-  vl_add_test(NAME tutor_window_test TIMEOUT 600 RESOURCE_LOCK x11_and_jack
+  # The tutor's window under Xvfb, keys by xdotool, screenshots judged (tutor_window_test.cpp);
+  # serial: its playback cases keep a 30 fps schedule to within a frame.
+  vl_add_test(NAME tutor_window_test SERIAL TIMEOUT 600 RESOURCE_LOCK x11_and_jack
     SOURCES src/tutor_window_test.cpp LIBS vl_render vl_test_support)
   list(APPEND VL_CLI_TESTS tutor_window_test)
 endif()
