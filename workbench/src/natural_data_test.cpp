@@ -82,6 +82,30 @@ TEST(NaturalData, ContoursOfAHiddenTFittedIntoTsTongueTargets) {
             "max_iterations: must be at least 1, got 0");
 }
 
+TEST(NaturalData, AnUltrasoundCloudOfKIsShownAndFitted) {
+  const test::TempDir dir("natural_surfaces");
+  const head::Head head(baseline());
+  const head::TongueModel model(head);
+  std::mt19937_64 rng(9);
+  const std::vector<glm::dvec3> pts = training::synthetic_tongue_points(
+      model, training::hidden_tongue_values(baseline(), ph("k"), 0.25, rng), training::TongueDataKind::UpperSurface, {}, rng);
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(pts.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  for (const glm::dvec3& p : pts) ply += std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+  dir.write("clouds/k.ply", ply);
+  const NaturalData data = NaturalData::surfaces(dir / "clouds", head, std::nullopt);
+  EXPECT_EQ(data.kind(), DataKind::Surfaces);
+  ASSERT_NE(data.observation(ph("k")), nullptr);
+  EXPECT_EQ(data.observation(ph("k"))->points_mm.size(), pts.size());
+  NaturalFitOptions o;
+  o.max_iterations = 30;
+  const FitOutcome fit = fit_natural_data(data, baseline(), o);
+  ASSERT_EQ(fit.lines.size(), 1u);
+  std::printf("/k/ cloud of %zu points: RMS %.3f -> %.3f mm\n", pts.size(), fit.lines[0].before, fit.lines[0].after);
+  EXPECT_LT(fit.lines[0].after, fit.lines[0].before);
+  EXPECT_LT(fit.lines[0].after, 0.4);
+}
+
 TEST(NaturalData, EpgOfAWordAgainstALoweredTipRaisesDice) {
   const test::TempDir dir("natural_epg");
   const epg::ElectrodeLayout layout = epg::ElectrodeLayout::load(epg::ElectrodeLayout::bundled_path("reading62"));
