@@ -7,7 +7,8 @@
 //   - traced contours of a hidden /k/ shown over the head (cyan points in the side cut) and fitted
 //     with F: the RMS falls, the fit is one undoable step, the saved set differs only in /k/'s
 //     tongue targets;
-//   - a word played with Space runs from its first frame to its last;
+//   - a word played with Space (through a JACK dummy server) runs from its first frame to its last,
+//     its speech sounding for the word's duration;
 //   - bad input (a broken set, a contour file with a bad phoneme, no display) is refused before the
 //     window opens, naming the file and line, and nothing is written.
 // Each screenshot is written to the test's folder to be looked at.
@@ -241,19 +242,31 @@ TEST_F(WorkbenchWindow, ContoursShownOverTheHeadAndFittedFromThePanel) {
   for (const auto& [path, values] : diff) EXPECT_EQ(path.rfind("/segments/k/tongue_", 0), 0u) << path;
 }
 
-TEST_F(WorkbenchWindow, AWordPlaysFromItsFirstFrameToItsLast) {
-  auto wb = start({"--word", "sash"}, "play");
-  EventFollower ev(*wb);
+TEST_F(WorkbenchWindow, AWordPlaysWithItsSpeechFromItsFirstFrameToItsLast) {
+  // Through a JACK dummy server (real-time paced, no sound card), as the tutor's window test.
+  JackDummy jack(dir_);
+  Env env = jack.env();
+  env["DISPLAY"] = display_->name();
+  Process wb({kCli, "workbench", "--audio-device", "jack", "--events", "-", "--window", "1240x900", "--size",
+              std::to_string(kViewW) + "x" + std::to_string(kViewH), "--word", "sash"},
+             env, /*capture_stdout=*/true, dir_ / "play.stderr");
+  EventFollower ev(wb);
   ev.wait_for("workbench_ready", 60);
   Typist kb(display_->name(), "visemelab workbench");
   kb.key("space");
   const json started = ev.wait_for("playback_start", 60);
   EXPECT_EQ(started["word"], "sash");
+  EXPECT_TRUE(started["audio"].get<bool>());
   const json ended = ev.wait_for("playback_end", 60);
+  std::printf("sash: %d frames, the speech %.3f s of the word's %.3f s\n", int(ended["frames"]), ended.value("audio_duration_s", 0.0),
+              ended["word_duration_s"].get<double>());
   EXPECT_EQ(ended["frames"], started["frames"]);
   EXPECT_GT(int(started["frames"]), 10);
+  EXPECT_TRUE(ended["audio_complete"].get<bool>());
+  // To within about a JACK period (1024 frames at 22,050 Hz, 46 ms).
+  EXPECT_NEAR(ended["audio_duration_s"].get<double>(), ended["word_duration_s"].get<double>(), 0.046);
   kb.key("Escape");
-  EXPECT_EQ(wb->wait(15), 0);
+  EXPECT_EQ(wb.wait(15), 0);
 }
 
 TEST(WorkbenchCli, BadInputIsRefusedBeforeTheWindowNamingTheFileAndLine) {

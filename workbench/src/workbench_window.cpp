@@ -261,7 +261,14 @@ class WorkbenchApp {
     const std::size_t k = playback_->frame_at(monotonic_now());
     if (k != shown_frame_) dirty_ = true;
     if (playback_->finished()) {
-      events_->print_only("playback_end", {{"word", lesson_->word()}, {"frames", lesson_->frames()}});
+      nlohmann::json end = {{"word", lesson_->word()}, {"frames", lesson_->frames()}, {"word_duration_s", lesson_->segments().back().end_s}};
+      if (audio_) {
+        // The speech, as the runner reports a playback: how long it sounded and whether all of it.
+        const runner::PlaybackReport r = audio_->wait_until_done(2.0);
+        end["audio_duration_s"] = r.duration_s();
+        end["audio_complete"] = r.completed;
+      }
+      events_->print_only("playback_end", end);
       playback_.reset();
       dirty_ = true;
     }
