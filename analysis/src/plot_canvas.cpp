@@ -4,11 +4,11 @@
 #include <cairo-svg.h>
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <unistd.h>
 
 #include "visemelab/common/atomic_file.hpp"
+#include "visemelab/common/csv.hpp"
 
 namespace vl::plot {
 
@@ -99,11 +99,6 @@ double text_width(cairo_t* cr, const std::string& s, double size_pt, bool bold) 
   return ext.x_advance;
 }
 
-std::string fixed(double v, int decimals) {
-  if (std::isnan(v)) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string fixed(double v, int decimals) { return std::isnan(v) ? "n/a" : format_fixed(v, decimals); }
 
 }  // namespace vl::plot
