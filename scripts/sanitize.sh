@@ -86,10 +86,11 @@ tsan_tests=(
   'speech_test\.'
   # the aligner's batch workers (MFCCs through one FFTW plan, DTWs)
   'alignment_test\.Aligner\.'
-  # the runner: PortAudio's callback thread, and (window test, real `visemelab run`) the
-  # event log's background writer
+  # the runner: PortAudio's callback thread, and the event log's background writer against the
+  # main thread (its unit case: the window tests would need the whole command line built here,
+  # a third of this phase's time, for the same two threads)
   'runner_media_test\.'
-  'runner_window_test\.'
+  'runner_unit_test\.RunnerEventLog\.'
   # the stations: each StationLink's network thread against the session thread, a coordinator
   # and fake stations on threads of one process (ZeroMQ's own I/O threads are not instrumented)
   'stations_test\.'
@@ -102,7 +103,7 @@ tsan_serial=(
   'runner_media_test\.RunnerAudioOutput\.'
 )
 tsan_targets=(training_test stimuli_generator_test render_clip_test speech_test alignment_test runner_media_test
-              runner_window_test stations_test visemelab)
+              runner_unit_test stations_test)
 
 join() { local IFS='|'; echo "$*"; }
 

@@ -25,6 +25,7 @@ target_link_libraries(vl_runner
 # Pure logic: no display, no audio device.
 vl_add_test(NAME runner_unit_test
   SOURCES src/response_field_test.cpp src/frame_pacer_test.cpp src/session_options_test.cpp src/preflight_test.cpp
+          src/event_log_test.cpp
   LIBS vl_runner vl_test_support)
 
 # Audio through a JACK dummy server (jackd and ffmpeg from tests/support's desktop.hpp). The
