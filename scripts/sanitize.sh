@@ -87,8 +87,8 @@ tsan_tests=(
   # the aligner's batch workers (MFCCs through one FFTW plan, DTWs)
   'alignment_test\.Aligner\.'
   # the runner: PortAudio's callback thread, and the event log's background writer against the
-  # main thread (its unit case: the window tests would need the whole command line built here,
-  # a third of this phase's time, for the same two threads)
+  # main thread (its unit case: the window tests need the whole command line built, and this
+  # phase took 771 s with it, 462 s without, on a fresh clone of two cores)
   'runner_media_test\.'
   'runner_unit_test\.RunnerEventLog\.'
   # the stations: each StationLink's network thread against the session thread, a coordinator
