@@ -30,6 +30,17 @@ bool wanted(const NaturalFitOptions& o, Phoneme p) {
   return o.phonemes.empty() || std::find(o.phonemes.begin(), o.phonemes.end(), p) != o.phonemes.end();
 }
 
+/// The solver's options (training's TongueFitOptions or EpgFitOptions) with the panel's choices
+/// and training's defaults for the rest.
+template <typename SolverOptions>
+SolverOptions solver_options(const NaturalFitOptions& o) {
+  SolverOptions s;
+  s.parameters = o.parameters;
+  s.max_iterations = o.max_iterations;
+  s.stop = o.stop;
+  return s;
+}
+
 /// The fitted values of each phoneme as target changes (set order of `indices`).
 template <typename PhonemeFit>
 std::vector<Change> changes_of(const ParameterSet& set, const std::vector<std::size_t>& indices, const std::vector<PhonemeFit>& fits) {
@@ -44,28 +55,24 @@ std::vector<Change> changes_of(const ParameterSet& set, const std::vector<std::s
 
 }  // namespace
 
-NaturalData NaturalData::contours(const std::filesystem::path& csv, const head::Head& head,
-                                  const std::optional<std::filesystem::path>& landmarks) {
-  training::TongueData d = training::read_contours(csv, head, landmarks);
+NaturalData NaturalData::from_points(DataKind kind, const std::string& name, training::TongueData d) {
   NaturalData out;
-  out.kind_ = DataKind::Contours;
-  out.inputs_ = inputs_of("contours", d.files);
+  out.kind_ = kind;
+  out.inputs_ = inputs_of(name, d.files);
   out.inputs_.registration = d.registration.to_json();
   out.warnings_ = d.registration.warnings;
   out.observations_ = std::move(d.observations);
   return out;
 }
 
+NaturalData NaturalData::contours(const std::filesystem::path& csv, const head::Head& head,
+                                  const std::optional<std::filesystem::path>& landmarks) {
+  return from_points(DataKind::Contours, "contours", training::read_contours(csv, head, landmarks));
+}
+
 NaturalData NaturalData::surfaces(const std::filesystem::path& dir, const head::Head& head,
                                   const std::optional<std::filesystem::path>& landmarks) {
-  training::TongueData d = training::read_surfaces(dir, head, landmarks);
-  NaturalData out;
-  out.kind_ = DataKind::Surfaces;
-  out.inputs_ = inputs_of("surfaces", d.files);
-  out.inputs_.registration = d.registration.to_json();
-  out.warnings_ = d.registration.warnings;
-  out.observations_ = std::move(d.observations);
-  return out;
+  return from_points(DataKind::Surfaces, "surfaces", training::read_surfaces(dir, head, landmarks));
 }
 
 NaturalData NaturalData::epg(const std::filesystem::path& csv, const std::filesystem::path& segments, const epg::ElectrodeLayout& layout) {
@@ -120,12 +127,9 @@ FitOutcome fit_natural_data(const NaturalData& data, const ParameterSet& set, co
     std::vector<training::EpgTarget> targets;
     for (const Phoneme p : data.phonemes())
       if (wanted(options, p)) targets.push_back(*data.epg_target(p));
-    training::EpgFitOptions o;
-    o.parameters = options.parameters;
-    o.max_iterations = options.max_iterations;
-    o.stop = options.stop;
     const epg::SyntheticEpg synthetic(set, *data.layout(), {});
-    const training::EpgFitResult r = training::fit_tongue_to_epg(synthetic, set, targets, o);
+    const training::EpgFitResult r =
+        training::fit_tongue_to_epg(synthetic, set, targets, solver_options<training::EpgFitOptions>(options));
     out.measure = "Dice";
     for (const auto& f : r.phonemes) out.lines.push_back({f.phoneme, f.dice_before, f.dice_after, f.iterations});
     out.changes = changes_of(set, r.indices, r.phonemes);
@@ -135,12 +139,8 @@ FitOutcome fit_natural_data(const NaturalData& data, const ParameterSet& set, co
   std::vector<training::TongueObservation> observations;
   for (const Phoneme p : data.phonemes())
     if (wanted(options, p)) observations.push_back(*data.observation(p));
-  training::TongueFitOptions o;
-  o.parameters = options.parameters;
-  o.max_iterations = options.max_iterations;
-  o.stop = options.stop;
   const head::Head head(set);
-  const training::TongueFitResult r = training::fit_tongue(head, set, observations, o);
+  const training::TongueFitResult r = training::fit_tongue(head, set, observations, solver_options<training::TongueFitOptions>(options));
   out.measure = "RMS mm";
   for (const auto& f : r.phonemes) out.lines.push_back({f.phoneme, f.rms_before_mm, f.rms_after_mm, f.iterations});
   out.changes = changes_of(set, r.indices, r.phonemes);

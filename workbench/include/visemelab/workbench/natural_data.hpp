@@ -19,6 +19,7 @@
 
 #include "visemelab/epg/layout.hpp"
 #include "visemelab/synthesis/parameter_set.hpp"
+#include "visemelab/training/tongue_data.hpp"
 #include "visemelab/training/tongue_epg_fit.hpp"
 #include "visemelab/training/tongue_fit.hpp"
 #include "visemelab/workbench/edit_session.hpp"
@@ -57,6 +58,9 @@ class NaturalData {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  /// Contours and surfaces, once read (tongue_data.hpp): `name` is the kind in the fit's inputs.
+  static NaturalData from_points(DataKind kind, const std::string& name, training::TongueData d);
+
   DataKind kind_ = DataKind::Contours;
   std::vector<training::TongueObservation> observations_;
   std::vector<training::EpgTarget> epg_targets_;
