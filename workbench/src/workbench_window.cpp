@@ -46,8 +46,8 @@ bool starts(const std::string& s, const char* prefix) { return s.rfind(prefix, 0
 const std::array<Group, 4> kGroups = {{
     {"jaw", [](const std::string& n) { return starts(n, "jaw_"); }},
     {"lips", [](const std::string& n) {
-       return starts(n, "lip_") || starts(n, "upper_lip") || starts(n, "lower_lip") || n == "mouth_width" || n == "cheek_hollow" ||
-              n == "philtrum_indent";
+       return starts(n, "lip_") || starts(n, "upper_lip") || starts(n, "lower_lip") || starts(n, "mouth_width") || starts(n, "cheek_hollow") ||
+              starts(n, "philtrum_indent");  // with the per-side forms (_left, _right)
      }},
     {"tongue", [](const std::string& n) { return starts(n, "tongue_"); }},
     {"velum", [](const std::string& n) { return starts(n, "velum_"); }},
@@ -358,7 +358,6 @@ class WorkbenchApp {
     ImGui::Separator();
     const ParameterSet& set = session_.set();
     nlohmann::json rects = nlohmann::json::array();
-    std::vector<bool> shown(set.parameter_count(), false);
     auto slider = [&](std::size_t k) {
       const ParameterSpec& spec = set.parameters()[k];
       double v = set.definition(phoneme_, k).target;
@@ -376,18 +375,18 @@ class WorkbenchApp {
       const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
       // The slider's frame (its label is to the right), in window pixels.
       rects.push_back({{"parameter", spec.name}, {"min", lo}, {"max", hi}, {"frame", {a.x, a.y, kSlider_px, b.y - a.y}}});
-      shown[k] = true;
     };
     for (const Group& g : kGroups) {
       if (!ImGui::CollapsingHeader(g.name, ImGuiTreeNodeFlags_DefaultOpen)) continue;
       for (std::size_t k = 0; k < set.parameter_count(); ++k)
         if (g.holds(set.parameters()[k].name)) slider(k);
     }
-    bool others = false;
-    for (std::size_t k = 0; k < set.parameter_count(); ++k) others |= !shown[k] && !std::any_of(kGroups.begin(), kGroups.end(), [&](const Group& g) { return g.holds(set.parameters()[k].name); });
-    if (others && ImGui::CollapsingHeader("other", ImGuiTreeNodeFlags_DefaultOpen))
-      for (std::size_t k = 0; k < set.parameter_count(); ++k)
-        if (!std::any_of(kGroups.begin(), kGroups.end(), [&](const Group& g) { return g.holds(set.parameters()[k].name); })) slider(k);
+    // A parameter of no group (a set with parameters of its own) is still a slider, under "other".
+    std::vector<std::size_t> others;
+    for (std::size_t k = 0; k < set.parameter_count(); ++k)
+      if (std::none_of(kGroups.begin(), kGroups.end(), [&](const Group& g) { return g.holds(set.parameters()[k].name); })) others.push_back(k);
+    if (!others.empty() && ImGui::CollapsingHeader("other", ImGuiTreeNodeFlags_DefaultOpen))
+      for (const std::size_t k : others) slider(k);
     if (rects != slider_rects_) {
       slider_rects_ = rects;
       layout_changed_ = layout_changed_ || !slider_rects_.empty();
