@@ -15,6 +15,13 @@ namespace {
 /// 0.0001 of the unit: finer than any slider, and a value typed as 16.2 is saved as 16.2.
 double rounded(double v) { return std::round(v * 1e4) / 1e4; }
 
+/// One field of one definition set, the rest of the definition kept (and the pair marked listed).
+void write_field(ParameterSet& set, Phoneme p, std::size_t k, Field f, double value) {
+  Definition d = set.definition(p, k);
+  set_field_value(d, f, value);
+  set.set_definition(p, k, d);
+}
+
 std::string field_label(const ParameterSet& set, Phoneme p, std::size_t k, Field f) {
   std::string s = set.parameters()[k].name;
   if (f != Field::Target) s += " " + std::string(field_key(f));
@@ -85,12 +92,6 @@ void EditSession::begin_step(std::string label, std::optional<std::pair<std::pai
   redo_.clear();
 }
 
-void EditSession::write_field(Phoneme p, std::size_t k, Field f, double value) {
-  Definition d = current_.definition(p, k);
-  set_field_value(d, f, value);
-  current_.set_definition(p, k, d);
-}
-
 void EditSession::set_value(Phoneme p, std::size_t k, Field f, double value, bool continuing) {
   if (k >= current_.parameter_count())
     throw OptionError("parameter", "index " + std::to_string(k) + " is past the set's " + std::to_string(current_.parameter_count()));
@@ -104,38 +105,28 @@ void EditSession::set_value(Phoneme p, std::size_t k, Field f, double value, boo
   if (field_value(current_.definition(p, k), f) == value && current_.is_listed(p, k)) return;
   const auto key = std::make_pair(std::make_pair(p, k), f);
   if (!(continuing && !undo_.empty() && undo_.back().field == key && redo_.empty())) begin_step(field_label(current_, p, k, f), key);
-  write_field(p, k, f, value);
+  write_field(current_, p, k, f, value);
 }
 
 void EditSession::apply(const std::vector<Change>& changes, const std::string& label) {
   if (changes.empty()) return;
   ParameterSet next = current_;
-  for (const Change& c : changes) {
-    Definition d = next.definition(c.phoneme, c.parameter);
-    set_field_value(d, c.field, rounded(c.after));
-    next.set_definition(c.phoneme, c.parameter, d);
-  }
+  for (const Change& c : changes) write_field(next, c.phoneme, c.parameter, c.field, rounded(c.after));
   begin_step(label, std::nullopt);
   current_ = std::move(next);
 }
 
-bool EditSession::undo() {
-  if (undo_.empty()) return false;
-  Step s = std::move(undo_.back());
-  undo_.pop_back();
-  redo_.push_back({current_, s.label, std::nullopt});
+bool EditSession::step_back(std::vector<Step>& from, std::vector<Step>& to) {
+  if (from.empty()) return false;
+  Step s = std::move(from.back());
+  from.pop_back();
+  to.push_back({current_, s.label, std::nullopt});
   current_ = std::move(s.before);
   return true;
 }
 
-bool EditSession::redo() {
-  if (redo_.empty()) return false;
-  Step s = std::move(redo_.back());
-  redo_.pop_back();
-  undo_.push_back({current_, s.label, std::nullopt});
-  current_ = std::move(s.before);
-  return true;
-}
+bool EditSession::undo() { return step_back(undo_, redo_); }
+bool EditSession::redo() { return step_back(redo_, undo_); }
 
 std::string EditSession::undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
 

@@ -22,6 +22,7 @@
 #include "visemelab/render/gl_context.hpp"
 #include "visemelab/runner/audio_output.hpp"
 #include "visemelab/runner/event_log.hpp"
+#include "visemelab/synthesis/dominance.hpp"
 #include "visemelab/tutor/imgui_shell.hpp"
 #include "visemelab/tutor/internal_visemes.hpp"
 #include "visemelab/tutor/lesson.hpp"
@@ -57,11 +58,10 @@ const std::array<ViewChoice, 4> kViews = {{{TutorView::SideCut, true}, {TutorVie
 constexpr int kPanel_px = 480;    ///< the sliders' column
 constexpr float kSlider_px = 250;  ///< each slider's frame
 
-/// The Cohen-Massaro dominance of a segment at `tau_s` from its peak: alpha exp(-theta |tau|^c),
-/// theta the anticipatory rate before the peak and the carry-over rate after it.
-double dominance(const Definition& d, double tau_s) {
-  const double theta = tau_s < 0 ? d.theta_anticipatory : d.theta_carryover;
-  return d.alpha * std::exp(-theta * std::pow(std::abs(tau_s), d.c));
+/// The Cohen-Massaro dominance of a segment whose centre is at 0 s, at `t_s` (the engine's own
+/// formula, synthesis/dominance.hpp: the peak at peak_offset_s).
+double dominance(const Definition& d, double t_s) {
+  return std::exp(log_dominance(d.alpha, d.theta_anticipatory, d.theta_carryover, d.c, d.peak_offset_s, t_s));
 }
 
 std::string unit_format(const ParameterSpec& spec) { return "%.2f " + spec.unit; }
@@ -445,9 +445,9 @@ class WorkbenchApp {
         continuing_ = true;
       }
     }
-    // The dominance over 0.3 s either side of the peak (its offset from the segment's centre).
+    // The dominance from 0.3 s before the segment's centre to 0.3 s after it (the peak at its offset).
     std::array<float, 121> curve{};
-    for (std::size_t i = 0; i < curve.size(); ++i) curve[i] = static_cast<float>(dominance(d, -0.3 + 0.005 * static_cast<double>(i) - d.peak_offset_s));
+    for (std::size_t i = 0; i < curve.size(); ++i) curve[i] = static_cast<float>(dominance(d, -0.3 + 0.005 * static_cast<double>(i)));
     ImGui::PlotLines("##curve", curve.data(), static_cast<int>(curve.size()), 0, "dominance, -0.3 s .. +0.3 s", 0.0f,
                      static_cast<float>(std::max(d.alpha, 1e-3)) * 1.05f, {static_cast<float>(options_.view_width_px) - 30.0f, 56.0f});
     ImGui::End();

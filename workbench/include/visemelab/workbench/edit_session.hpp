@@ -98,7 +98,8 @@ class EditSession {
   };
   EditSession(ParameterSet set, nlohmann::ordered_json doc, std::filesystem::path path);
   void begin_step(std::string label, std::optional<std::pair<std::pair<Phoneme, std::size_t>, Field>> field);
-  void write_field(Phoneme p, std::size_t parameter, Field f, double value);
+  /// Moves the newest step of `from` onto `to` (undo: undo_ to redo_; redo: the reverse).
+  bool step_back(std::vector<Step>& from, std::vector<Step>& to);
 
   ParameterSet loaded_, current_;
   nlohmann::ordered_json doc_;
